@@ -1,7 +1,7 @@
 //! Oriented cuboids `C_i = (v_i, e_i, o_i)`: the part annotation of NeuForm
 //! (paper, "Shape parameters").
 
-use glam::{DMat3, DVec3};
+use glam::{DAffine3, DMat3, DVec3};
 use serde::{Deserialize, Serialize};
 
 /// An oriented box: centre `v`, full side lengths `e` along its own axes, and
@@ -128,10 +128,26 @@ impl Cuboid {
         Self { size: self.size * s, ..*self }
     }
 
+    /// The affine map that carries this cuboid onto `target`: local frame to
+    /// local frame, stretching each local axis by the ratio of sizes. This
+    /// is how an edit of a cuboid moves the geometry of its part.
+    pub fn affine_to(&self, target: &Cuboid) -> DAffine3 {
+        let stretch = DMat3::from_diagonal(target.size / self.size.max(DVec3::splat(1e-12)));
+        let linear = target.rotation * stretch * self.rotation.transpose();
+        DAffine3 { matrix3: linear, translation: target.center - linear * self.center }
+    }
+
     /// The cuboid rotated about its centre by the world rotation `r`.
     pub fn rotated(&self, r: DMat3) -> Self {
         Self { rotation: r * self.rotation, ..*self }
     }
+}
+
+/// The smallest singular value of `m`: the least factor by which `m`
+/// stretches any vector, which bounds how a map changes distances.
+pub fn min_singular_value(m: DMat3) -> f64 {
+    let eig = parry3d_f64::math::SymmetricEigen3::new(m.transpose() * m);
+    eig.eigenvalues.min_element().max(0.0).sqrt()
 }
 
 /// Exact signed distance from a local point `p` to an axis-aligned box of
@@ -198,6 +214,18 @@ mod tests {
                 assert!(exact.abs() <= brute.abs() + 1e-12, "the exact distance is never above a sampled one");
             }
         }
+    }
+
+    #[test]
+    fn affine_between_cuboids_maps_corners_and_singular_values() {
+        let a = Cuboid { center: DVec3::new(0.1, 0.2, 0.3), size: DVec3::new(0.2, 0.4, 0.6), rotation: DMat3::from_rotation_y(0.4) };
+        let b = Cuboid { center: DVec3::new(-0.3, 0.0, 0.5), size: DVec3::new(0.4, 0.4, 0.3), rotation: DMat3::from_rotation_x(1.1) };
+        let m = a.affine_to(&b);
+        for (p, q) in a.corners().iter().zip(b.corners()) {
+            assert!((m.transform_point3(*p) - q).length() < 1e-12);
+        }
+        assert!((min_singular_value(m.matrix3) - 0.5).abs() < 1e-9, "the 0.6 side shrank to 0.3");
+        assert!((min_singular_value(DMat3::from_diagonal(DVec3::new(3.0, 0.25, 2.0))) - 0.25).abs() < 1e-12);
     }
 
     #[test]

@@ -1,0 +1,7 @@
+//! Procedural part-annotated furniture with exact ground truth.
+pub mod furniture;
+pub mod sdf;
+pub mod shape;
+
+pub use furniture::{generate, CATEGORIES};
+pub use shape::{ProceduralPart, ProceduralShape};

@@ -1,0 +1,149 @@
+//! A procedural shape: parts with their own SDFs, joined by a smooth union.
+//! It is its own exact ground truth, before and after an edit.
+
+use super::sdf::{smooth_union, Detail, Element};
+use glam::{DAffine3, DVec3};
+use neuform_geometry::cuboid::min_singular_value;
+use neuform_geometry::mesh::Aabb;
+use serde::{Deserialize, Serialize};
+
+/// One part: solids in the part's frame, their detail, and where the part
+/// sits (`transform`, local to world, which an edit changes).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct ProceduralPart {
+    /// PartNet node names from the first hierarchy level to the leaf, such
+    /// as `["chair_base", "regular_leg_base", "leg"]`.
+    pub hierarchy: Vec<String>,
+    pub elements: Vec<Element>,
+    pub detail: Detail,
+    pub transform: DAffine3,
+}
+
+impl ProceduralPart {
+    pub fn new(hierarchy: &[&str], elements: Vec<Element>, detail: Detail, transform: DAffine3) -> Self {
+        Self { hierarchy: hierarchy.iter().map(|s| s.to_string()).collect(), elements, detail, transform }
+    }
+
+    /// The leaf's name (`leg`, `back_hard_surface`, ...).
+    pub fn name(&self) -> &str {
+        self.hierarchy.last().map(String::as_str).unwrap_or("part")
+    }
+
+    /// Signed distance (Lipschitz-bounded) to this part alone, in world space.
+    pub fn distance(&self, p: DVec3) -> f64 {
+        let local = self.transform.inverse().transform_point3(p);
+        self.distance_local(local) * min_singular_value(self.transform.matrix3)
+    }
+
+    fn distance_local(&self, local: DVec3) -> f64 {
+        let d = self.elements.iter().map(|e| e.distance(local)).fold(f64::INFINITY, f64::min);
+        (d + self.detail.displacement(local)) / (1.0 + self.detail.slope())
+    }
+
+    /// A world box that holds the part.
+    pub fn bounds(&self) -> Aabb {
+        let mut b = Aabb::EMPTY;
+        for e in &self.elements {
+            for c in e.bound_corners() {
+                b = b.grow(self.transform.transform_point3(c));
+            }
+        }
+        b
+    }
+}
+
+/// A whole procedural shape, with everything needed to evaluate its exact
+/// SDF anywhere and to regenerate it after an edit.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct ProceduralShape {
+    pub category: String,
+    pub seed: u64,
+    /// Blend radius `k` of the smooth union (metres), the size of fillets.
+    pub blend: f64,
+    pub parts: Vec<ProceduralPart>,
+}
+
+/// Precomputed inverses and scale bounds of the parts, for fast evaluation
+/// of many points.
+pub struct Evaluator<'a> {
+    shape: &'a ProceduralShape,
+    inverse: Vec<DAffine3>,
+    scale: Vec<f64>,
+}
+
+impl<'a> Evaluator<'a> {
+    pub fn new(shape: &'a ProceduralShape) -> Self {
+        let inverse = shape.parts.iter().map(|p| p.transform.inverse()).collect();
+        let scale = shape.parts.iter().map(|p| min_singular_value(p.transform.matrix3)).collect();
+        Self { shape, inverse, scale }
+    }
+
+    /// Distances to each part, in part order.
+    pub fn part_distances(&self, p: DVec3, out: &mut Vec<f64>) {
+        out.clear();
+        for (i, part) in self.shape.parts.iter().enumerate() {
+            out.push(part.distance_local(self.inverse[i].transform_point3(p)) * self.scale[i]);
+        }
+    }
+
+    /// The shape's SDF: the smooth union of the parts (negative inside).
+    pub fn sdf(&self, p: DVec3) -> f64 {
+        let mut d = Vec::with_capacity(self.shape.parts.len());
+        self.part_distances(p, &mut d);
+        smooth_union(&d, self.shape.blend)
+    }
+
+    /// The SDF and the part nearest to `p` (the part whose own distance is
+    /// smallest: PartNet parts are the pieces of surface nearest to them).
+    pub fn sdf_and_nearest(&self, p: DVec3) -> (f64, usize) {
+        let mut d = Vec::with_capacity(self.shape.parts.len());
+        self.part_distances(p, &mut d);
+        let nearest = d.iter().enumerate().fold((0, f64::INFINITY), |b, (i, &v)| if v < b.1 { (i, v) } else { b }).0;
+        (smooth_union(&d, self.shape.blend), nearest)
+    }
+
+    /// Central-difference gradient of the SDF (unit length where defined).
+    pub fn gradient(&self, p: DVec3) -> DVec3 {
+        let h = 1e-4;
+        let g = DVec3::new(
+            self.sdf(p + DVec3::X * h) - self.sdf(p - DVec3::X * h),
+            self.sdf(p + DVec3::Y * h) - self.sdf(p - DVec3::Y * h),
+            self.sdf(p + DVec3::Z * h) - self.sdf(p - DVec3::Z * h),
+        );
+        g.normalize_or_zero()
+    }
+}
+
+impl ProceduralShape {
+    pub fn evaluator(&self) -> Evaluator<'_> {
+        Evaluator::new(self)
+    }
+
+    pub fn bounds(&self) -> Aabb {
+        self.parts.iter().fold(Aabb::EMPTY, |b, p| b.union(p.bounds()))
+    }
+
+    /// The shape with part `i` moved by the world affine map `maps[i]`
+    /// (applied after its current transform): the exact ground truth of an
+    /// edit. Detail is fixed in the part's frame, so it moves with the part;
+    /// the smooth union is re-formed, so joints adapt.
+    pub fn with_part_maps(&self, maps: &[(usize, DAffine3)]) -> Self {
+        let mut out = self.clone();
+        for &(i, m) in maps {
+            out.parts[i].transform = m * out.parts[i].transform;
+        }
+        out
+    }
+
+    /// The same shape with every part mapped by `m` (a similarity): used to
+    /// move a shape into the normalised frame.
+    pub fn mapped(&self, m: DAffine3) -> Self {
+        let mut out = self.clone();
+        let s = min_singular_value(m.matrix3);
+        for p in &mut out.parts {
+            p.transform = m * p.transform;
+        }
+        out.blend *= s;
+        out
+    }
+}
