@@ -2,3 +2,22 @@
 //! furniture, and prepare both into one training-sample format.
 
 pub mod procedural;
+pub mod partnet;
+
+/// Errors of the data crate; each names the shape it concerns.
+#[derive(Debug, thiserror::Error)]
+pub enum DataError {
+    #[error("shape {shape}: {message}")]
+    Shape { shape: String, message: String },
+    #[error(transparent)]
+    Geometry(#[from] neuform_geometry::GeometryError),
+    #[error("{0}")]
+    Other(String),
+}
+
+impl DataError {
+    pub fn shape(shape: &str, message: impl Into<String>) -> Self {
+        DataError::Shape { shape: shape.to_string(), message: message.into() }
+    }
+}
+pub mod synth;
