@@ -21,3 +21,4 @@ impl DataError {
     }
 }
 pub mod synth;
+pub mod prepare;

@@ -14,6 +14,7 @@ pub mod kernel;
 pub mod marching;
 pub mod mesh;
 pub mod obb;
+pub mod orient;
 pub mod render;
 pub mod sampling;
 pub mod winding;
@@ -59,6 +60,12 @@ pub fn write_atomic(path: &std::path::Path, bytes: &[u8]) -> Result<()> {
         .map_err(io_err)?;
     tmp.write_all(bytes).map_err(io_err)?;
     tmp.as_file().sync_all().map_err(io_err)?;
+    // Temporary files are private (0600); a written model or mesh is not.
+    #[cfg(unix)]
+    {
+        use std::os::unix::fs::PermissionsExt;
+        tmp.as_file().set_permissions(std::fs::Permissions::from_mode(0o644)).map_err(io_err)?;
+    }
     tmp.persist(path).map_err(|e| io_err(e.error))?;
     Ok(())
 }

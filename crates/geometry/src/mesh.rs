@@ -117,7 +117,7 @@ impl TriMesh {
     }
 
     /// The faces for which `keep` holds, with only the vertices they use.
-    pub fn filter_faces(&self, keep: impl Fn(usize) -> bool) -> TriMesh {
+    pub fn filter_faces(&self, mut keep: impl FnMut(usize) -> bool) -> TriMesh {
         let mut remap = vec![u32::MAX; self.vertices.len()];
         let mut out = TriMesh::default();
         for f in 0..self.faces.len() {

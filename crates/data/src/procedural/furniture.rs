@@ -71,9 +71,11 @@ impl Gen {
     /// A random fine detail for a part, amplitude a few millimetres and
     /// wavelength a few centimetres: what an overfitted network can learn
     /// and a generalizable one cannot guess. `axes` lists the local axes
-    /// along which a pattern reads well for this part.
-    fn detail(&mut self, axes: &[usize], turned: bool) -> Detail {
-        let amplitude = self.u(0.0015, 0.004);
+    /// along which a pattern reads well for this part; `thickness` is the
+    /// part's smallest dimension, which caps the amplitude so that thin
+    /// parts are textured, not eaten away.
+    fn detail(&mut self, axes: &[usize], turned: bool, thickness: f64) -> Detail {
+        let amplitude = self.u(0.0015, 0.004).min(0.06 * thickness);
         let frequency = TAU / self.u(0.025, 0.07);
         let choice = if turned { self.pick(&[0, 2, 2, 3]) } else { self.pick(&[0, 1, 1, 2]) };
         match choice {
@@ -107,7 +109,7 @@ impl Gen {
                 (Primitive::Cylinder { half_height: half, radius_bottom: thick * 0.42, radius_top: thick * 0.42, turn_amplitude: amp, turn_frequency: freq }, true)
             }
         };
-        let detail = if turned { self.detail(&[1], true) } else { self.detail(&[0, 1, 2], false) };
+        let detail = if turned { self.detail(&[1], true, thick) } else { self.detail(&[0, 1, 2], false, thick) };
         // Splay: tilt the leg's foot outwards about its top.
         let dir = DVec3::new(x.signum(), 0.0, z.signum());
         let tilt = DMat3::from_rotation_z(-dir.x * splay) * DMat3::from_rotation_x(dir.z * splay);
@@ -124,7 +126,7 @@ impl Gen {
         // Local y along the bar.
         let rot = DMat3::from_quat(glam::DQuat::from_rotation_arc(DVec3::Y, axis));
         let prim = if round { cyl(len * 0.5, thick * 0.5, thick * 0.5) } else { rbox(DVec3::new(thick * 0.5, len * 0.5, thick * 0.5), thick * 0.2) };
-        let detail = self.detail(&[1], round);
+        let detail = self.detail(&[1], round, thick);
         self.push(hierarchy, vec![Element::at(prim, DVec3::ZERO)], detail, at((a + b) * 0.5) * DAffine3::from_mat3(rot));
     }
 
@@ -134,7 +136,7 @@ impl Gen {
         let round_seat = self.chance(0.2);
         let seat = if round_seat { cyl(t * 0.5, w.min(d) * 0.5, w.min(d) * 0.5) } else { rbox(DVec3::new(w * 0.5, t * 0.5, d * 0.5), self.u(0.004, 0.02)) };
         let (w, d) = if round_seat { (w.min(d), w.min(d)) } else { (w, d) };
-        let detail = self.detail(&[0, 2], false);
+        let detail = self.detail(&[0, 2], false, t);
         self.push(&["chair_seat", "seat_surface", "seat_hard_surface"], vec![Element::at(seat, DVec3::ZERO)], detail, at(DVec3::new(0.0, seat_h - t * 0.5, 0.0)));
 
         let under = seat_h - t;
@@ -184,7 +186,7 @@ impl Gen {
                 let r = self.u(0.025, 0.045);
                 let foot_h = self.u(0.03, 0.06);
                 let column = cyl((under - foot_h) * 0.5, r * self.u(1.0, 1.4), r);
-                let detail = self.detail(&[1], true);
+                let detail = self.detail(&[1], true, 2.0 * r);
                 self.push(&["chair_base", "pedestal_base", "central_support"], vec![Element::at(column, DVec3::ZERO)], detail, at(DVec3::new(0.0, foot_h + (under - foot_h) * 0.5, 0.0)));
                 let spread = self.u(0.22, 0.32);
                 let foot = if self.chance(0.5) {
@@ -199,7 +201,7 @@ impl Gen {
                         })
                         .collect()
                 };
-                let detail = self.detail(&[0, 2], false);
+                let detail = self.detail(&[0, 2], false, foot_h);
                 self.push(&["chair_base", "pedestal_base", "pedestal"], foot, detail, at(DVec3::new(0.0, foot_h * 0.5, 0.0)));
             }
             _ => {
@@ -214,7 +216,7 @@ impl Gen {
                         Element::at(cyl(h, thick * 0.5, thick * 0.5), DVec3::new(0.0, 0.0, -z)),
                         Element::at(cyl(h, thick * 0.5, thick * 0.5), DVec3::new(0.0, 0.0, z)),
                     ];
-                    let detail = self.detail(&[2], false);
+                    let detail = self.detail(&[2], false, thick);
                     self.push(&["chair_base", "sled_base", "runner"], elements, detail, at(DVec3::new(sx * x, h, 0.0)));
                 }
             }
@@ -255,7 +257,7 @@ impl Gen {
                 e
             }
         };
-        let detail = self.detail(&[0, 1], false);
+        let detail = self.detail(&[0, 1], false, bt);
         let pivot = DVec3::new(0.0, seat_h, -d * 0.5 + bt * 0.5);
         let t = at(pivot) * DAffine3::from_rotation_x(-tilt) * at(DVec3::new(0.0, hh, 0.0));
         self.push(&["chair_back", "back_surface", "back_hard_surface"], elements, detail, t);
@@ -272,7 +274,7 @@ impl Gen {
                     Element::at(rbox(DVec3::new(thick * 0.5, thick * 0.4, len * 0.5), thick * 0.3), DVec3::new(0.0, post_h, 0.0)),
                     Element::at(cyl(post_h * 0.5, thick * 0.35, thick * 0.35), DVec3::new(0.0, post_h * 0.5, len * 0.5 - thick)),
                 ];
-                let detail = self.detail(&[2], false);
+                let detail = self.detail(&[2], false, thick);
                 self.push(&["chair_arm", "arm_horizontal_bar"], elements, detail, at(DVec3::new(x, seat_h, -d * 0.5 + len * 0.5)));
             }
         }
@@ -284,7 +286,7 @@ impl Gen {
         let round_top = self.chance(0.3);
         let (w, d) = if round_top { let r = self.u(0.4, 0.6); (2.0 * r, 2.0 * r) } else { (self.u(0.8, 1.4), self.u(0.5, 0.9)) };
         let top = if round_top { cyl(t * 0.5, w * 0.5, w * 0.5) } else { rbox(DVec3::new(w * 0.5, t * 0.5, d * 0.5), self.u(0.004, 0.02)) };
-        let detail = self.detail(&[0, 2], false);
+        let detail = self.detail(&[0, 2], false, t);
         self.push(&["table_top", "tabletop_surface", "board"], vec![Element::at(top, DVec3::ZERO)], detail, at(DVec3::new(0.0, top_h - t * 0.5, 0.0)));
         let under = top_h - t;
         match self.pick(&["legs", "legs", "legs", "pedestal", "trestle"]) {
@@ -304,11 +306,11 @@ impl Gen {
                     let y = under - ah * 0.5;
                     let hier = ["table_base", "regular_leg_base", "apron"];
                     for sz in [-1.0, 1.0] {
-                        let detail = self.detail(&[0], false);
+                        let detail = self.detail(&[0], false, at_);
                         self.push(&hier, vec![Element::at(rbox(DVec3::new(x, ah * 0.5, at_ * 0.5), 0.004), DVec3::ZERO)], detail, at(DVec3::new(0.0, y, sz * z)));
                     }
                     for sx in [-1.0, 1.0] {
-                        let detail = self.detail(&[2], false);
+                        let detail = self.detail(&[2], false, at_);
                         self.push(&hier, vec![Element::at(rbox(DVec3::new(at_ * 0.5, ah * 0.5, z), 0.004), DVec3::ZERO)], detail, at(DVec3::new(sx * x, y, 0.0)));
                     }
                 } else if self.chance(0.5) {
@@ -325,7 +327,7 @@ impl Gen {
                 let r = self.u(0.04, 0.08);
                 let foot_h = self.u(0.03, 0.06);
                 let column = Primitive::Cylinder { half_height: (under - foot_h) * 0.5, radius_bottom: r * self.u(1.0, 1.5), radius_top: r, turn_amplitude: if self.chance(0.5) { r * 0.15 } else { 0.0 }, turn_frequency: TAU / self.u(0.1, 0.2) };
-                let detail = self.detail(&[1], true);
+                let detail = self.detail(&[1], true, 2.0 * r);
                 self.push(&["table_base", "pedestal_base", "central_support"], vec![Element::at(column, DVec3::ZERO)], detail, at(DVec3::new(0.0, foot_h + (under - foot_h) * 0.5, 0.0)));
                 let spread = (w.min(d) * 0.5 * self.u(0.5, 0.8)).max(0.2);
                 let foot = if self.chance(0.5) {
@@ -338,7 +340,7 @@ impl Gen {
                         })
                         .collect()
                 };
-                let detail = self.detail(&[0, 2], false);
+                let detail = self.detail(&[0, 2], false, foot_h);
                 self.push(&["table_base", "pedestal_base", "pedestal"], foot, detail, at(DVec3::new(0.0, foot_h * 0.5, 0.0)));
             }
             _ => {
@@ -351,7 +353,7 @@ impl Gen {
                         Element::at(rbox(DVec3::new(pt * 0.5, under * 0.5, pd * 0.25), 0.008), DVec3::ZERO),
                         Element::at(rbox(DVec3::new(pt * 0.7, 0.025, pd * 0.5), 0.01), DVec3::new(0.0, -under * 0.5 + 0.025, 0.0)),
                     ];
-                    let detail = self.detail(&[1, 2], false);
+                    let detail = self.detail(&[1, 2], false, pt);
                     self.push(&["table_base", "drawer_base", "vertical_side_panel"], elements, detail, at(DVec3::new(sx * x, under * 0.5, 0.0)));
                 }
                 let y = self.u(0.15, 0.35);
@@ -369,13 +371,13 @@ impl Gen {
             "box" => rbox(DVec3::new(base_r, base_h * 0.5, base_r * self.u(0.7, 1.0)), self.u(0.005, 0.015)),
             _ => cyl(base_h * 0.5 + 0.01, base_r, base_r * 0.45),
         };
-        let detail = self.detail(&[0, 2], false);
+        let detail = self.detail(&[0, 2], false, base_h);
         self.push(&["lamp_base", "lamp_base_part"], vec![Element::at(base, DVec3::ZERO)], detail, at(DVec3::new(0.0, base_h * 0.5, 0.0)));
         let pole_h = self.u(0.3, 0.65);
         let pr = self.u(0.008, 0.02);
         let turned = self.chance(0.4);
         let pole = Primitive::Cylinder { half_height: pole_h * 0.5, radius_bottom: pr * self.u(1.0, 1.6), radius_top: pr, turn_amplitude: if turned { pr * 0.3 } else { 0.0 }, turn_frequency: TAU / self.u(0.05, 0.12) };
-        let detail = self.detail(&[1], true);
+        let detail = self.detail(&[1], true, 2.0 * pr);
         self.push(&["lamp_body", "lamp_pole"], vec![Element::at(pole, DVec3::ZERO)], detail, at(DVec3::new(0.0, base_h + pole_h * 0.5, 0.0)));
         let mut head = DVec3::new(0.0, base_h + pole_h, 0.0);
         if self.chance(0.5) {
@@ -394,7 +396,7 @@ impl Gen {
         // The shade's top ring is held by a hub on the pole or arm.
         let hub = cyl(0.015, rt.min(0.04), rt.min(0.04));
         let elements = vec![Element::at(shade, DVec3::ZERO), Element::at(hub, DVec3::new(0.0, sh * 0.5 - 0.015, 0.0))];
-        let detail = self.detail(&[1], true);
+        let detail = self.detail(&[1], true, 4.0 * thick);
         self.push(&["lamp_unit", "lamp_shade"], elements, detail, at(head - DVec3::new(0.0, sh * 0.5 - 0.03, 0.0)));
     }
 }

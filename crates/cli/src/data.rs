@@ -1,0 +1,165 @@
+//! `neuform data ...`: synthesis, preparation and pictures of shapes.
+
+use anyhow::{bail, Context, Result};
+use clap::{Args, Subcommand};
+use indicatif::{ParallelProgressIterator, ProgressBar, ProgressStyle};
+use neuform_data::partnet::{list_shapes, read_shape};
+use neuform_data::procedural::CATEGORIES;
+use neuform_data::synth::synth_shape;
+use neuform_geometry::obb::oriented_bounding_box;
+use neuform_geometry::render::{part_color, render_sheet, write_png, Scene};
+use rayon::prelude::*;
+use std::path::PathBuf;
+
+#[derive(Subcommand)]
+pub enum DataCommand {
+    /// Generate procedural furniture in PartNet's layout, with exact ground truth.
+    ///
+    /// Each shape is a smooth union of parts with shape-specific fine detail;
+    /// its generator parameters are stored in procedural.json beside the
+    /// PartNet files, so that its exact SDF (and that of any edit of it) can
+    /// be evaluated. Shapes are named <category>-<seed>; existing ones are kept.
+    Synth(SynthArgs),
+    /// Prepare shape folders (PartNet layout, real or procedural) into training samples.
+    Prepare(PrepareArgs),
+    /// Render a shape's parts (coloured) and cuboids from four views into a PNG.
+    Show(ShowArgs),
+}
+
+#[derive(Args)]
+pub struct SynthArgs {
+    /// chair, table or lamp.
+    #[arg(long)]
+    category: String,
+    /// How many shapes.
+    #[arg(long, default_value_t = 8)]
+    count: u64,
+    /// The first seed; shapes get seeds seed, seed+1, ...
+    #[arg(long, default_value_t = 0)]
+    seed: u64,
+    /// Output folder (one sub-folder per shape).
+    #[arg(long)]
+    out: PathBuf,
+    /// Marching-cubes cells along the shape's longest side for the part meshes.
+    #[arg(long, default_value_t = 160)]
+    resolution: usize,
+}
+
+#[derive(Args)]
+pub struct PrepareArgs {
+    /// A folder of shape folders, or one shape folder.
+    input: PathBuf,
+    /// Output folder: one sub-folder per shape and a summary.json.
+    #[arg(long)]
+    out: PathBuf,
+    /// Redo shapes whose samples are already up to date.
+    #[arg(long)]
+    force: bool,
+    /// Base seed of the random sampling (per shape, mixed with its id).
+    #[arg(long, default_value_t = 0)]
+    seed: u64,
+}
+
+#[derive(Args)]
+pub struct ShowArgs {
+    /// A shape folder in PartNet's layout.
+    shape: PathBuf,
+    /// Where to write the PNG.
+    #[arg(long)]
+    png: PathBuf,
+    /// Pixels per view.
+    #[arg(long, default_value_t = 320)]
+    size: usize,
+    /// Leave out the part cuboids.
+    #[arg(long)]
+    no_cuboids: bool,
+}
+
+pub fn run(c: DataCommand) -> Result<()> {
+    match c {
+        DataCommand::Synth(a) => synth(a),
+        DataCommand::Prepare(a) => prepare(a),
+        DataCommand::Show(a) => show(a),
+    }
+}
+
+pub fn progress(len: u64, what: &str) -> ProgressBar {
+    let bar = ProgressBar::new(len);
+    bar.set_style(
+        ProgressStyle::with_template("{msg} [{bar:30}] {pos}/{len} {elapsed_precise} eta {eta}")
+            .unwrap()
+            .progress_chars("=> "),
+    );
+    bar.set_message(what.to_string());
+    bar
+}
+
+fn synth(a: SynthArgs) -> Result<()> {
+    if !CATEGORIES.contains(&a.category.as_str()) {
+        bail!("unknown category {:?}: expected one of {}", a.category, CATEGORIES.join(", "));
+    }
+    if a.resolution < 16 {
+        bail!("--resolution {} is too coarse to mesh thin parts (use 64 or more)", a.resolution);
+    }
+    let start = std::time::Instant::now();
+    let seeds: Vec<u64> = (a.seed..a.seed + a.count).collect();
+    let bar = progress(seeds.len() as u64, "synth");
+    let results: Vec<_> = seeds
+        .par_iter()
+        .progress_with(bar.clone())
+        .map(|&s| (s, synth_shape(&a.category, s, &a.out, a.resolution)))
+        .collect();
+    bar.finish_and_clear();
+    let mut failed = 0;
+    for (s, r) in &results {
+        if let Err(e) = r {
+            failed += 1;
+            tracing::error!("seed {s}: {e}");
+        }
+    }
+    tracing::info!("{} {} shapes in {} ({:.1} s){}", results.len() - failed, a.category, a.out.display(), start.elapsed().as_secs_f64(),
+        if failed > 0 { format!(", {failed} failed") } else { String::new() });
+    if failed == results.len() && failed > 0 {
+        bail!("no shape could be generated");
+    }
+    Ok(())
+}
+
+fn prepare(a: PrepareArgs) -> Result<()> {
+    let dirs = list_shapes(&a.input)?;
+    if dirs.is_empty() {
+        bail!("{} holds no shape folders (folders with a meta.json)", a.input.display());
+    }
+    let options = neuform_data::prepare::PrepareOptions { seed: a.seed, force: a.force, ..Default::default() };
+    let bar = progress(dirs.len() as u64, "prepare");
+    let summary = neuform_data::prepare::prepare_all(&dirs, &a.out, &options, &|| bar.inc(1))?;
+    bar.finish_and_clear();
+    for s in &summary.skipped {
+        tracing::warn!("skipped {}: {}", s.shape, s.reason);
+    }
+    tracing::info!(
+        "{} prepared ({} up to date, {} skipped) into {} in {:.1} s",
+        summary.prepared.len(), summary.cached, summary.skipped.len(), a.out.display(), summary.seconds
+    );
+    Ok(())
+}
+
+fn show(a: ShowArgs) -> Result<()> {
+    let shape = read_shape(&a.shape).with_context(|| format!("reading {}", a.shape.display()))?;
+    let mut scene = Scene::default();
+    let mesh = shape.mesh();
+    scene.add_mesh_by_part(&mesh);
+    if !a.no_cuboids {
+        for (i, p) in shape.parts.iter().enumerate() {
+            if let Some(c) = oriented_bounding_box(&p.mesh.vertices) {
+                let col = part_color(i as u32).map(|v| (v as f64 * 0.45) as u8);
+                scene.add_cuboid(&c, col);
+            }
+        }
+    }
+    let img = render_sheet(&scene, a.size);
+    write_png(&a.png, &img)?;
+    let names: Vec<&str> = shape.parts.iter().map(|p| p.name.as_str()).collect();
+    tracing::info!("{} ({}, {} parts: {}) -> {}", shape.id, shape.category, shape.parts.len(), names.join(", "), a.png.display());
+    Ok(())
+}

@@ -1,0 +1,50 @@
+//! `neuform`: the command-line tool. Each subcommand is a thin layer over
+//! the library crates; see `neuform --help`.
+
+mod bench;
+mod data;
+
+use clap::{Parser, Subcommand};
+
+#[derive(Parser)]
+#[command(
+    name = "neuform",
+    version,
+    about = "NeuForm: part-based shape editing by adaptive overfitting",
+    long_about = "NeuForm (Lin et al., \"Adaptive Overfitting for Neural Shape Editing\") edits part-based shapes \
+by blending a generalizable and an overfitted occupancy network per query point.\n\n\
+Start with data:\n  neuform data synth --category chair --count 8 --out work/chairs\n  \
+neuform data show work/chairs/chair-000000 --png work/chair.png\n  \
+neuform data prepare work/chairs --out work/chairs-prepared\n\n\
+Set RUST_LOG=debug for more detail in the logs."
+)]
+struct Cli {
+    #[command(subcommand)]
+    command: Command,
+}
+
+#[derive(Subcommand)]
+enum Command {
+    /// Make, look at and prepare part-annotated shapes.
+    #[command(subcommand)]
+    Data(data::DataCommand),
+    /// Measure speed: winding numbers, hierarchical marching cubes, synthesis and preparation.
+    Bench(bench::BenchArgs),
+}
+
+fn main() {
+    tracing_subscriber::fmt()
+        .with_env_filter(tracing_subscriber::EnvFilter::try_from_default_env().unwrap_or_else(|_| "info".into()))
+        .with_writer(std::io::stderr)
+        .with_target(false)
+        .init();
+    let cli = Cli::parse();
+    let result = match cli.command {
+        Command::Data(c) => data::run(c),
+        Command::Bench(b) => bench::run(b),
+    };
+    if let Err(e) = result {
+        eprintln!("error: {e:#}");
+        std::process::exit(1);
+    }
+}
