@@ -62,7 +62,8 @@ pub struct PrepareArgs {
 
 #[derive(Args)]
 pub struct ShowArgs {
-    /// A shape folder in PartNet's layout.
+    /// A shape folder in PartNet's layout, or a prepared shape folder (then
+    /// its watertight surface and cuboids, normalised, are drawn).
     shape: PathBuf,
     /// Where to write the PNG.
     #[arg(long)]
@@ -145,6 +146,9 @@ fn prepare(a: PrepareArgs) -> Result<()> {
 }
 
 fn show(a: ShowArgs) -> Result<()> {
+    if a.shape.join("samples.safetensors").exists() {
+        return show_prepared(a);
+    }
     let shape = read_shape(&a.shape).with_context(|| format!("reading {}", a.shape.display()))?;
     let mut scene = Scene::default();
     let mesh = shape.mesh();
@@ -161,5 +165,24 @@ fn show(a: ShowArgs) -> Result<()> {
     write_png(&a.png, &img)?;
     let names: Vec<&str> = shape.parts.iter().map(|p| p.name.as_str()).collect();
     tracing::info!("{} ({}, {} parts: {}) -> {}", shape.id, shape.category, shape.parts.len(), names.join(", "), a.png.display());
+    Ok(())
+}
+
+fn show_prepared(a: ShowArgs) -> Result<()> {
+    let p = neuform_data::prepare::load(&a.shape)?;
+    let mut scene = Scene::default();
+    scene.add_mesh_by_part(&p.surface);
+    if !a.no_cuboids {
+        for (i, c) in p.cuboids.iter().enumerate() {
+            scene.add_cuboid(c, part_color(i as u32).map(|v| (v as f64 * 0.45) as u8));
+        }
+    }
+    write_png(&a.png, &render_sheet(&scene, a.size))?;
+    let inside = p.uniform.occupancy.iter().filter(|&&o| o == 1).count() as f64 / p.uniform.occupancy.len().max(1) as f64;
+    let near_inside = p.near.occupancy.iter().filter(|&&o| o == 1).count() as f64 / p.near.occupancy.len().max(1) as f64;
+    tracing::info!(
+        "{} (prepared {}, {} parts, {} points per part; inside: {:.1}% of uniform, {:.1}% of near-surface queries) -> {}",
+        p.id, p.source, p.cuboids.len(), p.part_points.first().map(Vec::len).unwrap_or(0), inside * 100.0, near_inside * 100.0, a.png.display()
+    );
     Ok(())
 }

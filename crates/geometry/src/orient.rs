@@ -4,12 +4,15 @@
 //! Many PartNet (ShapeNet) meshes are double-sided: every triangle appears
 //! twice with opposite windings, and the winding number of such a soup is 0
 //! everywhere. Others mix inward and outward faces. We (1) drop the second
-//! copy of every triangle, whatever its winding, and (2) decide each
-//! triangle's outside from a voxel flood fill: voxels touched by the surface
-//! are walls, the voxels reachable from the grid's border are outside, and a
-//! triangle is flipped when the point just behind it is outside and the
-//! point in front is not. Triangles with outside (or inside) on both sides,
-//! such as a sheet with no thickness, keep their winding. This is the idea
+//! copy of every triangle, whatever its winding; (2) ask a voxel flood fill
+//! where outside is: voxels touched by the surface are walls, the voxels
+//! reachable from the grid's border are outside, and each triangle gets
+//! votes from a few points spread over it (is the point just in front of it
+//! outside and the one behind not, or the reverse?); (3) make windings
+//! agree across manifold edges and turn each connected component the way
+//! the sum of its votes says, or, where the fill saw nothing (a part whose
+//! inside the fill leaked into), so that it encloses a positive volume (as
+//! trimesh's `fix_normals` does). This is the idea
 //! of Huang et al.'s Manifold (the paper's watertight step) used only to
 //! orient, so that the geometry itself is left untouched.
 
@@ -21,26 +24,122 @@ use std::collections::{HashSet, VecDeque};
 /// that their normals point outside. `resolution` is the number of voxels
 /// along the longest side of the bounding box.
 pub fn orient_outward(mesh: &TriMesh, resolution: usize) -> TriMesh {
-    let mesh = without_duplicate_faces(mesh);
-    if mesh.faces.is_empty() {
-        return mesh;
+    let mut out = without_duplicate_faces(mesh);
+    if out.faces.is_empty() {
+        return out;
     }
-    let grid = VoxelGrid::new(&mesh, resolution);
-    let outside = grid.flood_outside(&mesh);
+    let grid = VoxelGrid::new(&out, resolution);
+    let outside = grid.flood_outside(&out);
     let h = grid.voxel * 1.5;
-    let mut out = mesh.clone();
-    for f in 0..mesh.faces.len() {
-        let [a, b, c] = mesh.triangle(f);
-        let n = mesh.face_area_normal(f).normalize_or_zero();
-        let centre = (a + b + c) / 3.0;
-        let front = grid.is_outside(&outside, centre + n * h);
-        let back = grid.is_outside(&outside, centre - n * h);
-        if back && !front {
-            let [i, j, k] = out.faces[f];
-            out.faces[f] = [i, k, j];
+    // Each face's evidence: + where its normal points outside, - where it
+    // points in, 0 where the fill cannot tell (both sides alike).
+    let evidence: Vec<i32> = (0..out.faces.len())
+        .map(|f| {
+            let [a, b, c] = out.triangle(f);
+            let n = out.face_area_normal(f).normalize_or_zero();
+            // Points spread on the triangle: a large triangle may be half
+            // inside another part, and its centroid alone may lie there.
+            let m = (a + b + c) / 3.0;
+            let probes = [m, (m + a) * 0.5, (m + b) * 0.5, (m + c) * 0.5, (a + b + m * 2.0) * 0.25, (b + c + m * 2.0) * 0.25, (c + a + m * 2.0) * 0.25];
+            probes
+                .iter()
+                .map(|&p| match (grid.is_outside(&outside, p + n * h), grid.is_outside(&outside, p - n * h)) {
+                    (true, false) => 1,
+                    (false, true) => -1,
+                    _ => 0,
+                })
+                .sum()
+        })
+        .collect();
+    // Make windings agree across manifold edges, component by component,
+    // then turn each component the way its evidence (or, lacking any, its
+    // enclosed volume) says.
+    let (components, flipped) = consistent_components(&out);
+    for comp in components {
+        let vote: i64 = comp.iter().map(|&f| if flipped[f] { -evidence[f] as i64 } else { evidence[f] as i64 }).sum();
+        let volume: f64 = comp
+            .iter()
+            .map(|&f| {
+                let [a, b, c] = out.triangle(f);
+                let v = a.dot(b.cross(c)) / 6.0;
+                if flipped[f] { -v } else { v }
+            })
+            .sum();
+        let turn = if vote != 0 { vote < 0 } else { volume < 0.0 };
+        for &f in &comp {
+            if flipped[f] != turn {
+                let [i, j, k] = out.faces[f];
+                out.faces[f] = [i, k, j];
+            }
         }
     }
     out
+}
+
+/// Groups faces into edge-connected components (through edges shared by
+/// exactly two faces) and says which faces must be flipped to agree with
+/// their component's first face.
+fn consistent_components(mesh: &TriMesh) -> (Vec<Vec<usize>>, Vec<bool>) {
+    use std::collections::HashMap;
+    // Weld by exact position: soups often repeat vertices.
+    let mut ids: HashMap<[u64; 3], u32> = HashMap::new();
+    let vid: Vec<u32> = mesh
+        .vertices
+        .iter()
+        .map(|p| {
+            let n = ids.len() as u32;
+            *ids.entry([p.x.to_bits(), p.y.to_bits(), p.z.to_bits()]).or_insert(n)
+        })
+        .collect();
+    let face_v = |f: usize| mesh.faces[f].map(|i| vid[i as usize]);
+    let mut edges: HashMap<(u32, u32), Vec<usize>> = HashMap::new();
+    for f in 0..mesh.faces.len() {
+        let v = face_v(f);
+        for e in 0..3 {
+            let (a, b) = (v[e], v[(e + 1) % 3]);
+            edges.entry((a.min(b), a.max(b))).or_default().push(f);
+        }
+    }
+    let has_directed = |f: usize, a: u32, b: u32| {
+        let v = face_v(f);
+        (0..3).any(|e| v[e] == a && v[(e + 1) % 3] == b)
+    };
+    let mut flipped = vec![false; mesh.faces.len()];
+    let mut seen = vec![false; mesh.faces.len()];
+    let mut components = Vec::new();
+    for start in 0..mesh.faces.len() {
+        if seen[start] {
+            continue;
+        }
+        seen[start] = true;
+        let mut comp = vec![start];
+        let mut queue = VecDeque::from([start]);
+        while let Some(f) = queue.pop_front() {
+            let v = face_v(f);
+            for e in 0..3 {
+                // The edge as f, in its final orientation, runs it.
+                let (mut a, mut b) = (v[e], v[(e + 1) % 3]);
+                if flipped[f] {
+                    std::mem::swap(&mut a, &mut b);
+                }
+                let shared = &edges[&(a.min(b), a.max(b))];
+                if shared.len() != 2 {
+                    continue;
+                }
+                let g = if shared[0] == f { shared[1] } else { shared[0] };
+                if seen[g] {
+                    continue;
+                }
+                seen[g] = true;
+                // A neighbour must run the shared edge the other way.
+                flipped[g] = has_directed(g, a, b);
+                comp.push(g);
+                queue.push_back(g);
+            }
+        }
+        components.push(comp);
+    }
+    (components, flipped)
 }
 
 /// Drops every repeat of a triangle (same three vertex positions, in any
