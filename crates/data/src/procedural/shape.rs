@@ -147,3 +147,70 @@ impl ProceduralShape {
         out
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::procedural::generate;
+    use rand::{RngExt, SeedableRng};
+
+    #[test]
+    fn identity_edit_reproduces_the_shape() {
+        let s = generate("chair", 3).unwrap();
+        let maps: Vec<(usize, DAffine3)> = (0..s.parts.len()).map(|i| (i, DAffine3::IDENTITY)).collect();
+        let e = s.with_part_maps(&maps);
+        let (a, b) = (s.evaluator(), e.evaluator());
+        let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(1);
+        let bounds = s.bounds();
+        for _ in 0..2000 {
+            let p = neuform_geometry::sampling::uniform_in_box(bounds.min, bounds.max, &mut rng);
+            assert_eq!(a.sdf(p), b.sdf(p));
+        }
+    }
+
+    #[test]
+    fn a_moved_part_carries_its_detail() {
+        // Find a chair whose back has detail, and lift the back by 10 cm.
+        let (s, back) = (0..50)
+            .filter_map(|seed| {
+                let s = generate("chair", seed).unwrap();
+                let back = s.parts.iter().position(|p| p.hierarchy[0] == "chair_back")?;
+                (!matches!(s.parts[back].detail, crate::procedural::sdf::Detail::None)).then_some((s, back))
+            })
+            .next()
+            .unwrap();
+        let t = DVec3::new(0.0, 0.1, 0.0);
+        let e = s.with_part_maps(&[(back, DAffine3::from_translation(t))]);
+        let (a, b) = (s.evaluator(), e.evaluator());
+        let part = &s.parts[back];
+        let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(2);
+        let (mut checked, mut varied) = (0, 0.0f64);
+        let mut last = None;
+        let (mut da, mut db) = (Vec::new(), Vec::new());
+        for _ in 0..4000 {
+            // Points near the top half of the back, where no other part is near.
+            let local = DVec3::new(rng.random_range(-0.12..0.12), rng.random_range(0.0..0.3), rng.random_range(-0.05..0.05));
+            let p = part.transform.transform_point3(local);
+            a.part_distances(p, &mut da);
+            b.part_distances(p + t, &mut db);
+            // The part's own distance moved exactly with it, detail included.
+            assert!((da[back] - db[back]).abs() < 1e-12);
+            let others = |d: &[f64]| d.iter().enumerate().filter(|(i, _)| *i != back).map(|(_, d)| *d).fold(f64::INFINITY, f64::min);
+            if others(&da).min(others(&db)) > 12.0 * s.blend && da[back].abs() < 0.01 {
+                // Away from joints (before and after), the union's surface
+                // moved with it too, up to the blend's exp(-12) tail.
+                assert!((a.sdf(p) - b.sdf(p + t)).abs() < 1e-6);
+                checked += 1;
+                if let Some(l) = last {
+                    varied = varied.max((da[back] - l as f64).abs());
+                }
+                last = Some(da[back]);
+            }
+        }
+        assert!(checked > 50, "enough points away from joints ({checked})");
+        assert!(varied > 0.0);
+        // At the old place, the back is gone.
+        let p = part.transform.transform_point3(DVec3::new(0.0, 0.2, 0.0));
+        assert!(a.sdf(p) < 0.0 && b.sdf(p) > a.sdf(p));
+    }
+}
