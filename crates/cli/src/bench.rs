@@ -1,10 +1,152 @@
-//! `neuform bench`: placeholder filled below.
-use anyhow::Result;
+//! `neuform bench`: the speed figures of the geometry and data pipeline,
+//! measured here rather than asserted in tests (machines are shared and
+//! noisy). Prints a Markdown table; `--json FILE` keeps the numbers.
+
+use anyhow::{bail, Result};
 use clap::Args;
+use glam::DVec3;
+use neuform_data::prepare::{prepare_all, PrepareOptions};
+use neuform_data::procedural::generate;
+use neuform_data::synth::{labelled_surface, synth_shape};
+use neuform_geometry::marching::{extract_dense, extract_hierarchical, Grid, Hierarchy};
+use neuform_geometry::sampling::uniform_in_box;
+use neuform_geometry::winding::WindingNumber;
+use rand::SeedableRng;
+use serde_json::json;
+use std::path::PathBuf;
+use std::time::Instant;
 
 #[derive(Args)]
-pub struct BenchArgs {}
+pub struct BenchArgs {
+    /// Which benchmark: winding, marching, pipeline, or all.
+    #[arg(long, default_value = "all")]
+    which: String,
+    /// Marching-cubes resolution of the hierarchical-vs-dense comparison.
+    #[arg(long, default_value_t = 256)]
+    resolution: usize,
+    /// Shapes per category for the synth + prepare figure.
+    #[arg(long, default_value_t = 6)]
+    shapes: u64,
+    /// Also write the figures as JSON.
+    #[arg(long)]
+    json: Option<PathBuf>,
+}
 
-pub fn run(_: BenchArgs) -> Result<()> {
+pub fn run(a: BenchArgs) -> Result<()> {
+    let all = a.which == "all";
+    if !all && !["winding", "marching", "pipeline"].contains(&a.which.as_str()) {
+        bail!("unknown benchmark {:?}: expected winding, marching, pipeline or all", a.which);
+    }
+    println!("threads: {}\n", rayon::current_num_threads());
+    let mut out = serde_json::Map::new();
+    if all || a.which == "winding" {
+        out.insert("winding".into(), winding()?);
+    }
+    if all || a.which == "marching" {
+        out.insert("marching".into(), marching(a.resolution));
+    }
+    if all || a.which == "pipeline" {
+        out.insert("pipeline".into(), pipeline(a.shapes)?);
+    }
+    if let Some(p) = a.json {
+        neuform_geometry::write_atomic(&p, &serde_json::to_vec_pretty(&out)?)?;
+    }
     Ok(())
+}
+
+/// Winding-number queries per second on a procedural chair's surface.
+fn winding() -> Result<serde_json::Value> {
+    let shape = generate("chair", 2).map_err(anyhow::Error::msg)?;
+    let mesh = labelled_surface(&shape, 160);
+    let t = Instant::now();
+    let w = WindingNumber::new(&mesh);
+    let build = t.elapsed().as_secs_f64();
+    let b = mesh.aabb();
+    let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(0);
+    let pts: Vec<DVec3> = (0..200_000).map(|_| uniform_in_box(b.min, b.max, &mut rng)).collect();
+    let t = Instant::now();
+    let values = w.winding_numbers(&pts);
+    let secs = t.elapsed().as_secs_f64();
+    let qps = pts.len() as f64 / secs;
+    // Accuracy and the exact sum's speed on a few points.
+    let t = Instant::now();
+    let exact: Vec<f64> = pts[..200].iter().map(|&p| w.winding_number_exact(p)).collect();
+    let exact_qps = 200.0 / t.elapsed().as_secs_f64();
+    let max_err = exact.iter().zip(&values).map(|(e, v)| (e - v).abs()).fold(0.0, f64::max);
+    let wrong = exact.iter().zip(&values).filter(|(e, v)| (**e >= 0.5) != (**v >= 0.5)).count();
+    println!("## Winding numbers\n");
+    println!("| triangles | build (s) | queries/s (fast) | queries/s (exact sum, 1 thread) | max error vs exact (200 pts) | labels that differ |");
+    println!("|---|---|---|---|---|---|");
+    println!("| {} | {build:.3} | {qps:.0} | {exact_qps:.0} | {max_err:.2e} | {wrong} |\n", mesh.faces.len());
+    Ok(json!({"triangles": mesh.faces.len(), "build_s": build, "queries_per_s": qps, "exact_queries_per_s_one_thread": exact_qps, "max_error": max_err, "labels_that_differ": wrong}))
+}
+
+/// Field evaluations of hierarchical vs dense marching cubes on an exact
+/// SDF (a procedural chair, normalised to [-1, 1]).
+fn marching(resolution: usize) -> serde_json::Value {
+    let shape = generate("chair", 2).unwrap();
+    let b = shape.bounds();
+    let s = 2.0 / b.extent().max_element();
+    let n = glam::DAffine3::from_scale(DVec3::splat(s)) * glam::DAffine3::from_translation(-b.center());
+    let normalised = shape.mapped(n);
+    let e = normalised.evaluator();
+    let field = |p: DVec3| e.sdf(p);
+    let grid = Grid::cube(1.05, resolution);
+    println!("## Marching cubes at {resolution}^3 (exact SDF of a procedural chair)\n");
+    println!("| driver | evaluations | share of dense | seconds | triangles |");
+    println!("|---|---|---|---|---|");
+    let t = Instant::now();
+    let (dense, ds) = extract_dense(&field, grid, 0.0);
+    let dense_s = t.elapsed().as_secs_f64();
+    println!("| dense | {} | 100% | {dense_s:.2} | {} |", ds.evaluations, dense.faces.len());
+    let mut rows = vec![json!({"driver": "dense", "evaluations": ds.evaluations, "seconds": dense_s, "triangles": dense.faces.len()})];
+    for (name, h) in [
+        ("hierarchical, sign change + dilation 1, coarse 32", Hierarchy { coarse_resolution: 32, dilation: 1, lipschitz: None }),
+        ("hierarchical, Lipschitz bound, coarse 32", Hierarchy { coarse_resolution: 32, dilation: 1, lipschitz: Some(1.0) }),
+    ] {
+        let t = Instant::now();
+        let (m, hs) = extract_hierarchical(&field, grid, 0.0, h);
+        let secs = t.elapsed().as_secs_f64();
+        let share = hs.evaluations as f64 / ds.evaluations as f64;
+        println!("| {name} | {} | {:.2}% | {secs:.2} | {} |", hs.evaluations, share * 100.0, m.faces.len());
+        rows.push(json!({"driver": name, "evaluations": hs.evaluations, "share_of_dense": share, "seconds": secs, "triangles": m.faces.len(), "same_triangles_as_dense": m.faces.len() == dense.faces.len()}));
+    }
+    println!();
+    json!(rows)
+}
+
+/// Shapes per second for synth and for prepare, per category.
+fn pipeline(count: u64) -> Result<serde_json::Value> {
+    let tmp = tempfile_dir()?;
+    println!("## Synthesis and preparation ({count} shapes per category, resolution 160, paper's sample counts)\n");
+    println!("| category | synth shapes/s | prepare shapes/s | both shapes/s |");
+    println!("|---|---|---|---|");
+    let mut rows = Vec::new();
+    for cat in neuform_data::procedural::CATEGORIES {
+        let dir = tmp.join(cat);
+        let t = Instant::now();
+        let dirs: Vec<PathBuf> = {
+            use rayon::prelude::*;
+            (0..count).into_par_iter().map(|s| synth_shape(cat, s, &dir, 160)).collect::<Result<_, _>>()?
+        };
+        let synth_s = t.elapsed().as_secs_f64();
+        let t = Instant::now();
+        let summary = prepare_all(&dirs, &tmp.join(format!("{cat}-prepared")), &PrepareOptions::default(), &|| ())?;
+        let prep_s = t.elapsed().as_secs_f64();
+        if !summary.skipped.is_empty() {
+            bail!("{cat}: {} shapes skipped: {:?}", summary.skipped.len(), summary.skipped);
+        }
+        let n = count as f64;
+        println!("| {cat} | {:.2} | {:.2} | {:.2} |", n / synth_s, n / prep_s, n / (synth_s + prep_s));
+        rows.push(json!({"category": cat, "shapes": count, "synth_s": synth_s, "prepare_s": prep_s}));
+    }
+    println!();
+    let _ = std::fs::remove_dir_all(&tmp);
+    Ok(json!(rows))
+}
+
+fn tempfile_dir() -> Result<PathBuf> {
+    let dir = std::env::temp_dir().join(format!("neuform-bench-{}", std::process::id()));
+    std::fs::create_dir_all(&dir)?;
+    Ok(dir)
 }
