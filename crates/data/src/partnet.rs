@@ -269,10 +269,7 @@ pub(crate) mod tests {
     use glam::DVec3;
 
     fn cube(min: DVec3, max: DVec3) -> TriMesh {
-        let v: Vec<DVec3> = (0..8).map(|k| DVec3::new(if k & 1 != 0 { max.x } else { min.x }, if k & 2 != 0 { max.y } else { min.y }, if k & 4 != 0 { max.z } else { min.z })).collect();
-        let quads = [[0, 2, 3, 1], [4, 5, 7, 6], [0, 1, 5, 4], [2, 6, 7, 3], [0, 4, 6, 2], [1, 3, 7, 5]];
-        let faces = quads.iter().flat_map(|q| [[q[0], q[1], q[2]], [q[0], q[2], q[3]]]).collect();
-        TriMesh::new(v, faces, 0)
+        TriMesh::axis_aligned_box(min, max, 0)
     }
 
     /// A tiny chair in PartNet's layout: seat, back, and a

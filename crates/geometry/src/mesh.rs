@@ -56,6 +56,23 @@ impl TriMesh {
         Self { vertices, faces, face_parts }
     }
 
+    /// A closed, outward-oriented axis-aligned box (12 triangles), every
+    /// face labelled `part`.
+    pub fn axis_aligned_box(min: DVec3, max: DVec3, part: u32) -> TriMesh {
+        let v: Vec<DVec3> = (0..8)
+            .map(|k| {
+                DVec3::new(
+                    if k & 1 != 0 { max.x } else { min.x },
+                    if k & 2 != 0 { max.y } else { min.y },
+                    if k & 4 != 0 { max.z } else { min.z },
+                )
+            })
+            .collect();
+        let quads = [[0, 2, 3, 1], [4, 5, 7, 6], [0, 1, 5, 4], [2, 6, 7, 3], [0, 4, 6, 2], [1, 3, 7, 5]];
+        let faces = quads.iter().flat_map(|q| [[q[0], q[1], q[2]], [q[0], q[2], q[3]]]).collect();
+        TriMesh::new(v, faces, part)
+    }
+
     /// Checks indices, label count and finiteness; `what` names the mesh in errors.
     pub fn validate(&self, what: &str) -> Result<()> {
         let bad = |message: String| GeometryError::Format { path: what.to_string(), message };
@@ -183,22 +200,7 @@ pub(crate) mod tests {
 
     /// A closed, outward-oriented axis-aligned box mesh (12 triangles).
     pub fn box_mesh(min: DVec3, max: DVec3, part: u32) -> TriMesh {
-        let v: Vec<DVec3> = (0..8)
-            .map(|k| {
-                DVec3::new(
-                    if k & 1 != 0 { max.x } else { min.x },
-                    if k & 2 != 0 { max.y } else { min.y },
-                    if k & 4 != 0 { max.z } else { min.z },
-                )
-            })
-            .collect();
-        let quads = [[0, 2, 3, 1], [4, 5, 7, 6], [0, 1, 5, 4], [2, 6, 7, 3], [0, 4, 6, 2], [1, 3, 7, 5]];
-        let mut faces = Vec::new();
-        for q in quads {
-            faces.push([q[0], q[1], q[2]]);
-            faces.push([q[0], q[2], q[3]]);
-        }
-        TriMesh::new(v, faces, part)
+        TriMesh::axis_aligned_box(min, max, part)
     }
 
     #[test]
