@@ -1,0 +1,124 @@
+//! Checkpoints: a folder with `model.safetensors` (the weights), `config.toml`
+//! (every hyper-parameter), and for training `optimizer.safetensors` (Adam's
+//! moments) and `state.json` (step, epoch, curve). Every file is written in
+//! full under a temporary name first; the renames into place follow one
+//! another at the end (state last), so an interruption during the writes
+//! leaves the previous checkpoint whole, and only one between two renames
+//! (microseconds) could mix two of them.
+
+use crate::config::Config;
+use crate::train::{Adam, TrainState};
+use std::path::{Path, PathBuf};
+use tch::{nn, Tensor};
+
+pub struct Checkpoint {
+    pub dir: PathBuf,
+    pub config: Config,
+}
+
+fn err(path: &Path, e: impl std::fmt::Display) -> String {
+    format!("{}: {e}", path.display())
+}
+
+/// Writes `tensors` as safetensors at `path`, atomically.
+fn write_tensors(path: &Path, tensors: &[(String, Tensor)]) -> Result<(), String> {
+    let tmp = path.with_extension("tmp.safetensors");
+    Tensor::write_safetensors(tensors, &tmp).map_err(|e| err(path, e))?;
+    std::fs::rename(&tmp, path).map_err(|e| err(path, e))
+}
+
+pub fn save(dir: &Path, config: &Config, vs: &nn::VarStore, adam: &Adam, state: &TrainState) -> Result<(), String> {
+    std::fs::create_dir_all(dir).map_err(|e| err(dir, e))?;
+    let mut moments: Vec<(String, Tensor)> = Vec::new();
+    for (i, n) in adam.names.iter().enumerate() {
+        moments.push((format!("m.{n}"), adam.m[i].shallow_clone()));
+        moments.push((format!("v.{n}"), adam.v[i].shallow_clone()));
+    }
+    let mut s = serde_json::to_value(state).unwrap();
+    s["adam_step"] = adam.step.into();
+    let staged = [
+        stage_bytes(&dir.join("config.toml"), config.to_toml().as_bytes())?,
+        stage_tensors(&dir.join("optimizer.safetensors"), &moments)?,
+        stage_tensors(&dir.join("model.safetensors"), &sorted_variables(vs))?,
+        stage_bytes(&dir.join("state.json"), &serde_json::to_vec_pretty(&s).unwrap())?,
+    ];
+    for (tmp, target) in staged {
+        std::fs::rename(&tmp, &target).map_err(|e| err(&target, e))?;
+    }
+    Ok(())
+}
+
+fn sorted_variables(vs: &nn::VarStore) -> Vec<(String, Tensor)> {
+    let mut named: Vec<(String, Tensor)> = vs.variables().into_iter().collect();
+    named.sort_by(|a, b| a.0.cmp(&b.0));
+    named
+}
+
+fn stage_tensors(path: &Path, tensors: &[(String, Tensor)]) -> Result<(PathBuf, PathBuf), String> {
+    let tmp = path.with_extension("tmp.safetensors");
+    Tensor::write_safetensors(tensors, &tmp).map_err(|e| err(path, e))?;
+    Ok((tmp, path.to_path_buf()))
+}
+
+fn stage_bytes(path: &Path, bytes: &[u8]) -> Result<(PathBuf, PathBuf), String> {
+    let tmp = path.with_extension("tmp");
+    std::fs::write(&tmp, bytes).map_err(|e| err(path, e))?;
+    Ok((tmp, path.to_path_buf()))
+}
+
+/// Writes `model.safetensors` and `config.toml` (a model without training
+/// state, such as the shipped one), atomically each.
+pub fn save_model(dir: &Path, config: &Config, vs: &nn::VarStore) -> Result<(), String> {
+    std::fs::create_dir_all(dir).map_err(|e| err(dir, e))?;
+    neuform_geometry::write_atomic(&dir.join("config.toml"), config.to_toml().as_bytes()).map_err(|e| e.to_string())?;
+    write_tensors(&dir.join("model.safetensors"), &sorted_variables(vs))
+}
+
+impl Checkpoint {
+    /// Opens a checkpoint folder, reading and checking its config.
+    pub fn open(dir: &Path) -> Result<Self, String> {
+        let path = dir.join("config.toml");
+        let text = std::fs::read_to_string(&path).map_err(|e| err(&path, e))?;
+        let config = Config::from_toml(&text).map_err(|e| err(&path, e))?;
+        Ok(Self { dir: dir.to_path_buf(), config })
+    }
+
+    /// Loads the weights into `vs`, refusing a file from another config (a
+    /// missing, extra or differently shaped tensor) or a corrupt one.
+    pub fn load_weights(&self, vs: &mut nn::VarStore) -> Result<(), String> {
+        let path = self.dir.join("model.safetensors");
+        let tensors = Tensor::read_safetensors(&path).map_err(|e| err(&path, format!("not a readable weights file: {e}")))?;
+        let mut vars = vs.variables();
+        if tensors.len() != vars.len() {
+            return Err(err(&path, format!("{} tensors, but the config's network has {}: a checkpoint from another config?", tensors.len(), vars.len())));
+        }
+        tch::no_grad(|| {
+            for (name, t) in &tensors {
+                let v = vars.get_mut(name).ok_or_else(|| err(&path, format!("unknown tensor {name}: a checkpoint from another config?")))?;
+                if v.size() != t.size() {
+                    return Err(err(&path, format!("{name} has shape {:?}, the config wants {:?}", t.size(), v.size())));
+                }
+                v.copy_(t);
+            }
+            Ok(())
+        })
+    }
+
+    /// Loads Adam's moments and the training state.
+    pub fn load_training(&self, adam: &mut Adam) -> Result<TrainState, String> {
+        let path = self.dir.join("optimizer.safetensors");
+        let tensors: std::collections::HashMap<String, Tensor> =
+            Tensor::read_safetensors(&path).map_err(|e| err(&path, e))?.into_iter().collect();
+        for (i, n) in adam.names.iter().enumerate() {
+            let m = tensors.get(&format!("m.{n}")).ok_or_else(|| err(&path, format!("no moment for {n}")))?;
+            let v = tensors.get(&format!("v.{n}")).ok_or_else(|| err(&path, format!("no moment for {n}")))?;
+            adam.m[i] = m.to(adam.m[i].device());
+            adam.v[i] = v.to(adam.v[i].device());
+        }
+        let spath = self.dir.join("state.json");
+        let bytes = std::fs::read(&spath).map_err(|e| err(&spath, e))?;
+        let value: serde_json::Value = serde_json::from_slice(&bytes).map_err(|e| err(&spath, e))?;
+        adam.step = value["adam_step"].as_i64().ok_or_else(|| err(&spath, "no adam_step"))?;
+        serde_json::from_value(value).map_err(|e| err(&spath, e))
+    }
+}

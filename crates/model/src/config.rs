@@ -1,0 +1,154 @@
+//! Every hyper-parameter of the network and its training, in one TOML file.
+
+use serde::{Deserialize, Serialize};
+
+/// The network's shape (supplement, "Architecture Details").
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ModelConfig {
+    /// Width `d` of part latents and query features (paper: 512).
+    pub width: i64,
+    /// Shared per-point layers of the PointNet part encoder before max-pooling
+    /// (paper: 64, 128, 256, 512, 512, 512); two layers of `width` follow it.
+    pub encoder_layers: Vec<i64>,
+    /// Self-attention blocks of the part-mixing network (paper: 4).
+    pub mixing_blocks: usize,
+    /// Cross-attention blocks of the part-query network (paper: 4).
+    pub query_blocks: usize,
+    /// Attention heads (paper: 8).
+    pub heads: i64,
+    /// Feed-forward width as a multiple of `width`.
+    pub ffn_ratio: i64,
+    /// Hidden width of the occupancy head f^o (paper: 512).
+    pub occupancy_hidden: i64,
+    /// Frequency factor of the SIREN-style positional encoding sin(w0 * Linear(x)).
+    pub positional_w0: f64,
+    /// Radius of the triweight kernel (paper: 0.35).
+    pub rho: f64,
+    /// Most parts a shape may have.
+    pub max_parts: usize,
+}
+
+impl ModelConfig {
+    /// The CPU default: width 128.
+    pub fn small() -> Self {
+        Self {
+            width: 128,
+            encoder_layers: vec![64, 128, 128, 128, 128, 128],
+            mixing_blocks: 4,
+            query_blocks: 4,
+            heads: 8,
+            ffn_ratio: 2,
+            occupancy_hidden: 256,
+            positional_w0: 10.0,
+            rho: 0.35,
+            max_parts: 16,
+        }
+    }
+
+    /// The paper's sizes (512, 4 blocks, 8 heads).
+    pub fn paper() -> Self {
+        Self {
+            width: 512,
+            encoder_layers: vec![64, 128, 256, 512, 512, 512],
+            ffn_ratio: 4,
+            occupancy_hidden: 512,
+            ..Self::small()
+        }
+    }
+
+    pub fn preset(name: &str) -> Option<Self> {
+        match name {
+            "small" => Some(Self::small()),
+            "paper" => Some(Self::paper()),
+            _ => None,
+        }
+    }
+
+    pub fn validate(&self) -> Result<(), String> {
+        if self.width <= 0 || self.heads <= 0 || self.width % self.heads != 0 {
+            return Err(format!("width {} must be a positive multiple of heads {}", self.width, self.heads));
+        }
+        if self.encoder_layers.is_empty() || self.encoder_layers.iter().any(|&w| w <= 0) {
+            return Err("encoder_layers must be a non-empty list of positive widths".into());
+        }
+        if !(self.rho > 0.0) || self.max_parts < 2 || self.ffn_ratio <= 0 || self.occupancy_hidden <= 0 {
+            return Err("rho, ffn_ratio and occupancy_hidden must be positive and max_parts at least 2".into());
+        }
+        Ok(())
+    }
+}
+
+/// Training (paper, "Training details"; supplement).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct TrainConfig {
+    pub learning_rate: f64,
+    /// Exponential decay of the learning rate per epoch (paper: 0.994).
+    pub decay_per_epoch: f64,
+    pub epochs: usize,
+    /// Shapes per optimizer step (paper: 1).
+    pub batch_shapes: usize,
+    /// Query points per shape per step (paper: 4096).
+    pub query_points: usize,
+    /// Fraction of them drawn from the uniform set (paper: 12.5%).
+    pub uniform_fraction: f64,
+    /// Encoder points per part per step (paper: 4096 of the 5000).
+    pub encoder_points: usize,
+    /// Held-out shapes for validation IoU (taken from the end of the sorted list).
+    pub validation_shapes: usize,
+    /// Uniform points per validation shape for the IoU.
+    pub validation_points: usize,
+    pub seed: u64,
+    /// Stop after this many minutes (0: no limit), keeping the last checkpoint.
+    pub time_limit_minutes: f64,
+    /// Stop after this many optimizer steps in all (0: no limit), keeping a
+    /// checkpoint there.
+    pub max_steps: u64,
+    /// Write a checkpoint every this many steps (and at every epoch's end).
+    pub checkpoint_every: usize,
+    /// libtorch threads (0: all cores).
+    pub threads: usize,
+}
+
+impl Default for TrainConfig {
+    fn default() -> Self {
+        Self {
+            learning_rate: 1e-4,
+            decay_per_epoch: 0.994,
+            epochs: 100,
+            batch_shapes: 1,
+            query_points: 4096,
+            uniform_fraction: 0.125,
+            encoder_points: 4096,
+            validation_shapes: 8,
+            validation_points: 20_000,
+            seed: 0,
+            time_limit_minutes: 0.0,
+            max_steps: 0,
+            checkpoint_every: 200,
+            threads: 0,
+        }
+    }
+}
+
+/// The whole file: `[model]` and `[train]`.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Config {
+    pub model: ModelConfig,
+    #[serde(default)]
+    pub train: TrainConfig,
+}
+
+impl Config {
+    pub fn from_toml(text: &str) -> Result<Self, String> {
+        let c: Config = toml::from_str(text).map_err(|e| e.to_string())?;
+        c.model.validate()?;
+        Ok(c)
+    }
+
+    pub fn to_toml(&self) -> String {
+        toml::to_string_pretty(self).expect("plain values")
+    }
+}

@@ -1,0 +1,135 @@
+//! Prepared shapes as tensors, and the random draws of a training step.
+
+use crate::network::PartSet;
+use neuform_data::prepare::{load, PreparedShape, Queries};
+use rand::RngExt;
+use std::path::{Path, PathBuf};
+use tch::{Device, Kind, Tensor};
+
+/// One prepared shape on the training device.
+pub struct TrainShape {
+    pub id: String,
+    /// (n, 12): centre, size, 6-d rotation.
+    pub cuboids: Tensor,
+    /// (n, m, 6): local positions and local SDF gradients.
+    pub part_points: Tensor,
+    pub uniform: Tensor,
+    pub uniform_occupancy: Tensor,
+    pub near: Tensor,
+    pub near_occupancy: Tensor,
+}
+
+fn queries(q: &Queries, device: Device) -> (Tensor, Tensor) {
+    let pts: Vec<f32> = q.points.iter().flatten().copied().collect();
+    let occ: Vec<f32> = q.occupancy.iter().map(|&o| o as f32).collect();
+    (Tensor::from_slice(&pts).view([-1, 3]).to(device), Tensor::from_slice(&occ).to(device))
+}
+
+/// Cuboid codes (n, 12) of a prepared shape, as the network takes them.
+pub fn cuboid_codes(p: &PreparedShape) -> Vec<f32> {
+    p.cuboids
+        .iter()
+        .flat_map(|c| {
+            let mut v = vec![c.center.x, c.center.y, c.center.z, c.size.x, c.size.y, c.size.z];
+            v.extend(c.orientation_6d());
+            v.into_iter().map(|x| x as f32)
+        })
+        .collect()
+}
+
+impl TrainShape {
+    pub fn new(p: &PreparedShape, device: Device) -> Self {
+        let n = p.cuboids.len() as i64;
+        let m = p.part_points.first().map(Vec::len).unwrap_or(0) as i64;
+        let pts: Vec<f32> = p.part_points.iter().flatten().flatten().copied().collect();
+        let (uniform, uniform_occupancy) = queries(&p.uniform, device);
+        let (near, near_occupancy) = queries(&p.near, device);
+        Self {
+            id: p.id.clone(),
+            cuboids: Tensor::from_slice(&cuboid_codes(p)).view([n, 12]).to(device),
+            part_points: Tensor::from_slice(&pts).view([n, m, 6]).to(device),
+            uniform,
+            uniform_occupancy,
+            near,
+            near_occupancy,
+        }
+    }
+
+    pub fn parts(&self) -> i64 {
+        self.cuboids.size()[0]
+    }
+
+    /// The part set with `encoder_points` random points per part (the same
+    /// subset for every part, which keeps it one gather).
+    pub fn part_set(&self, encoder_points: usize, rng: &mut impl rand::Rng) -> PartSet {
+        let m = self.part_points.size()[1] as usize;
+        let points = if encoder_points >= m {
+            self.part_points.shallow_clone()
+        } else {
+            let idx = random_indices(m, encoder_points, rng, self.part_points.device());
+            self.part_points.index_select(1, &idx)
+        };
+        PartSet { cuboids: self.cuboids.shallow_clone(), points }
+    }
+
+    /// All points of every part (for inference: no randomness).
+    pub fn full_part_set(&self) -> PartSet {
+        PartSet { cuboids: self.cuboids.shallow_clone(), points: self.part_points.shallow_clone() }
+    }
+
+    /// `count` query points, `uniform_fraction` of them from the uniform set
+    /// and the rest from the near-surface set, with their occupancies.
+    pub fn queries(&self, count: usize, uniform_fraction: f64, rng: &mut impl rand::Rng) -> (Tensor, Tensor) {
+        let nu = ((count as f64) * uniform_fraction).round() as usize;
+        let nn = count - nu;
+        let dev = self.uniform.device();
+        let iu = random_indices(self.uniform.size()[0] as usize, nu, rng, dev);
+        let inn = random_indices(self.near.size()[0] as usize, nn, rng, dev);
+        let x = Tensor::cat(&[self.uniform.index_select(0, &iu), self.near.index_select(0, &inn)], 0);
+        let y = Tensor::cat(&[self.uniform_occupancy.index_select(0, &iu), self.near_occupancy.index_select(0, &inn)], 0);
+        (x, y)
+    }
+}
+
+/// `count` indices in `0..n`, drawn with replacement (cheap and unbiased).
+fn random_indices(n: usize, count: usize, rng: &mut impl rand::Rng, device: Device) -> Tensor {
+    let idx: Vec<i64> = (0..count).map(|_| rng.random_range(0..n as i64)).collect();
+    Tensor::from_slice(&idx).to(device)
+}
+
+/// The prepared shape folders under `dir` (those holding samples), sorted.
+pub fn prepared_dirs(dir: &Path) -> Result<Vec<PathBuf>, String> {
+    let mut dirs: Vec<PathBuf> = std::fs::read_dir(dir)
+        .map_err(|e| format!("cannot list {}: {e}", dir.display()))?
+        .filter_map(|e| e.ok().map(|e| e.path()))
+        .filter(|p| p.join("samples.safetensors").exists())
+        .collect();
+    dirs.sort();
+    Ok(dirs)
+}
+
+/// Loads every prepared shape under `dir` onto `device`.
+pub fn load_dir(dir: &Path, device: Device, max_parts: usize) -> Result<Vec<TrainShape>, String> {
+    let dirs = prepared_dirs(dir)?;
+    if dirs.is_empty() {
+        return Err(format!("{} holds no prepared shapes (run `neuform data prepare` first)", dir.display()));
+    }
+    dirs.iter()
+        .map(|d| {
+            let p = load(d).map_err(|e| e.to_string())?;
+            if p.cuboids.len() > max_parts {
+                return Err(format!("shape {} has {} parts, more than the model's {max_parts}", p.id, p.cuboids.len()));
+            }
+            Ok(TrainShape::new(&p, device))
+        })
+        .collect()
+}
+
+/// IoU of predicted (logit > 0) and true occupancy.
+pub fn iou(logits: &Tensor, occupancy: &Tensor) -> f64 {
+    let pred = logits.gt(0.0);
+    let gt = occupancy.gt(0.5);
+    let inter = pred.logical_and(&gt).sum(Kind::Float).double_value(&[]);
+    let union = pred.logical_or(&gt).sum(Kind::Float).double_value(&[]);
+    if union > 0.0 { inter / union } else { 1.0 }
+}

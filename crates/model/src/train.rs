@@ -1,0 +1,240 @@
+//! Training of the generalizable network (paper, "Training details"): BCE on
+//! occupancy, Adam with exponential decay per epoch, a fixed number of query
+//! points per shape per step, validation IoU each epoch, atomic checkpoints
+//! that resume bit for bit.
+//!
+//! Adam is written here (a few lines over tch tensors) rather than taken from
+//! `tch::nn::Optimizer`, whose moment estimates cannot be saved: a resumed
+//! run must continue exactly where the interrupted one stopped.
+
+use crate::checkpoint::{self, Checkpoint};
+use crate::config::Config;
+use crate::dataset::{iou, TrainShape};
+use crate::network::NeuFormNet;
+use rand::SeedableRng;
+use rand_chacha::ChaCha8Rng;
+use serde::{Deserialize, Serialize};
+use std::path::Path;
+use tch::{nn, Tensor};
+
+/// Adam (Kingma and Ba) with bias correction, over named variables.
+pub struct Adam {
+    pub names: Vec<String>,
+    vars: Vec<Tensor>,
+    pub m: Vec<Tensor>,
+    pub v: Vec<Tensor>,
+    pub step: i64,
+    beta1: f64,
+    beta2: f64,
+    eps: f64,
+}
+
+impl Adam {
+    /// Over every trainable variable of `vs` whose name starts with one of
+    /// `prefixes` (all of them when empty), in name order.
+    pub fn new(vs: &nn::VarStore, prefixes: &[&str]) -> Self {
+        let mut named: Vec<(String, Tensor)> = vs
+            .variables()
+            .into_iter()
+            .filter(|(n, t)| t.requires_grad() && (prefixes.is_empty() || prefixes.iter().any(|p| n.starts_with(p))))
+            .collect();
+        named.sort_by(|a, b| a.0.cmp(&b.0));
+        let m = named.iter().map(|(_, t)| t.zeros_like()).collect();
+        let v = named.iter().map(|(_, t)| t.zeros_like()).collect();
+        let (names, vars) = named.into_iter().unzip();
+        Self { names, vars, m, v, step: 0, beta1: 0.9, beta2: 0.999, eps: 1e-8 }
+    }
+
+    pub fn zero_grad(&mut self) {
+        for v in &mut self.vars {
+            let mut g = v.grad();
+            if g.defined() {
+                let _ = g.zero_();
+            }
+        }
+    }
+
+    pub fn step(&mut self, lr: f64) {
+        self.step += 1;
+        let (b1, b2) = (self.beta1, self.beta2);
+        let c1 = 1.0 - b1.powi(self.step as i32);
+        let c2 = 1.0 - b2.powi(self.step as i32);
+        tch::no_grad(|| {
+            for ((p, m), v) in self.vars.iter_mut().zip(&mut self.m).zip(&mut self.v) {
+                let g = p.grad();
+                if !g.defined() {
+                    continue;
+                }
+                let _ = m.g_mul_scalar_(b1).g_add_(&(&g * (1.0 - b1)));
+                let _ = v.g_mul_scalar_(b2).g_add_(&(&g * &g * (1.0 - b2)));
+                let update = (&*m / c1) / ((&*v / c2).sqrt() + self.eps) * lr;
+                let _ = p.g_sub_(&update);
+            }
+        });
+    }
+}
+
+/// One epoch's record in the training curve.
+#[derive(Clone, Debug, Serialize, Deserialize, PartialEq)]
+pub struct EpochRecord {
+    pub epoch: usize,
+    pub step: u64,
+    pub seconds: f64,
+    pub train_loss: f64,
+    pub validation_iou: f64,
+    pub learning_rate: f64,
+}
+
+/// Where training stands; saved in every checkpoint.
+#[derive(Clone, Debug, Default, Serialize, Deserialize, PartialEq)]
+pub struct TrainState {
+    /// Epochs completed.
+    pub epoch: usize,
+    /// Optimizer steps taken in all.
+    pub step: u64,
+    /// Steps taken within the current epoch.
+    pub step_in_epoch: usize,
+    /// Sum of the current epoch's losses so far (for its mean).
+    pub epoch_loss_sum: f64,
+    pub seconds: f64,
+    pub curve: Vec<EpochRecord>,
+}
+
+/// What the caller sees as training goes.
+pub struct StepReport {
+    pub epoch: usize,
+    pub step: u64,
+    pub steps_per_epoch: usize,
+    pub loss: f64,
+    pub points_per_second: f64,
+}
+
+pub enum Event<'a> {
+    Step(&'a StepReport),
+    Epoch(&'a EpochRecord),
+}
+
+/// The order of the training shapes in `epoch`: a seeded shuffle.
+fn epoch_order(n: usize, seed: u64, epoch: usize) -> Vec<usize> {
+    use rand::seq::SliceRandom;
+    let mut order: Vec<usize> = (0..n).collect();
+    order.shuffle(&mut ChaCha8Rng::seed_from_u64(seed ^ (epoch as u64).wrapping_mul(0x9e37_79b9_7f4a_7c15)));
+    order
+}
+
+/// Mean BCE-with-logits over a batch of shapes, for one step. The draws of
+/// step `step` come from a generator seeded by the step alone, so that a
+/// resumed run draws exactly what the uninterrupted one would have.
+pub fn batch_loss(net: &NeuFormNet, shapes: &[&TrainShape], config: &Config, step: u64) -> Tensor {
+    let t = &config.train;
+    let mut rng = ChaCha8Rng::seed_from_u64(config.train.seed.wrapping_add(step.wrapping_mul(0x2545_f491_4f6c_dd1d)));
+    let mut total: Option<Tensor> = None;
+    for s in shapes {
+        let ctx = net.context(&s.part_set(t.encoder_points, &mut rng));
+        let (x, y) = s.queries(t.query_points, t.uniform_fraction, &mut rng);
+        let logits = net.logits(&ctx, &x);
+        let loss = logits.binary_cross_entropy_with_logits::<Tensor>(&y, None, None, tch::Reduction::Mean);
+        total = Some(match total {
+            Some(acc) => acc + loss,
+            None => loss,
+        });
+    }
+    total.expect("a batch has shapes") / shapes.len() as f64
+}
+
+/// Mean IoU over shapes on their first `points` uniform query points.
+pub fn validation_iou(net: &NeuFormNet, shapes: &[TrainShape], points: usize) -> f64 {
+    if shapes.is_empty() {
+        return f64::NAN;
+    }
+    tch::no_grad(|| {
+        let total: f64 = shapes
+            .iter()
+            .map(|s| {
+                let ctx = net.context(&s.full_part_set());
+                let n = (points as i64).min(s.uniform.size()[0]);
+                let logits = net.logits(&ctx, &s.uniform.narrow(0, 0, n));
+                iou(&logits, &s.uniform_occupancy.narrow(0, 0, n))
+            })
+            .sum();
+        total / shapes.len() as f64
+    })
+}
+
+/// Trains (or, with `resume`, continues) into `out`. Shapes are split into
+/// training and the last `validation_shapes` for validation.
+pub fn train(shapes: Vec<TrainShape>, config: &Config, out: &Path, resume: bool, mut on_event: impl FnMut(Event)) -> Result<TrainState, String> {
+    let t = &config.train;
+    if shapes.len() <= t.validation_shapes {
+        return Err(format!("{} shapes: need more than the {} held out for validation", shapes.len(), t.validation_shapes));
+    }
+    if t.threads > 0 {
+        tch::set_num_threads(t.threads as i32);
+    }
+    let device = shapes[0].cuboids.device();
+    let (train_set, val_set) = shapes.split_at(shapes.len() - t.validation_shapes);
+    let mut vs = nn::VarStore::new(device);
+    tch::manual_seed(t.seed as i64);
+    let net = NeuFormNet::new(&vs.root(), &config.model);
+    let mut adam = Adam::new(&vs, &[]);
+    let mut state = TrainState::default();
+    if resume {
+        let ck = Checkpoint::open(out)?;
+        if ck.config.model != config.model {
+            return Err(format!("{}: the checkpoint's model config differs from the one given", out.display()));
+        }
+        ck.load_weights(&mut vs)?;
+        state = ck.load_training(&mut adam)?;
+    }
+    let batch = t.batch_shapes.max(1);
+    let steps_per_epoch = train_set.len().div_ceil(batch);
+    let start = std::time::Instant::now();
+    let base_seconds = state.seconds;
+    let deadline = (t.time_limit_minutes > 0.0).then(|| t.time_limit_minutes * 60.0);
+    while state.epoch < t.epochs {
+        let lr = t.learning_rate * t.decay_per_epoch.powi(state.epoch as i32);
+        let order = epoch_order(train_set.len(), t.seed, state.epoch);
+        while state.step_in_epoch < steps_per_epoch {
+            let step_start = std::time::Instant::now();
+            let k = state.step_in_epoch * batch;
+            let shapes: Vec<&TrainShape> = order[k..(k + batch).min(order.len())].iter().map(|&i| &train_set[i]).collect();
+            adam.zero_grad();
+            let loss = batch_loss(&net, &shapes, config, state.step);
+            let value = loss.double_value(&[]);
+            if !value.is_finite() {
+                return Err(format!("loss became {value} at step {}; the last good checkpoint in {} is kept", state.step, out.display()));
+            }
+            loss.backward();
+            adam.step(lr);
+            state.step += 1;
+            state.step_in_epoch += 1;
+            state.epoch_loss_sum += value;
+            state.seconds = base_seconds + start.elapsed().as_secs_f64();
+            let pps = (shapes.len() * t.query_points) as f64 / step_start.elapsed().as_secs_f64();
+            on_event(Event::Step(&StepReport { epoch: state.epoch, step: state.step, steps_per_epoch, loss: value, points_per_second: pps }));
+            let out_of_time = deadline.is_some_and(|d| state.seconds >= d) || (t.max_steps > 0 && state.step >= t.max_steps);
+            if out_of_time || (t.checkpoint_every > 0 && state.step % t.checkpoint_every as u64 == 0) {
+                checkpoint::save(out, config, &vs, &adam, &state)?;
+            }
+            if out_of_time {
+                tracing::info!("stopping at step {} (time or step limit)", state.step);
+                return Ok(state);
+            }
+        }
+        let record = EpochRecord {
+            epoch: state.epoch,
+            step: state.step,
+            seconds: state.seconds,
+            train_loss: state.epoch_loss_sum / steps_per_epoch as f64,
+            validation_iou: validation_iou(&net, val_set, t.validation_points),
+            learning_rate: lr,
+        };
+        on_event(Event::Epoch(&record));
+        state.curve.push(record);
+        state.epoch += 1;
+        state.step_in_epoch = 0;
+        state.epoch_loss_sum = 0.0;
+        checkpoint::save(out, config, &vs, &adam, &state)?;
+    }
+    Ok(state)
+}

@@ -1,0 +1,184 @@
+//! The network's contract, on tiny models and tiny data made here.
+
+use neuform_data::prepare::{prepare_shape, PrepareOptions};
+use neuform_data::partnet::read_shape;
+use neuform_data::synth::synth_shape;
+use neuform_model::checkpoint::{self, Checkpoint};
+use neuform_model::dataset::TrainShape;
+use neuform_model::network::{NeuFormNet, PartSet};
+use neuform_model::train::{self, batch_loss, Adam};
+use neuform_model::{Config, ModelConfig, TrainConfig};
+use tch::{nn, Device, Kind, Tensor};
+
+fn tiny() -> ModelConfig {
+    ModelConfig { width: 32, encoder_layers: vec![16, 32], mixing_blocks: 2, query_blocks: 2, heads: 4, ffn_ratio: 2, occupancy_hidden: 32, positional_w0: 10.0, rho: 0.35, max_parts: 16 }
+}
+
+fn random_parts(n: i64, m: i64) -> PartSet {
+    let centers = Tensor::rand([n, 3], (Kind::Float, Device::Cpu)) * 1.2 - 0.6;
+    let sizes = Tensor::rand([n, 3], (Kind::Float, Device::Cpu)) * 0.4 + 0.1;
+    let rot = Tensor::randn([n, 6], (Kind::Float, Device::Cpu));
+    PartSet { cuboids: Tensor::cat(&[centers, sizes, rot], 1), points: Tensor::randn([n, m, 6], (Kind::Float, Device::Cpu)) }
+}
+
+fn net(seed: i64) -> (nn::VarStore, NeuFormNet) {
+    tch::manual_seed(seed);
+    let vs = nn::VarStore::new(Device::Cpu);
+    let net = NeuFormNet::new(&vs.root(), &tiny());
+    (vs, net)
+}
+
+#[test]
+fn tensor_shapes_for_1_to_12_parts() {
+    let (_vs, net) = net(0);
+    for n in 1..=12 {
+        let parts = random_parts(n, 50);
+        let ctx = net.context(&parts);
+        assert_eq!(ctx.latents.size(), [n, 32]);
+        assert_eq!(ctx.keys_values.len(), 2);
+        assert_eq!(ctx.keys_values[0].0.size(), [n, n, 32]);
+        let x = Tensor::rand([300, 3], (Kind::Float, Device::Cpu)) * 2.0 - 1.0;
+        let logits = net.logits(&ctx, &x);
+        assert_eq!(logits.size(), [300]);
+        assert!(bool::try_from(logits.isfinite().all()).unwrap());
+    }
+}
+
+#[test]
+fn sparse_aggregation_equals_the_dense_sum() {
+    let (_vs, net) = net(1);
+    let parts = random_parts(7, 64);
+    let ctx = net.context(&parts);
+    let x = Tensor::rand([2000, 3], (Kind::Float, Device::Cpu)) * 2.4 - 1.2;
+    let sparse = net.logits(&ctx, &x);
+    let dense = net.logits_dense(&ctx, &x);
+    let diff = (&sparse - &dense).abs().max().double_value(&[]);
+    assert!(diff < 1e-5, "max difference {diff}");
+    // Far from every cuboid, no part contributes: f^o sees the zero vector.
+    let far = Tensor::from_slice(&[9.0f32, 9.0, 9.0]).view([1, 3]);
+    let zero = net.occupancy.forward(&Tensor::zeros([1, 32], (Kind::Float, Device::Cpu)));
+    assert!((net.logits(&ctx, &far) - zero).abs().max().double_value(&[]) < 1e-7);
+}
+
+#[test]
+fn permuting_parts_changes_nothing() {
+    let (_vs, net) = net(2);
+    let parts = random_parts(6, 40);
+    let perm = Tensor::from_slice(&[3i64, 0, 5, 1, 4, 2]);
+    let permuted = PartSet { cuboids: parts.cuboids.index_select(0, &perm), points: parts.points.index_select(0, &perm) };
+    let x = Tensor::rand([500, 3], (Kind::Float, Device::Cpu)) * 2.0 - 1.0;
+    let a = net.logits(&net.context(&parts), &x);
+    let b = net.logits(&net.context(&permuted), &x);
+    let diff = (a - b).abs().max().double_value(&[]);
+    assert!(diff < 1e-4, "max difference {diff}");
+}
+
+fn tiny_dataset(n: u64) -> Vec<TrainShape> {
+    let tmp = tempfile::tempdir().unwrap();
+    let opts = PrepareOptions { part_points: 256, uniform_points: 2000, near_points: 2000, ..Default::default() };
+    (0..n)
+        .map(|s| {
+            let dir = synth_shape("lamp", s, tmp.path(), 40).unwrap();
+            let p = prepare_shape(&read_shape(&dir).unwrap(), &opts).unwrap();
+            TrainShape::new(&p, Device::Cpu)
+        })
+        .collect()
+}
+
+fn tiny_train_config() -> Config {
+    Config {
+        model: tiny(),
+        train: TrainConfig { learning_rate: 1e-3, epochs: 2, batch_shapes: 2, query_points: 512, encoder_points: 128, validation_shapes: 1, validation_points: 1000, checkpoint_every: 0, threads: 0, ..Default::default() },
+    }
+}
+
+#[test]
+fn one_training_step_lowers_the_loss() {
+    let data = tiny_dataset(2);
+    let config = tiny_train_config();
+    let (vs, net) = net(3);
+    let mut adam = Adam::new(&vs, &[]);
+    let shapes: Vec<&TrainShape> = data.iter().collect();
+    let before = batch_loss(&net, &shapes, &config, 0);
+    adam.zero_grad();
+    before.backward();
+    adam.step(1e-3);
+    let after = tch::no_grad(|| batch_loss(&net, &shapes, &config, 0));
+    assert!(after.double_value(&[]) < before.double_value(&[]), "{} -> {}", before.double_value(&[]), after.double_value(&[]));
+}
+
+#[test]
+fn save_load_round_trip_and_bad_checkpoints() {
+    let tmp = tempfile::tempdir().unwrap();
+    let config = tiny_train_config();
+    let (vs, net) = net(4);
+    checkpoint::save_model(tmp.path(), &config, &vs).unwrap();
+    let ck = Checkpoint::open(tmp.path()).unwrap();
+    let mut vs2 = nn::VarStore::new(Device::Cpu);
+    tch::manual_seed(99);
+    let net2 = NeuFormNet::new(&vs2.root(), &ck.config.model);
+    ck.load_weights(&mut vs2).unwrap();
+    let parts = random_parts(5, 30);
+    let x = Tensor::rand([400, 3], (Kind::Float, Device::Cpu)) * 2.0 - 1.0;
+    for (n, v) in vs.variables() {
+        let w = &vs2.variables()[&n];
+        assert_eq!((&v - w).abs().max().double_value(&[]), 0.0, "{n}");
+    }
+    let (ca, cb) = (net.context(&parts), net2.context(&parts));
+    assert_eq!((&ca.latents - &cb.latents).abs().max().double_value(&[]), 0.0, "latents");
+    let a = net.logits(&ca, &x);
+    let b = net2.logits(&cb, &x);
+    let a2 = net.logits(&ca, &x);
+    assert_eq!((&a - &a2).abs().max().double_value(&[]), 0.0, "repeat");
+    assert_eq!((a - b).abs().max().double_value(&[]), 0.0);
+    // Another config's network refuses these weights.
+    let mut other = nn::VarStore::new(Device::Cpu);
+    let _n = NeuFormNet::new(&other.root(), &ModelConfig { width: 64, heads: 4, ..tiny() });
+    let e = ck.load_weights(&mut other).unwrap_err();
+    assert!(e.contains("model.safetensors"), "{e}");
+    // A corrupt file is an error, not a crash.
+    std::fs::write(tmp.path().join("model.safetensors"), b"not weights").unwrap();
+    assert!(ck.load_weights(&mut vs2).unwrap_err().contains("model.safetensors"));
+    std::fs::write(tmp.path().join("config.toml"), "[model]\nwidth = 'x'\n").unwrap();
+    assert!(Checkpoint::open(tmp.path()).is_err());
+}
+
+#[test]
+fn resume_equals_uninterrupted_training() {
+    let data = tiny_dataset(3);
+    let clone = |d: &[TrainShape]| d.iter().map(|s| TrainShape { id: s.id.clone(), cuboids: s.cuboids.copy(), part_points: s.part_points.copy(), uniform: s.uniform.copy(), uniform_occupancy: s.uniform_occupancy.copy(), near: s.near.copy(), near_occupancy: s.near_occupancy.copy() }).collect::<Vec<_>>();
+    let mut config = tiny_train_config();
+    config.train.batch_shapes = 1;
+    config.train.epochs = 2;
+    let a = tempfile::tempdir().unwrap();
+    let full = train::train(clone(&data), &config, a.path(), false, |_| {}).unwrap();
+    // Stopped after three steps (mid-epoch), then resumed.
+    let c = tempfile::tempdir().unwrap();
+    let partial = train_steps(clone(&data), &config, c.path(), 3);
+    assert_eq!(partial.step, 3);
+    let resumed = train::train(clone(&data), &config, c.path(), true, |_| {}).unwrap();
+    assert_eq!(resumed.step, full.step);
+    let read = |p: &std::path::Path| {
+        let mut w = Tensor::read_safetensors(p.join("model.safetensors")).unwrap();
+        w.sort_by(|x, y| x.0.cmp(&y.0));
+        w
+    };
+    let (wa, wc) = (read(a.path()), read(c.path()));
+    assert_eq!(wa.len(), wc.len());
+    for ((na, ta), (nc, tc)) in wa.iter().zip(&wc) {
+        assert_eq!(na, nc);
+        assert_eq!((ta - tc).abs().max().double_value(&[]), 0.0, "{na} differs after resume");
+    }
+    assert_eq!(full.curve.len(), resumed.curve.len());
+    for (x, y) in full.curve.iter().zip(&resumed.curve) {
+        assert_eq!(x.train_loss, y.train_loss);
+        assert_eq!(x.validation_iou, y.validation_iou);
+    }
+}
+
+/// Trains for exactly `steps` steps, leaving a checkpoint there.
+fn train_steps(data: Vec<TrainShape>, config: &Config, out: &std::path::Path, steps: u64) -> train::TrainState {
+    let mut c = config.clone();
+    c.train.max_steps = steps;
+    train::train(data, &c, out, false, |_| {}).unwrap()
+}
