@@ -3,6 +3,7 @@
 
 mod bench;
 mod data;
+mod model;
 
 use clap::{Parser, Subcommand};
 
@@ -28,6 +29,10 @@ enum Command {
     /// Make, look at and prepare part-annotated shapes.
     #[command(subcommand)]
     Data(data::DataCommand),
+    /// Train the generalizable network on prepared shapes.
+    Train(model::TrainArgs),
+    /// Reconstruct a prepared shape with a trained network (mesh + PNG).
+    Reconstruct(model::ReconstructArgs),
     /// Measure speed: winding numbers, hierarchical marching cubes, synthesis and preparation.
     Bench(bench::BenchArgs),
 }
@@ -42,6 +47,8 @@ fn main() {
     let result = match cli.command {
         Command::Data(c) => data::run(c),
         Command::Bench(b) => bench::run(b),
+        Command::Train(a) => model::run_train(a),
+        Command::Reconstruct(a) => model::run_reconstruct(a),
     };
     if let Err(e) = result {
         eprintln!("error: {e:#}");

@@ -211,6 +211,9 @@ pub fn train(shapes: Vec<TrainShape>, config: &Config, out: &Path, resume: bool,
             state.epoch_loss_sum += value;
             state.seconds = base_seconds + start.elapsed().as_secs_f64();
             let pps = (shapes.len() * t.query_points) as f64 / step_start.elapsed().as_secs_f64();
+            if state.step % 25 == 0 {
+                tracing::debug!("step {} loss {value:.4} ({pps:.0} points/s)", state.step);
+            }
             on_event(Event::Step(&StepReport { epoch: state.epoch, step: state.step, steps_per_epoch, loss: value, points_per_second: pps }));
             let out_of_time = deadline.is_some_and(|d| state.seconds >= d) || (t.max_steps > 0 && state.step >= t.max_steps);
             if out_of_time || (t.checkpoint_every > 0 && state.step % t.checkpoint_every as u64 == 0) {

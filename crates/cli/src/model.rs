@@ -1,0 +1,171 @@
+//! `neuform train` and `neuform reconstruct`.
+
+use anyhow::{bail, Context, Result};
+use clap::Args;
+use indicatif::{ProgressBar, ProgressStyle};
+use neuform_geometry::marching::{extract_hierarchical, BatchField, Grid, Hierarchy};
+use neuform_geometry::render::{render_sheet, write_png, Scene};
+use neuform_model::checkpoint::Checkpoint;
+use neuform_model::dataset::{load_dir, TrainShape};
+use neuform_model::network::{device, NeuFormNet, ShapeContext};
+use neuform_model::train::{train, Event};
+use neuform_model::{Config, ModelConfig, TrainConfig};
+use std::path::PathBuf;
+use tch::{nn, Kind, Tensor};
+
+#[derive(Args)]
+pub struct TrainArgs {
+    /// A folder of prepared shapes (`neuform data prepare`).
+    #[arg(long)]
+    data: PathBuf,
+    /// A TOML file with [model] and [train] sections. Without it, --preset
+    /// and the training defaults (the paper's) are used; the config used is
+    /// written beside the checkpoint either way.
+    #[arg(long)]
+    config: Option<PathBuf>,
+    /// small (width 128, the CPU default) or paper (width 512), when no --config.
+    #[arg(long, default_value = "small")]
+    preset: String,
+    /// Checkpoint folder: model.safetensors, config.toml, optimizer.safetensors, state.json.
+    #[arg(long)]
+    out: PathBuf,
+    /// Continue from the checkpoint in --out, bit for bit (optimizer state included).
+    #[arg(long)]
+    resume: bool,
+    /// Train on the GPU when one is available.
+    #[arg(long)]
+    cuda: bool,
+}
+
+pub fn run_train(a: TrainArgs) -> Result<()> {
+    let config = match &a.config {
+        Some(p) => Config::from_toml(&std::fs::read_to_string(p).with_context(|| format!("reading {}", p.display()))?)
+            .map_err(|e| anyhow::anyhow!("{}: {e}", p.display()))?,
+        None => Config {
+            model: ModelConfig::preset(&a.preset).ok_or_else(|| anyhow::anyhow!("unknown preset {:?}: expected small or paper", a.preset))?,
+            train: TrainConfig::default(),
+        },
+    };
+    let dev = device(a.cuda);
+    let shapes = load_dir(&a.data, dev, config.model.max_parts).map_err(anyhow::Error::msg)?;
+    tracing::info!("{} shapes on {:?} ({} for validation), width {}", shapes.len(), dev, config.train.validation_shapes, config.model.width);
+    let bar = ProgressBar::new(config.train.epochs as u64);
+    bar.set_style(ProgressStyle::with_template("epoch {pos}/{len} [{bar:25}] {msg} {elapsed_precise}").unwrap().progress_chars("=> "));
+    let mut last_iou = f64::NAN;
+    let state = train(shapes, &config, &a.out, a.resume, |e| match e {
+        Event::Step(s) => {
+            bar.set_position(s.epoch as u64);
+            bar.set_message(format!("step {} loss {:.4} IoU {:.3} {:.0} points/s", s.step, s.loss, last_iou, s.points_per_second));
+        }
+        Event::Epoch(r) => {
+            last_iou = r.validation_iou;
+            bar.println(format!("epoch {:>4}  step {:>6}  {:>7.0} s  loss {:.4}  validation IoU {:.4}  lr {:.2e}", r.epoch, r.step, r.seconds, r.train_loss, r.validation_iou, r.learning_rate));
+        }
+    })
+    .map_err(anyhow::Error::msg)?;
+    bar.finish_and_clear();
+    tracing::info!("{} epochs, {} steps, {:.0} s; checkpoint in {}", state.epoch, state.step, state.seconds, a.out.display());
+    Ok(())
+}
+
+/// A trained network with its weights.
+pub struct LoadedModel {
+    pub _vs: nn::VarStore,
+    pub net: NeuFormNet,
+    pub config: Config,
+}
+
+pub fn load_model(dir: &std::path::Path, cuda: bool) -> Result<LoadedModel> {
+    let ck = Checkpoint::open(dir).map_err(anyhow::Error::msg)?;
+    let mut vs = nn::VarStore::new(device(cuda));
+    let net = NeuFormNet::new(&vs.root(), &ck.config.model);
+    ck.load_weights(&mut vs).map_err(anyhow::Error::msg)?;
+    Ok(LoadedModel { _vs: vs, net, config: ck.config })
+}
+
+/// The network's occupancy as a field for marching cubes (negative inside:
+/// the negated logit), evaluated in batches without gradients.
+pub struct NetworkField<'a> {
+    pub net: &'a NeuFormNet,
+    pub ctx: &'a ShapeContext,
+}
+
+impl BatchField for NetworkField<'_> {
+    fn evaluate(&self, points: &[glam::DVec3], out: &mut [f64]) {
+        let dev = self.ctx.latents.device();
+        for (p, o) in points.chunks(16384).zip(out.chunks_mut(16384)) {
+            let flat: Vec<f32> = p.iter().flat_map(|v| [v.x as f32, v.y as f32, v.z as f32]).collect();
+            let x = Tensor::from_slice(&flat).view([-1, 3]).to(dev);
+            let logits = tch::no_grad(|| self.net.logits(self.ctx, &x)).to_kind(Kind::Double).to(tch::Device::Cpu);
+            let v: Vec<f64> = Vec::<f64>::try_from(&logits).expect("a 1-d tensor");
+            for (oi, vi) in o.iter_mut().zip(v) {
+                *oi = -vi;
+            }
+        }
+    }
+}
+
+// BatchField requires Sync; tch tensors are Send + Sync for reading.
+unsafe impl Sync for NetworkField<'_> {}
+
+#[derive(Args)]
+pub struct ReconstructArgs {
+    /// A prepared shape folder (`neuform data prepare`).
+    #[arg(long)]
+    shape: PathBuf,
+    /// A model folder (model.safetensors + config.toml). Default: the shipped
+    /// model for the shape's category, models/<category>.
+    #[arg(long)]
+    model: Option<PathBuf>,
+    /// Output folder: reconstruction.obj / .ply / .glb and reconstruction.png.
+    #[arg(long)]
+    out: PathBuf,
+    /// Marching-cubes resolution.
+    #[arg(long, default_value_t = 128)]
+    resolution: usize,
+    #[arg(long)]
+    cuda: bool,
+}
+
+pub fn shipped_model(category: &str) -> PathBuf {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../models").join(category)
+}
+
+pub fn run_reconstruct(a: ReconstructArgs) -> Result<()> {
+    let prepared = neuform_data::prepare::load(&a.shape)?;
+    let model_dir = a.model.clone().unwrap_or_else(|| shipped_model(&prepared.category));
+    if !model_dir.join("model.safetensors").exists() {
+        bail!("no model at {} (train one with `neuform train`, or pass --model)", model_dir.display());
+    }
+    let m = load_model(&model_dir, a.cuda)?;
+    if prepared.cuboids.len() > m.config.model.max_parts {
+        bail!("shape {} has {} parts; the model supports {}", prepared.id, prepared.cuboids.len(), m.config.model.max_parts);
+    }
+    let start = std::time::Instant::now();
+    let shape = TrainShape::new(&prepared, m.net.query_device());
+    let ctx = tch::no_grad(|| m.net.context(&shape.full_part_set()));
+    let field = NetworkField { net: &m.net, ctx: &ctx };
+    let grid = Grid::cube(1.05, a.resolution);
+    let (mut mesh, stats) = extract_hierarchical(&field, grid, 0.0, Hierarchy { coarse_resolution: (a.resolution / 4).max(8), dilation: 1, lipschitz: None });
+    let secs = start.elapsed().as_secs_f64();
+    if mesh.faces.is_empty() {
+        bail!("the network predicts no inside for {}", prepared.id);
+    }
+    // Colour by the nearest cuboid, as parts are defined.
+    mesh.face_parts = (0..mesh.faces.len())
+        .map(|f| {
+            let [p, q, r] = mesh.triangle(f);
+            let c = (p + q + r) / 3.0;
+            prepared.cuboids.iter().enumerate().map(|(i, b)| (i, b.signed_distance(c))).fold((0, f64::INFINITY), |a, b| if b.1 < a.1 { b } else { a }).0 as u32
+        })
+        .collect();
+    std::fs::create_dir_all(&a.out)?;
+    for ext in ["obj", "ply", "glb"] {
+        neuform_geometry::io::write_mesh(&a.out.join(format!("reconstruction.{ext}")), &mesh)?;
+    }
+    let mut scene = Scene::default();
+    scene.add_mesh_by_part(&mesh);
+    write_png(&a.out.join("reconstruction.png"), &render_sheet(&scene, 320))?;
+    tracing::info!("{}: {} triangles, {} field evaluations ({:.1}% of dense) in {:.1} s -> {}", prepared.id, mesh.faces.len(), stats.evaluations, 100.0 * stats.evaluations as f64 / stats.dense_evaluations as f64, secs, a.out.display());
+    Ok(())
+}
