@@ -102,7 +102,8 @@ fn one_training_step_lowers_the_loss() {
     let before = batch_loss(&net, &shapes, &config, 0);
     adam.zero_grad();
     before.backward();
-    adam.step(1e-3);
+    // Adam's first step moves every weight by about the learning rate.
+    adam.step(1e-4);
     let after = tch::no_grad(|| batch_loss(&net, &shapes, &config, 0));
     assert!(after.double_value(&[]) < before.double_value(&[]), "{} -> {}", before.double_value(&[]), after.double_value(&[]));
 }
