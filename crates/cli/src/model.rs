@@ -59,7 +59,7 @@ pub fn run_train(a: TrainArgs) -> Result<()> {
         }
         Event::Epoch(r) => {
             last_iou = r.validation_iou;
-            bar.println(format!("epoch {:>4}  step {:>6}  {:>7.0} s  loss {:.4}  validation IoU {:.4}  lr {:.2e}", r.epoch, r.step, r.seconds, r.train_loss, r.validation_iou, r.learning_rate));
+            bar.suspend(|| tracing::info!("epoch {:>4}  step {:>6}  {:>7.0} s  loss {:.4}  validation IoU {:.4}  lr {:.2e}", r.epoch, r.step, r.seconds, r.train_loss, r.validation_iou, r.learning_rate));
         }
     })
     .map_err(anyhow::Error::msg)?;

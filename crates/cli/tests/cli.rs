@@ -57,3 +57,57 @@ fn bad_input_gives_clear_errors() {
     let (ok, log) = neuform(&["--help"]);
     assert!(ok && log.contains("neuform data synth"), "{log}");
 }
+
+#[test]
+fn train_resume_and_reconstruct_a_tiny_model() {
+    let tmp = tempfile::tempdir().unwrap();
+    let data = tmp.path().join("lamps");
+    let prepared = tmp.path().join("prepared");
+    let (ok, log) = neuform(&["data", "synth", "--category", "lamp", "--count", "3", "--out", data.to_str().unwrap(), "--resolution", "40"]);
+    assert!(ok, "{log}");
+    let (ok, log) = neuform(&["data", "prepare", data.to_str().unwrap(), "--out", prepared.to_str().unwrap()]);
+    assert!(ok, "{log}");
+    let config = tmp.path().join("tiny.toml");
+    std::fs::write(
+        &config,
+        "[model]\nwidth = 32\nencoder_layers = [16, 32]\nmixing_blocks = 1\nquery_blocks = 1\nheads = 4\nffn_ratio = 2\n\
+         occupancy_hidden = 32\npositional_w0 = 10.0\nrho = 0.35\nmax_parts = 16\n\n\
+         [train]\nepochs = 1\nquery_points = 256\nencoder_points = 64\nvalidation_shapes = 1\nvalidation_points = 500\n",
+    )
+    .unwrap();
+    let model = tmp.path().join("model");
+    let args = ["train", "--data", prepared.to_str().unwrap(), "--config", config.to_str().unwrap(), "--out", model.to_str().unwrap()];
+    let (ok, log) = neuform(&args);
+    assert!(ok, "{log}");
+    assert!(log.contains("validation IoU"), "{log}");
+    for f in ["model.safetensors", "config.toml", "optimizer.safetensors", "state.json"] {
+        assert!(model.join(f).exists(), "{f}");
+    }
+    // Resuming a finished run trains no further and succeeds.
+    let mut resume = args.to_vec();
+    resume.push("--resume");
+    let (ok, log) = neuform(&resume);
+    assert!(ok && log.contains("1 epochs"), "{log}");
+    // Another config cannot resume this checkpoint.
+    let other = tmp.path().join("other.toml");
+    std::fs::write(&other, std::fs::read_to_string(&config).unwrap().replace("width = 32", "width = 64")).unwrap();
+    let (ok, log) = neuform(&["train", "--data", prepared.to_str().unwrap(), "--config", other.to_str().unwrap(), "--out", model.to_str().unwrap(), "--resume"]);
+    assert!(!ok && log.contains("differs"), "{log}");
+
+    let shape = std::fs::read_dir(&prepared).unwrap().flatten().map(|e| e.path()).find(|p| p.join("samples.safetensors").exists()).unwrap();
+    let out = tmp.path().join("recon");
+    let (ok, log) = neuform(&["reconstruct", "--shape", shape.to_str().unwrap(), "--model", model.to_str().unwrap(), "--out", out.to_str().unwrap(), "--resolution", "32"]);
+    // A one-epoch tiny model may predict no inside at all; either way the
+    // command must end cleanly with a clear message.
+    if ok {
+        for f in ["reconstruction.obj", "reconstruction.ply", "reconstruction.glb", "reconstruction.png"] {
+            assert!(out.join(f).exists(), "{f}");
+        }
+    } else {
+        assert!(log.contains("predicts no inside"), "{log}");
+    }
+    // A corrupt model is refused with the file named.
+    std::fs::write(model.join("model.safetensors"), b"junk").unwrap();
+    let (ok, log) = neuform(&["reconstruct", "--shape", shape.to_str().unwrap(), "--model", model.to_str().unwrap(), "--out", out.to_str().unwrap()]);
+    assert!(!ok && log.contains("model.safetensors"), "{log}");
+}
