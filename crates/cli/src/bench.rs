@@ -18,7 +18,7 @@ use std::time::Instant;
 
 #[derive(Args)]
 pub struct BenchArgs {
-    /// Which benchmark: winding, marching, pipeline, or all.
+    /// Which benchmark: winding, marching, pipeline, model, or all.
     #[arg(long, default_value = "all")]
     which: String,
     /// Marching-cubes resolution of the hierarchical-vs-dense comparison.
@@ -34,8 +34,8 @@ pub struct BenchArgs {
 
 pub fn run(a: BenchArgs) -> Result<()> {
     let all = a.which == "all";
-    if !all && !["winding", "marching", "pipeline"].contains(&a.which.as_str()) {
-        bail!("unknown benchmark {:?}: expected winding, marching, pipeline or all", a.which);
+    if !all && !["winding", "marching", "pipeline", "model"].contains(&a.which.as_str()) {
+        bail!("unknown benchmark {:?}: expected winding, marching, pipeline, model or all", a.which);
     }
     println!("threads: {}\n", rayon::current_num_threads());
     let mut out = serde_json::Map::new();
@@ -47,6 +47,9 @@ pub fn run(a: BenchArgs) -> Result<()> {
     }
     if all || a.which == "pipeline" {
         out.insert("pipeline".into(), pipeline(a.shapes)?);
+    }
+    if all || a.which == "model" {
+        out.insert("model".into(), model()?);
     }
     if let Some(p) = a.json {
         neuform_geometry::write_atomic(&p, &serde_json::to_vec_pretty(&out)?)?;
@@ -149,4 +152,81 @@ fn tempfile_dir() -> Result<PathBuf> {
     let dir = std::env::temp_dir().join(format!("neuform-bench-{}", std::process::id()));
     std::fs::create_dir_all(&dir)?;
     Ok(dir)
+}
+
+/// Training and inference points per second of the network for the small
+/// and paper presets, and the share of the machine's matrix-multiply
+/// FLOP/s that inference reaches.
+fn model() -> Result<serde_json::Value> {
+    use neuform_model::network::{NeuFormNet, PartSet};
+    use neuform_model::ModelConfig;
+    use tch::{nn, Device, Kind, Tensor};
+    let opts = (Kind::Float, Device::Cpu);
+    // The machine's matmul rate: 1024^2 x 1024^2, best of 5.
+    let a = Tensor::randn([1024, 1024], opts);
+    let b = Tensor::randn([1024, 1024], opts);
+    let _ = a.matmul(&b);
+    let best = (0..5)
+        .map(|_| {
+            let t = Instant::now();
+            let _ = a.matmul(&b).sum(Kind::Float).double_value(&[]);
+            t.elapsed().as_secs_f64()
+        })
+        .fold(f64::INFINITY, f64::min);
+    let matmul_flops = 2.0 * 1024f64.powi(3) / best;
+    println!("## Network (8 parts, 4096 encoder points per part, {} threads)\n", tch::get_num_threads());
+    println!("matrix multiply (1024^3, f32): {:.1} GFLOP/s\n", matmul_flops / 1e9);
+    println!("| preset | parameters | (point, part) pairs per point | inference points/s | inference GFLOP/s (share of matmul) | training points/s |");
+    println!("|---|---|---|---|---|---|");
+    let mut rows = Vec::new();
+    for name in ["small", "paper"] {
+        let c = ModelConfig::preset(name).unwrap();
+        tch::manual_seed(0);
+        let vs = nn::VarStore::new(Device::Cpu);
+        let net = NeuFormNet::new(&vs.root(), &c);
+        let params: i64 = vs.trainable_variables().iter().map(|t| t.numel() as i64).sum();
+        // Eight boxes in a chair-like layout, random part points.
+        let codes: Vec<f32> = (0..8)
+            .flat_map(|i| {
+                let x = if i % 2 == 0 { -0.5 } else { 0.5 };
+                let z = if (i / 2) % 2 == 0 { -0.5 } else { 0.5 };
+                let y = if i < 4 { -0.5 } else { 0.3 };
+                [x, y, z, 0.3, 0.8, 0.3, 1.0, 0.0, 0.0, 0.0, 1.0, 0.0]
+            })
+            .collect();
+        let parts = PartSet { cuboids: Tensor::from_slice(&codes).view([8, 12]), points: Tensor::randn([8, 4096, 6], opts) };
+        let x = Tensor::rand([65536, 3], opts) * 2.0 - 1.0;
+        let (secs, pairs) = tch::no_grad(|| {
+            let t = Instant::now();
+            let ctx = net.context(&parts);
+            for chunk in x.split(16384, 0) {
+                let _ = net.logits(&ctx, &chunk).sum(Kind::Float).double_value(&[]);
+            }
+            let secs = t.elapsed().as_secs_f64();
+            let local = ctx.frames.local(&x);
+            let w = neuform_model::network::triweight(&ctx.frames.signed_distance(&local), c.rho);
+            (secs, w.gt(0.0).sum(Kind::Float).double_value(&[]) / 65536.0)
+        });
+        let infer_pps = 65536.0 / secs;
+        // Multiply-adds per (point, part) pair in f^x, and per point in f^o.
+        let (d, h) = (c.width as f64, c.occupancy_hidden as f64);
+        let per_block = 2.0 * (2.0 * d * d + 2.0 * 8.0 * d + 2.0 * c.ffn_ratio as f64 * d * d);
+        let per_pair = 2.0 * (3.0 * d + d * d) + c.query_blocks as f64 * per_block;
+        let per_point = pairs * per_pair + 2.0 * (d * h + h);
+        let flops = per_point * infer_pps;
+        // Training: forward and backward on 4096 labelled points, 3 steps.
+        let y = Tensor::rand([4096], opts).gt(0.5).to_kind(Kind::Float);
+        let xt = x.narrow(0, 0, 4096);
+        let t = Instant::now();
+        for _ in 0..3 {
+            let ctx = net.context(&parts);
+            let loss = net.logits(&ctx, &xt).binary_cross_entropy_with_logits::<Tensor>(&y, None, None, tch::Reduction::Mean);
+            loss.backward();
+        }
+        let train_pps = 3.0 * 4096.0 / t.elapsed().as_secs_f64();
+        println!("| {name} (width {}) | {params} | {pairs:.2} | {infer_pps:.0} | {:.1} ({:.0}%) | {train_pps:.0} |", c.width, flops / 1e9, 100.0 * flops / matmul_flops);
+        rows.push(json!({"preset": name, "parameters": params, "pairs_per_point": pairs, "inference_points_per_s": infer_pps, "inference_flops": flops, "matmul_flops": matmul_flops, "training_points_per_s": train_pps}));
+    }
+    println!();
+    Ok(json!(rows))
 }
