@@ -105,9 +105,6 @@ impl BatchField for NetworkField<'_> {
     }
 }
 
-// BatchField requires Sync; tch tensors are Send + Sync for reading.
-unsafe impl Sync for NetworkField<'_> {}
-
 #[derive(Args)]
 pub struct ReconstructArgs {
     /// A prepared shape folder (`neuform data prepare`).

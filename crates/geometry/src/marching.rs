@@ -16,8 +16,10 @@ use rayon::prelude::*;
 use std::collections::{HashMap, HashSet};
 
 /// A scalar field evaluated in batches. Convention: negative inside (like a
-/// signed distance); callers negate occupancies or logits.
-pub trait BatchField: Sync {
+/// signed distance); callers negate occupancies or logits. The drivers call
+/// it from one thread, one batch at a time, so it need not be `Sync` (a
+/// network on libtorch tensors is not); closures parallelise inside.
+pub trait BatchField {
     fn evaluate(&self, points: &[DVec3], out: &mut [f64]);
 }
 
