@@ -406,11 +406,7 @@ pub fn save(p: &PreparedShape, dir: &Path, source_hash: u64) -> Result<(), DataE
     use safetensors::{serialize, tensor::TensorView, Dtype};
     let n = p.cuboids.len();
     let m = p.part_points.first().map(Vec::len).unwrap_or(0);
-    let cub = f32_bytes(p.cuboids.iter().flat_map(|c| {
-        let mut v = vec![c.center.x, c.center.y, c.center.z, c.size.x, c.size.y, c.size.z];
-        v.extend(c.orientation_6d());
-        v.into_iter().map(|x| x as f32)
-    }));
+    let cub = f32_bytes(p.cuboids.iter().flat_map(|c| c.code().map(|x| x as f32)));
     let pts = f32_bytes(p.part_points.iter().flatten().flatten().copied());
     let q = |qs: &Queries| (f32_bytes(qs.points.iter().flatten().copied()), f32_bytes(qs.sdf.iter().copied()), qs.occupancy.clone());
     let (up, us, uo) = q(&p.uniform);

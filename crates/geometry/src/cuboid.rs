@@ -79,6 +79,13 @@ impl Cuboid {
         [a.x, a.y, a.z, b.x, b.y, b.z]
     }
 
+    /// The 12 numbers that describe the cuboid to a network and in sample
+    /// files: centre (3), size (3), 6-d orientation code (6).
+    pub fn code(&self) -> [f64; 12] {
+        let r = self.orientation_6d();
+        [self.center.x, self.center.y, self.center.z, self.size.x, self.size.y, self.size.z, r[0], r[1], r[2], r[3], r[4], r[5]]
+    }
+
     /// Rebuilds a rotation from a 6-d code by Gram-Schmidt.
     pub fn rotation_from_6d(code: [f64; 6]) -> DMat3 {
         let a = DVec3::new(code[0], code[1], code[2]).normalize();

@@ -27,14 +27,7 @@ fn queries(q: &Queries, device: Device) -> (Tensor, Tensor) {
 
 /// Cuboid codes (n, 12) of a prepared shape, as the network takes them.
 pub fn cuboid_codes(p: &PreparedShape) -> Vec<f32> {
-    p.cuboids
-        .iter()
-        .flat_map(|c| {
-            let mut v = vec![c.center.x, c.center.y, c.center.z, c.size.x, c.size.y, c.size.z];
-            v.extend(c.orientation_6d());
-            v.into_iter().map(|x| x as f32)
-        })
-        .collect()
+    p.cuboids.iter().flat_map(|c| c.code().map(|x| x as f32)).collect()
 }
 
 impl TrainShape {
