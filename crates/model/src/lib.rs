@@ -1,6 +1,7 @@
 //! NeuForm's networks on tch (libtorch 2.11): the generalizable part-aware
 //! occupancy network, its training and checkpoints.
 
+pub mod blend;
 pub mod checkpoint;
 pub mod config;
 pub mod dataset;

@@ -32,12 +32,12 @@ fn zero_init() -> nn::LinearConfig {
 
 /// Multi-head attention projections.
 #[derive(Debug)]
-struct Attention {
-    q: nn::Linear,
-    k: nn::Linear,
-    v: nn::Linear,
-    o: nn::Linear,
-    heads: i64,
+pub(crate) struct Attention {
+    pub(crate) q: nn::Linear,
+    pub(crate) k: nn::Linear,
+    pub(crate) v: nn::Linear,
+    pub(crate) o: nn::Linear,
+    pub(crate) heads: i64,
 }
 
 impl Attention {
@@ -63,10 +63,10 @@ impl Attention {
 }
 
 #[derive(Debug)]
-struct FeedForward {
-    norm: nn::LayerNorm,
-    a: nn::Linear,
-    b: nn::Linear,
+pub(crate) struct FeedForward {
+    pub(crate) norm: nn::LayerNorm,
+    pub(crate) a: nn::Linear,
+    pub(crate) b: nn::Linear,
 }
 
 impl FeedForward {
@@ -85,10 +85,10 @@ impl FeedForward {
 
 /// A self-attention block over the parts of one shape (f^m).
 #[derive(Debug)]
-struct SelfBlock {
-    norm: nn::LayerNorm,
-    attention: Attention,
-    ffn: FeedForward,
+pub(crate) struct SelfBlock {
+    pub(crate) norm: nn::LayerNorm,
+    pub(crate) attention: Attention,
+    pub(crate) ffn: FeedForward,
 }
 
 impl SelfBlock {
@@ -111,11 +111,11 @@ impl SelfBlock {
 
 /// A cross-attention block from query points to a part memory (f^x).
 #[derive(Debug)]
-struct CrossBlock {
-    norm_query: nn::LayerNorm,
-    norm_memory: nn::LayerNorm,
-    attention: Attention,
-    ffn: FeedForward,
+pub(crate) struct CrossBlock {
+    pub(crate) norm_query: nn::LayerNorm,
+    pub(crate) norm_memory: nn::LayerNorm,
+    pub(crate) attention: Attention,
+    pub(crate) ffn: FeedForward,
 }
 
 impl CrossBlock {
@@ -143,14 +143,14 @@ impl CrossBlock {
 /// The part-query network f^x.
 #[derive(Debug)]
 pub struct QueryNetwork {
-    encode: nn::Linear,
-    mix: nn::Linear,
-    w0: f64,
+    pub(crate) encode: nn::Linear,
+    pub(crate) mix: nn::Linear,
+    pub(crate) w0: f64,
     /// Indicator features: `b_0` for the other parts, `b_1` for the queried one.
-    b0: Tensor,
-    b1: Tensor,
-    blocks: Vec<CrossBlock>,
-    norm_out: nn::LayerNorm,
+    pub(crate) b0: Tensor,
+    pub(crate) b1: Tensor,
+    pub(crate) blocks: Vec<CrossBlock>,
+    pub(crate) norm_out: nn::LayerNorm,
 }
 
 impl QueryNetwork {
@@ -202,8 +202,8 @@ impl QueryNetwork {
 /// The global occupancy network f^o.
 #[derive(Debug)]
 pub struct OccupancyNetwork {
-    a: nn::Linear,
-    b: nn::Linear,
+    pub(crate) a: nn::Linear,
+    pub(crate) b: nn::Linear,
 }
 
 impl OccupancyNetwork {
@@ -282,10 +282,10 @@ pub struct ShapeContext {
 #[derive(Debug)]
 pub struct NeuFormNet {
     pub config: ModelConfig,
-    encoder_points: Vec<nn::Linear>,
-    encoder_head: [nn::Linear; 2],
-    cuboid_mlp: [nn::Linear; 3],
-    mixing: Vec<SelfBlock>,
+    pub(crate) encoder_points: Vec<nn::Linear>,
+    pub(crate) encoder_head: [nn::Linear; 2],
+    pub(crate) cuboid_mlp: [nn::Linear; 3],
+    pub(crate) mixing: Vec<SelfBlock>,
     pub query: QueryNetwork,
     pub occupancy: OccupancyNetwork,
 }

@@ -1,0 +1,317 @@
+//! Blended evaluation of a generalizable network and overfitted copies of
+//! it (paper, "Adaptive Overfitting", Eqs. 7-10): at each query point `x`
+//! every parameter of `f^x` and `f^o` (weights, biases, LayerNorm scales and
+//! shifts, positional encoding, `b_0`, `b_1`), the aggregation weights and
+//! the part latents are interpolated with the point's blending factor:
+//! `theta~ = (1 - lambda) theta_hat + lambda theta`, likewise `w` and `p`.
+//!
+//! Exact without a weight matrix per point:
+//! - a linear layer with interpolated weights applied to `h` is
+//!   `(1 - lambda) (W_hat h + b_hat) + lambda (W h + b)`; a LayerNorm with
+//!   interpolated affine is the same mix of the two affines of one
+//!   normalisation;
+//! - the keys and values of the cross-attention memory are
+//!   `W~ LN_{gamma~, beta~}(m~) + b~` with `m~ = (1 - lambda) m_hat + lambda m`.
+//!   Centring is linear, so `m~ - mean = (1 - lambda) c_hat + lambda c`; its
+//!   variance is the quadratic `nu^2 A + 2 nu mu B + mu^2 C` (nu = 1 - lambda,
+//!   mu = lambda) of three per-row constants; and `W~ (gamma~ * c~)` is a
+//!   cubic in lambda whose four vector coefficients are per-shape constants
+//!   ([`BlockTerms`]). The shift `W~ beta~ + b~` is the same for every memory
+//!   row, so it leaves the softmax unchanged and adds its own quadratic to
+//!   the values. Per point this costs a few (n, d) contractions per block,
+//!   not the d x d products of building keys.
+//!
+//! Points whose factor is exactly 0 or 1 take one network (the fast path);
+//! only the parts whose interpolated weight is non-zero are evaluated.
+//!
+//! Part mixing (paper, "Shape Mixing"): with several overfitted networks,
+//! each point uses the overfitted network of the shape its nearest part
+//! came from.
+
+use crate::network::{triweight, CrossBlock, CuboidFrames, NeuFormNet};
+use tch::nn::{self, Module};
+use tch::{Kind, Tensor};
+
+/// What follows the blending factor; the rest stays the generalizable
+/// network's (the paper's ablations, supplement "Additional Ablations").
+#[derive(Clone, Copy, Debug, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum BlendMode {
+    /// NeuForm: f^x and f^o parameters, aggregation weights and latents.
+    Parameters,
+    /// Only f^x (with its weights and latents); f^o is the generalizable one.
+    QueryOnly,
+    /// Only f^o; f^x, weights and latents are the generalizable ones.
+    OccupancyOnly,
+    /// No parameter blending: `(1 - lambda) sigma_hat + lambda sigma` of the
+    /// two networks' occupancy probabilities.
+    Occupancy,
+}
+
+impl BlendMode {
+    pub const ALL: [BlendMode; 4] = [BlendMode::Parameters, BlendMode::QueryOnly, BlendMode::OccupancyOnly, BlendMode::Occupancy];
+
+    pub fn name(self) -> &'static str {
+        match self {
+            BlendMode::Parameters => "parameters",
+            BlendMode::QueryOnly => "query-only",
+            BlendMode::OccupancyOnly => "occupancy-only",
+            BlendMode::Occupancy => "occupancy",
+        }
+    }
+
+    pub fn parse(s: &str) -> Option<Self> {
+        Self::ALL.into_iter().find(|m| m.name() == s)
+    }
+}
+
+/// Per-shape constants of one cross-attention block for the blend of one
+/// overfitted network with the generalizable one (see the module doc).
+struct BlockTerms {
+    /// Cubic coefficients of the keys (4, n, n, d), before division by the
+    /// per-row standard deviation.
+    keys: Tensor,
+    /// The same for the values.
+    values: Tensor,
+    /// Quadratic coefficients of the value shift `W~ beta~ + b~`: (3, d).
+    value_shift: Tensor,
+    /// Variance coefficients `A, B, C` of the centred memory rows: (3, n, n).
+    variance: Tensor,
+    eps: f64,
+}
+
+fn no_bias(l: &nn::Linear, x: &Tensor) -> Tensor {
+    x.matmul(&l.ws.tr())
+}
+
+fn layer_norm_affine(n: &nn::LayerNorm) -> (&Tensor, &Tensor) {
+    (n.ws.as_ref().expect("LayerNorms are affine"), n.bs.as_ref().expect("LayerNorms are affine"))
+}
+
+impl BlockTerms {
+    fn new(over: &CrossBlock, general: &CrossBlock, memory_hat: &Tensor, memory: &Tensor) -> Self {
+        let center = |m: &Tensor| m - m.mean_dim([-1i64].as_slice(), true, Kind::Float);
+        let (ch, c) = (center(memory_hat), center(memory));
+        let mean = |t: Tensor| t.mean_dim([-1i64].as_slice(), false, Kind::Float);
+        let variance = Tensor::stack(&[mean(&ch * &ch), mean(&ch * &c), mean(&c * &c)], 0);
+        let (gh, bh) = layer_norm_affine(&over.norm_memory);
+        let (g, b) = layer_norm_affine(&general.norm_memory);
+        let a0 = &ch * gh;
+        let a1 = &c * gh + &ch * g;
+        let a2 = &c * g;
+        let cubic = |lh: &nn::Linear, l: &nn::Linear| {
+            Tensor::stack(&[no_bias(lh, &a0), no_bias(lh, &a1) + no_bias(l, &a0), no_bias(lh, &a2) + no_bias(l, &a1), no_bias(l, &a2)], 0)
+        };
+        let (vh, v) = (&over.attention.v, &general.attention.v);
+        let (vbh, vb) = (vh.bs.as_ref().unwrap(), v.bs.as_ref().unwrap());
+        let value_shift = Tensor::stack(&[no_bias(vh, bh) + vbh, no_bias(vh, b) + no_bias(v, bh) + vbh + vb, no_bias(v, b) + vb], 0);
+        Self { keys: cubic(&over.attention.k, &general.attention.k), values: cubic(vh, v), value_shift, variance, eps: 1e-5 }
+    }
+}
+
+/// `(1 - lambda) lo(x) + lambda lg(x)` for per-point `nu = 1 - lambda`, `mu = lambda` (P, 1).
+fn mix_linear(lo: &nn::Linear, lg: &nn::Linear, x: &Tensor, nu: &Tensor, mu: &Tensor) -> Tensor {
+    nu * lo.forward(x) + mu * lg.forward(x)
+}
+
+fn mix_layer_norm(no: &nn::LayerNorm, ng: &nn::LayerNorm, x: &Tensor, nu: &Tensor, mu: &Tensor) -> Tensor {
+    let d = *x.size().last().unwrap();
+    let n = x.layer_norm([d].as_slice(), None::<Tensor>, None::<Tensor>, 1e-5, false);
+    let (go, bo) = layer_norm_affine(no);
+    let (gg, bg) = layer_norm_affine(ng);
+    nu * (&n * go + bo) + mu * (&n * gg + bg)
+}
+
+/// Indices (as a 1-d i64 tensor) where the boolean mask `m` (N) holds.
+fn where_(m: &Tensor) -> Tensor {
+    m.nonzero().squeeze_dim(-1)
+}
+
+/// A generalizable network and overfitted copies of it, ready to evaluate
+/// blends on one (possibly edited or mixed) part set.
+pub struct Blended<'a> {
+    general: &'a NeuFormNet,
+    overfits: Vec<&'a NeuFormNet>,
+    frames: CuboidFrames,
+    /// Part `i` belongs to overfitted network `sources[i]`.
+    sources: Tensor,
+    source_list: Vec<usize>,
+    general_kv: Vec<(Tensor, Tensor)>,
+    /// Per overfitted network, the keys and values of its memory of the
+    /// frozen latents.
+    overfit_kv: Vec<Vec<(Tensor, Tensor)>>,
+    /// Per overfitted network, per block.
+    terms: Vec<Vec<BlockTerms>>,
+}
+
+impl<'a> Blended<'a> {
+    /// `cuboids` (n, 12) is the part set being evaluated (edited or mixed),
+    /// `general_latents` (n, d) its latents by the generalizable network
+    /// (`p^P`), `frozen_latents` (n, d) the frozen latents of its parts
+    /// (`p_bar^{P_bar}`, each from its own shape), and `sources[i]` the
+    /// overfitted network of part `i`. All overfitted networks must be
+    /// copies of `general` (same config).
+    pub fn new(general: &'a NeuFormNet, overfits: Vec<&'a NeuFormNet>, cuboids: &Tensor, general_latents: &Tensor, frozen_latents: &Tensor, sources: &[usize]) -> Result<Self, String> {
+        let n = cuboids.size()[0];
+        if general_latents.size()[0] != n || frozen_latents.size()[0] != n || sources.len() as i64 != n {
+            return Err(format!("a part set of {n} cuboids needs {n} latents of each kind and {n} sources"));
+        }
+        if let Some(&s) = sources.iter().find(|&&s| s >= overfits.len()) {
+            return Err(format!("part source {s} names no overfitted network (there are {})", overfits.len()));
+        }
+        for o in &overfits {
+            if o.config != general.config {
+                return Err("an overfitted network's config differs from the generalizable one's".into());
+            }
+        }
+        tch::no_grad(|| {
+            let memory = general.query.memories(general_latents);
+            let general_kv = general.query.keys_values(general_latents);
+            let mut overfit_kv = Vec::new();
+            let mut terms = Vec::new();
+            for o in &overfits {
+                let memory_hat = o.query.memories(frozen_latents);
+                overfit_kv.push(o.query.keys_values(frozen_latents));
+                terms.push(o.query.blocks.iter().zip(&general.query.blocks).map(|(bo, bg)| BlockTerms::new(bo, bg, &memory_hat, &memory)).collect());
+            }
+            let idx: Vec<i64> = sources.iter().map(|&s| s as i64).collect();
+            Ok(Self {
+                general,
+                overfits,
+                frames: CuboidFrames::from_codes(cuboids),
+                sources: Tensor::from_slice(&idx).to(cuboids.device()),
+                source_list: sources.to_vec(),
+                general_kv,
+                overfit_kv,
+                terms,
+            })
+        })
+    }
+
+    pub fn parts(&self) -> usize {
+        self.source_list.len()
+    }
+
+    /// Occupancy logits (N) at world points `x` (N, 3) with blending
+    /// factors `lambda` (N) in [0, 1]: 0 the overfitted network, 1 the
+    /// generalizable one.
+    pub fn logits(&self, x: &Tensor, lambda: &Tensor, mode: BlendMode) -> Tensor {
+        tch::no_grad(|| match mode {
+            BlendMode::Parameters => self.logits_split(x, lambda, lambda),
+            BlendMode::QueryOnly => self.logits_split(x, lambda, &lambda.ones_like()),
+            BlendMode::OccupancyOnly => self.logits_split(x, &lambda.ones_like(), lambda),
+            BlendMode::Occupancy => {
+                let hat = self.logits_split(x, &lambda.zeros_like(), &lambda.zeros_like()).sigmoid();
+                let gen = self.logits_split(x, &lambda.ones_like(), &lambda.ones_like()).sigmoid();
+                let p: Tensor = (1.0 - lambda) * hat + lambda * gen;
+                let p = p.clamp(1e-7, 1.0 - 1e-7);
+                let q: Tensor = 1.0 - &p;
+                (&p / q).log()
+            }
+        })
+    }
+
+    /// Logits with separate factors for f^x (with weights and latents) and for f^o.
+    fn logits_split(&self, x: &Tensor, lambda_query: &Tensor, lambda_occupancy: &Tensor) -> Tensor {
+        let local = self.frames.local(x);
+        let sd = self.frames.signed_distance(&local);
+        let kernel = triweight(&sd, self.general.config.rho);
+        let nearest = sd.argmin(1, false);
+        let n = self.parts() as i64;
+        let one_hot = nearest.one_hot(n).to_kind(Kind::Float);
+        let lq = lambda_query.unsqueeze(-1);
+        let weights: Tensor = (1.0 - &lq) * &one_hot + &lq * &kernel;
+        let source = self.sources.index_select(0, &nearest);
+        let width = self.general.config.width;
+        let mut aggregated = Tensor::zeros([x.size()[0], width], (Kind::Float, x.device()));
+        let pure_general = lambda_query.ge(1.0);
+        let pure_overfit = lambda_query.le(0.0);
+        for i in 0..n {
+            let wi = weights.select(1, i);
+            let active = wi.gt(0.0);
+            let li = local.select(1, i);
+            let mut add = |idx: Tensor, q: Tensor| {
+                aggregated = aggregated.index_add(0, &idx, &(q * wi.index_select(0, &idx).unsqueeze(-1)));
+            };
+            let idx = where_(&active.logical_and(&pure_general));
+            if idx.size()[0] > 0 {
+                add(idx.shallow_clone(), self.general.query.forward(&li.index_select(0, &idx), i, &self.general_kv));
+            }
+            for k in 0..self.overfits.len() {
+                let mine = active.logical_and(&source.eq(k as i64)).logical_and(&pure_general.logical_not());
+                let idx = where_(&mine.logical_and(&pure_overfit));
+                if idx.size()[0] > 0 {
+                    add(idx.shallow_clone(), self.overfits[k].query.forward(&li.index_select(0, &idx), i, &self.overfit_kv[k]));
+                }
+                let idx = where_(&mine.logical_and(&pure_overfit.logical_not()));
+                if idx.size()[0] > 0 {
+                    let q = self.query_blended(k, i, &li.index_select(0, &idx), &lambda_query.index_select(0, &idx));
+                    add(idx.shallow_clone(), q);
+                }
+            }
+        }
+        let mut logits = Tensor::zeros([x.size()[0]], (Kind::Float, x.device()));
+        let gen_idx = where_(&lambda_occupancy.ge(1.0));
+        if gen_idx.size()[0] > 0 {
+            logits = logits.index_copy(0, &gen_idx, &self.general.occupancy.forward(&aggregated.index_select(0, &gen_idx)));
+        }
+        for k in 0..self.overfits.len() {
+            let mine = source.eq(k as i64).logical_and(&lambda_occupancy.lt(1.0));
+            let idx = where_(&mine.logical_and(&lambda_occupancy.le(0.0)));
+            let o = &self.overfits[k].occupancy;
+            if idx.size()[0] > 0 {
+                logits = logits.index_copy(0, &idx, &o.forward(&aggregated.index_select(0, &idx)));
+            }
+            let idx = where_(&mine.logical_and(&lambda_occupancy.gt(0.0)));
+            if idx.size()[0] > 0 {
+                let mu = lambda_occupancy.index_select(0, &idx).unsqueeze(-1);
+                let nu: Tensor = 1.0 - &mu;
+                let g = &self.general.occupancy;
+                let h = mix_linear(&o.a, &g.a, &aggregated.index_select(0, &idx), &nu, &mu).relu();
+                logits = logits.index_copy(0, &idx, &mix_linear(&o.b, &g.b, &h, &nu, &mu).squeeze_dim(-1));
+            }
+        }
+        logits
+    }
+
+    /// `q~_i(x)` of part `i` at local points (P, 3) whose factors `lambda`
+    /// (P) lie strictly between 0 and 1, blending overfitted network `k`.
+    fn query_blended(&self, k: usize, i: i64, local: &Tensor, lambda: &Tensor) -> Tensor {
+        let (go, gg) = (&self.overfits[k].query, &self.general.query);
+        let p = local.size()[0];
+        let mu = lambda.unsqueeze(-1);
+        let nu: Tensor = 1.0 - &mu;
+        let e = mix_linear(&go.encode, &gg.encode, local, &nu, &mu) * gg.w0;
+        let mut h = mix_linear(&go.mix, &gg.mix, &e.sin(), &nu, &mu);
+        let (nu1, mu1) = (nu.squeeze_dim(-1), lambda.shallow_clone());
+        // Polynomial bases: the cubic of the keys/values, the quadratic of the shift.
+        let cubic = Tensor::stack(&[&nu1 * &nu1 * &nu1, &nu1 * &nu1 * &mu1, &nu1 * &mu1 * &mu1, &mu1 * &mu1 * &mu1], 1); // (P, 4)
+        let quadratic = Tensor::stack(&[&nu1 * &nu1, &nu1 * &mu1, &mu1 * &mu1], 1); // (P, 3)
+        let variance_basis = Tensor::stack(&[&nu1 * &nu1, &nu1 * &mu1 * 2.0, &mu1 * &mu1], 1); // (P, 3)
+        for (b, (bo, bg)) in go.blocks.iter().zip(&gg.blocks).enumerate() {
+            let t = &self.terms[k][b];
+            let heads = bg.attention.heads;
+            let d = h.size()[1];
+            let dh = d / heads;
+            let n = t.keys.size()[2];
+            let var = variance_basis.matmul(&t.variance.select(1, i)); // (P, n)
+            let inv_std = (var + t.eps).rsqrt();
+            // Coefficient of term t for memory row j: cubic_t / std_j, (P, 4, n).
+            let coef = cubic.unsqueeze(-1) * inv_std.unsqueeze(1);
+            let hn = mix_layer_norm(&bo.norm_query, &bg.norm_query, &h, &nu, &mu);
+            let q = mix_linear(&bo.attention.q, &bg.attention.q, &hn, &nu, &mu).view([p, heads, dh]);
+            let keys = t.keys.select(1, i).reshape([4 * n, heads, dh]);
+            let values = t.values.select(1, i).reshape([4 * n, heads, dh]);
+            let raw = Tensor::einsum("phd,mhd->phm", &[q, keys], None::<i64>).reshape([p, heads, 4, n]);
+            let scores = (raw * coef.unsqueeze(1)).sum_dim_intlist([2i64].as_slice(), false, Kind::Float) / (dh as f64).sqrt();
+            let att = scores.softmax(-1, Kind::Float); // (P, heads, n)
+            let weighted = (att.unsqueeze(2) * coef.unsqueeze(1)).reshape([p, heads, 4 * n]);
+            let out = Tensor::einsum("phm,mhd->phd", &[weighted, values], None::<i64>).reshape([p, d]) + quadratic.matmul(&t.value_shift);
+            h = &h + mix_linear(&bo.attention.o, &bg.attention.o, &out, &nu, &mu);
+            let hn = mix_layer_norm(&bo.ffn.norm, &bg.ffn.norm, &h, &nu, &mu);
+            let a = mix_linear(&bo.ffn.a, &bg.ffn.a, &hn, &nu, &mu).gelu("none");
+            h = &h + mix_linear(&bo.ffn.b, &bg.ffn.b, &a, &nu, &mu);
+        }
+        mix_layer_norm(&go.norm_out, &gg.norm_out, &h, &nu, &mu)
+    }
+}

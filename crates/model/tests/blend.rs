@@ -1,0 +1,135 @@
+//! The blended evaluation (Eqs. 7-10) against a naive reference that builds
+//! the interpolated network for each point, on tiny random networks.
+
+use neuform_model::blend::{BlendMode, Blended};
+use neuform_model::network::{triweight, CuboidFrames, NeuFormNet, PartSet};
+use neuform_model::ModelConfig;
+use tch::{nn, Device, Kind, Tensor};
+
+fn tiny() -> ModelConfig {
+    ModelConfig { width: 32, encoder_layers: vec![16, 32], mixing_blocks: 2, query_blocks: 2, heads: 4, ffn_ratio: 2, occupancy_hidden: 32, positional_w0: 10.0, rho: 0.35, max_parts: 16 }
+}
+
+fn random_parts(n: i64, m: i64) -> PartSet {
+    let centers = Tensor::rand([n, 3], (Kind::Float, Device::Cpu)) * 1.2 - 0.6;
+    let sizes = Tensor::rand([n, 3], (Kind::Float, Device::Cpu)) * 0.4 + 0.1;
+    let rot = Tensor::randn([n, 6], (Kind::Float, Device::Cpu));
+    PartSet { cuboids: Tensor::cat(&[centers, sizes, rot], 1), points: Tensor::randn([n, m, 6], (Kind::Float, Device::Cpu)) }
+}
+
+/// A network whose every parameter is perturbed (zero-initialised residual
+/// outputs and unit LayerNorms would hide mistakes), and copies of it whose
+/// f^x and f^o are perturbed again, as overfitting would.
+fn networks(copies: usize) -> (nn::VarStore, NeuFormNet, Vec<(nn::VarStore, NeuFormNet)>) {
+    tch::manual_seed(7);
+    let vs = nn::VarStore::new(Device::Cpu);
+    let general = NeuFormNet::new(&vs.root(), &tiny());
+    tch::no_grad(|| {
+        for (_, mut v) in vs.variables() {
+            let _ = v.g_add_(&(v.randn_like() * 0.2));
+        }
+    });
+    let mut overfits = Vec::new();
+    for _ in 0..copies {
+        let mut ovs = nn::VarStore::new(Device::Cpu);
+        let o = NeuFormNet::new(&ovs.root(), &tiny());
+        ovs.copy(&vs).unwrap();
+        tch::no_grad(|| {
+            for (name, mut v) in ovs.variables() {
+                if name.starts_with("query.") || name.starts_with("occupancy.") {
+                    let _ = v.g_add_(&(v.randn_like() * 0.2));
+                }
+            }
+        });
+        overfits.push((ovs, o));
+    }
+    (vs, general, overfits)
+}
+
+/// The paper's definition, literally: for one point, a network whose f^x
+/// and f^o parameters are `(1 - l) theta_hat + l theta`, latents
+/// `(1 - l) p_bar + l p`, weights `(1 - l) w_nearest + l w_kernel`.
+#[allow(clippy::too_many_arguments)]
+fn naive(general_vs: &nn::VarStore, over_vs: &nn::VarStore, cuboids: &Tensor, gen_latents: &Tensor, frozen: &Tensor, x: &Tensor, lq: f64, lo: f64) -> f64 {
+    let vs = nn::VarStore::new(Device::Cpu);
+    let net = NeuFormNet::new(&vs.root(), &tiny());
+    let (g, o) = (general_vs.variables(), over_vs.variables());
+    tch::no_grad(|| {
+        for (name, mut v) in vs.variables() {
+            let l = if name.starts_with("query.") { lq } else if name.starts_with("occupancy.") { lo } else { 1.0 };
+            v.copy_(&(&o[&name] * (1.0 - l) + &g[&name] * l));
+        }
+        let latents = frozen * (1.0 - lq) + gen_latents * lq;
+        let ctx = net.context_from_latents(latents, cuboids);
+        let frames = CuboidFrames::from_codes(cuboids);
+        let local = frames.local(x);
+        let sd = frames.signed_distance(&local);
+        let one_hot = sd.argmin(1, false).one_hot(cuboids.size()[0]).to_kind(Kind::Float);
+        let w = one_hot * (1.0 - lq) + triweight(&sd, 0.35) * lq;
+        net.logits_with_weights(&ctx, &local, &w).double_value(&[0])
+    })
+}
+
+fn points_and_factors(count: i64) -> (Tensor, Vec<f64>) {
+    let x = Tensor::rand([count, 3], (Kind::Float, Device::Cpu)) * 1.6 - 0.8;
+    // Exact 0 and 1 (fast paths) and values between.
+    let lambda: Vec<f64> = (0..count).map(|k| match k % 5 { 0 => 0.0, 1 => 1.0, 2 => 0.5, 3 => 0.13, _ => 0.91 }).collect();
+    (x, lambda)
+}
+
+#[test]
+fn blended_evaluation_matches_the_interpolated_network() {
+    let (gvs, general, overfits) = networks(1);
+    let (ovs, over) = &overfits[0];
+    let parts = random_parts(5, 40);
+    let gen_latents = tch::no_grad(|| general.context(&parts).latents);
+    // Frozen latents of another configuration (the original one of an edit).
+    let frozen = tch::no_grad(|| general.context(&random_parts(5, 40)).latents);
+    let blended = Blended::new(&general, vec![over], &parts.cuboids, &gen_latents, &frozen, &[0; 5]).unwrap();
+    let (x, lambda) = points_and_factors(40);
+    let lt = Tensor::from_slice(&lambda).to_kind(Kind::Float);
+    for mode in [BlendMode::Parameters, BlendMode::QueryOnly, BlendMode::OccupancyOnly] {
+        let fast = blended.logits(&x, &lt, mode);
+        for (k, &l) in lambda.iter().enumerate() {
+            let (lq, lo) = match mode {
+                BlendMode::Parameters => (l, l),
+                BlendMode::QueryOnly => (l, 1.0),
+                _ => (1.0, l),
+            };
+            let reference = naive(&gvs, ovs, &parts.cuboids, &gen_latents, &frozen, &x.narrow(0, k as i64, 1), lq, lo);
+            let got = fast.double_value(&[k as i64]);
+            assert!((got - reference).abs() <= 1e-5 * reference.abs().max(1.0), "{mode:?} point {k}, lambda {l}: {got} vs {reference}");
+        }
+    }
+    // Direct occupancy blending mixes the two probabilities.
+    let occ = blended.logits(&x, &lt, BlendMode::Occupancy);
+    for (k, &l) in lambda.iter().enumerate() {
+        let xk = x.narrow(0, k as i64, 1);
+        let s = |lq: f64| 1.0 / (1.0 + (-naive(&gvs, ovs, &parts.cuboids, &gen_latents, &frozen, &xk, lq, lq)).exp());
+        let p = (1.0 - l) * s(0.0) + l * s(1.0);
+        let got = 1.0 / (1.0 + (-occ.double_value(&[k as i64])).exp());
+        assert!((got - p).abs() < 1e-5, "occupancy blend at point {k}: {got} vs {p}");
+    }
+}
+
+#[test]
+fn mixing_uses_the_overfitted_network_of_the_nearest_part() {
+    let (gvs, general, overfits) = networks(2);
+    let parts = random_parts(4, 40);
+    let gen_latents = tch::no_grad(|| general.context(&parts).latents);
+    let frozen = tch::no_grad(|| general.context(&random_parts(4, 40)).latents);
+    let sources = [0, 1, 1, 0];
+    let blended = Blended::new(&general, overfits.iter().map(|(_, n)| n).collect(), &parts.cuboids, &gen_latents, &frozen, &sources).unwrap();
+    let (x, lambda) = points_and_factors(30);
+    let lt = Tensor::from_slice(&lambda).to_kind(Kind::Float);
+    let fast = blended.logits(&x, &lt, BlendMode::Parameters);
+    let frames = CuboidFrames::from_codes(&parts.cuboids);
+    let nearest = frames.signed_distance(&frames.local(&x)).argmin(1, false);
+    for (k, &l) in lambda.iter().enumerate() {
+        let src = sources[nearest.int64_value(&[k as i64]) as usize];
+        let reference = naive(&gvs, &overfits[src].0, &parts.cuboids, &gen_latents, &frozen, &x.narrow(0, k as i64, 1), l, l);
+        let got = fast.double_value(&[k as i64]);
+        assert!((got - reference).abs() <= 1e-5 * reference.abs().max(1.0), "point {k}, lambda {l}, source {src}: {got} vs {reference}");
+    }
+    assert!(Blended::new(&general, vec![&overfits[0].1], &parts.cuboids, &gen_latents, &frozen, &sources).is_err(), "a source without a network must be refused");
+}
