@@ -3,6 +3,7 @@
 
 mod bench;
 mod data;
+mod method;
 mod model;
 
 use clap::{Parser, Subcommand};
@@ -33,6 +34,14 @@ enum Command {
     Train(model::TrainArgs),
     /// Reconstruct a prepared shape with a trained network (mesh + PNG).
     Reconstruct(model::ReconstructArgs),
+    /// Overfit the generalizable network to one prepared shape (f^x and f^o fine-tuned, part latents frozen).
+    Overfit(method::OverfitArgs),
+    /// Edit an overfitted shape (translate, scale, rotate parts) and write NeuForm's, the generalizable and the overfitted meshes with pictures.
+    Edit(method::EditArgs),
+    /// Put parts of other overfitted shapes in place of a shape's parts, blended as NeuForm does.
+    Mix(method::MixArgs),
+    /// The whole story on two procedural chairs with the shipped model: overfit, edit, swap a part; meshes, pictures and a report.
+    Demo(method::DemoArgs),
     /// Measure speed: winding numbers, hierarchical marching cubes, synthesis and preparation.
     Bench(bench::BenchArgs),
 }
@@ -49,6 +58,10 @@ fn main() {
         Command::Bench(b) => bench::run(b),
         Command::Train(a) => model::run_train(a),
         Command::Reconstruct(a) => model::run_reconstruct(a),
+        Command::Overfit(a) => method::run_overfit(a),
+        Command::Edit(a) => method::run_edit(a),
+        Command::Mix(a) => method::run_mix(a),
+        Command::Demo(a) => method::run_demo(a),
     };
     if let Err(e) = result {
         eprintln!("error: {e:#}");

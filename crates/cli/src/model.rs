@@ -3,15 +3,16 @@
 use anyhow::{bail, Context, Result};
 use clap::Args;
 use indicatif::{ProgressBar, ProgressStyle};
-use neuform_geometry::marching::{extract_hierarchical, BatchField, Grid, Hierarchy};
+use neuform_geometry::marching::BatchField;
+use neuform_method::output;
 use neuform_geometry::render::{render_sheet, write_png, Scene};
-use neuform_model::checkpoint::Checkpoint;
+use neuform_model::checkpoint::LoadedModel;
 use neuform_model::dataset::{load_dir, TrainShape};
 use neuform_model::network::{device, NeuFormNet, ShapeContext};
 use neuform_model::train::{train, Event};
 use neuform_model::{Config, ModelConfig, TrainConfig};
 use std::path::PathBuf;
-use tch::{nn, Kind, Tensor};
+use tch::{Kind, Tensor};
 
 #[derive(Args)]
 pub struct TrainArgs {
@@ -68,19 +69,9 @@ pub fn run_train(a: TrainArgs) -> Result<()> {
     Ok(())
 }
 
-/// A trained network with its weights.
-pub struct LoadedModel {
-    pub _vs: nn::VarStore,
-    pub net: NeuFormNet,
-    pub config: Config,
-}
-
+/// Loads a model folder, on the GPU when asked for and available.
 pub fn load_model(dir: &std::path::Path, cuda: bool) -> Result<LoadedModel> {
-    let ck = Checkpoint::open(dir).map_err(anyhow::Error::msg)?;
-    let mut vs = nn::VarStore::new(device(cuda));
-    let net = NeuFormNet::new(&vs.root(), &ck.config.model);
-    ck.load_weights(&mut vs).map_err(anyhow::Error::msg)?;
-    Ok(LoadedModel { _vs: vs, net, config: ck.config })
+    neuform_model::checkpoint::load_model(dir, device(cuda)).map_err(anyhow::Error::msg)
 }
 
 /// The network's occupancy as a field for marching cubes (negative inside:
@@ -142,24 +133,14 @@ pub fn run_reconstruct(a: ReconstructArgs) -> Result<()> {
     let shape = TrainShape::new(&prepared, m.net.query_device());
     let ctx = tch::no_grad(|| m.net.context(&shape.full_part_set()));
     let field = NetworkField { net: &m.net, ctx: &ctx };
-    let grid = Grid::cube(1.05, a.resolution);
-    let (mut mesh, stats) = extract_hierarchical(&field, grid, 0.0, Hierarchy { coarse_resolution: (a.resolution / 4).max(8), dilation: 1, lipschitz: None });
+    let (mut mesh, stats) = output::extract(&field, a.resolution);
     let secs = start.elapsed().as_secs_f64();
     if mesh.faces.is_empty() {
         bail!("the network predicts no inside for {}", prepared.id);
     }
-    // Colour by the nearest cuboid, as parts are defined.
-    mesh.face_parts = (0..mesh.faces.len())
-        .map(|f| {
-            let [p, q, r] = mesh.triangle(f);
-            let c = (p + q + r) / 3.0;
-            prepared.cuboids.iter().enumerate().map(|(i, b)| (i, b.signed_distance(c))).fold((0, f64::INFINITY), |a, b| if b.1 < a.1 { b } else { a }).0 as u32
-        })
-        .collect();
+    output::label_by_nearest(&mut mesh, &prepared.cuboids);
     std::fs::create_dir_all(&a.out)?;
-    for ext in ["obj", "ply", "glb"] {
-        neuform_geometry::io::write_mesh(&a.out.join(format!("reconstruction.{ext}")), &mesh)?;
-    }
+    output::write_formats(&a.out, "reconstruction", &mesh)?;
     let mut scene = Scene::default();
     scene.add_mesh_by_part(&mesh);
     write_png(&a.out.join("reconstruction.png"), &render_sheet(&scene, 320))?;

@@ -86,6 +86,15 @@ impl Cuboid {
         [self.center.x, self.center.y, self.center.z, self.size.x, self.size.y, self.size.z, r[0], r[1], r[2], r[3], r[4], r[5]]
     }
 
+    /// The cuboid a [`Cuboid::code`] describes.
+    pub fn from_code(c: [f64; 12]) -> Self {
+        Self {
+            center: DVec3::new(c[0], c[1], c[2]),
+            size: DVec3::new(c[3], c[4], c[5]),
+            rotation: Self::rotation_from_6d([c[6], c[7], c[8], c[9], c[10], c[11]]),
+        }
+    }
+
     /// Rebuilds a rotation from a 6-d code by Gram-Schmidt.
     pub fn rotation_from_6d(code: [f64; 6]) -> DMat3 {
         let a = DVec3::new(code[0], code[1], code[2]).normalize();

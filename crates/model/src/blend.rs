@@ -136,6 +136,9 @@ pub struct Blended<'a> {
     /// Part `i` belongs to overfitted network `sources[i]`.
     sources: Tensor,
     source_list: Vec<usize>,
+    /// Per part (n, 3): the overfitted side's local coordinates are the
+    /// generalizable side's times this (see [`Blended::new`]).
+    stretch: Tensor,
     general_kv: Vec<(Tensor, Tensor)>,
     /// Per overfitted network, the keys and values of its memory of the
     /// frozen latents.
@@ -151,10 +154,18 @@ impl<'a> Blended<'a> {
     /// (`p_bar^{P_bar}`, each from its own shape), and `sources[i]` the
     /// overfitted network of part `i`. All overfitted networks must be
     /// copies of `general` (same config).
-    pub fn new(general: &'a NeuFormNet, overfits: Vec<&'a NeuFormNet>, cuboids: &Tensor, general_latents: &Tensor, frozen_latents: &Tensor, sources: &[usize]) -> Result<Self, String> {
+    ///
+    /// `stretch` (n, 3) maps a part's local coordinates to those the
+    /// overfitted network knows: the frozen cuboid's size over the current
+    /// one, per local axis. An edit's transformation of a cuboid then
+    /// applies to the overfitted occupancy (paper: `sigma_hat_{P'}(x) =
+    /// sigma_hat_P(T_i^{-1}(x))`), while the generalizable network sees the
+    /// cuboid as it is; blended points take `(1 - lambda) x_hat + lambda x`,
+    /// like every other input of the blend.
+    pub fn new(general: &'a NeuFormNet, overfits: Vec<&'a NeuFormNet>, cuboids: &Tensor, general_latents: &Tensor, frozen_latents: &Tensor, sources: &[usize], stretch: &Tensor) -> Result<Self, String> {
         let n = cuboids.size()[0];
-        if general_latents.size()[0] != n || frozen_latents.size()[0] != n || sources.len() as i64 != n {
-            return Err(format!("a part set of {n} cuboids needs {n} latents of each kind and {n} sources"));
+        if general_latents.size()[0] != n || frozen_latents.size()[0] != n || sources.len() as i64 != n || stretch.size() != [n, 3] {
+            return Err(format!("a part set of {n} cuboids needs {n} latents of each kind, {n} sources and ({n}, 3) stretches"));
         }
         if let Some(&s) = sources.iter().find(|&&s| s >= overfits.len()) {
             return Err(format!("part source {s} names no overfitted network (there are {})", overfits.len()));
@@ -181,6 +192,7 @@ impl<'a> Blended<'a> {
                 frames: CuboidFrames::from_codes(cuboids),
                 sources: Tensor::from_slice(&idx).to(cuboids.device()),
                 source_list: sources.to_vec(),
+                stretch: stretch.shallow_clone(),
                 general_kv,
                 overfit_kv,
                 terms,
@@ -214,6 +226,7 @@ impl<'a> Blended<'a> {
     /// Logits with separate factors for f^x (with weights and latents) and for f^o.
     fn logits_split(&self, x: &Tensor, lambda_query: &Tensor, lambda_occupancy: &Tensor) -> Tensor {
         let local = self.frames.local(x);
+        let local_hat = &local * self.stretch.unsqueeze(0);
         let sd = self.frames.signed_distance(&local);
         let kernel = triweight(&sd, self.general.config.rho);
         let nearest = sd.argmin(1, false);
@@ -230,6 +243,7 @@ impl<'a> Blended<'a> {
             let wi = weights.select(1, i);
             let active = wi.gt(0.0);
             let li = local.select(1, i);
+            let li_hat = local_hat.select(1, i);
             let mut add = |idx: Tensor, q: Tensor| {
                 aggregated = aggregated.index_add(0, &idx, &(q * wi.index_select(0, &idx).unsqueeze(-1)));
             };
@@ -241,11 +255,13 @@ impl<'a> Blended<'a> {
                 let mine = active.logical_and(&source.eq(k as i64)).logical_and(&pure_general.logical_not());
                 let idx = where_(&mine.logical_and(&pure_overfit));
                 if idx.size()[0] > 0 {
-                    add(idx.shallow_clone(), self.overfits[k].query.forward(&li.index_select(0, &idx), i, &self.overfit_kv[k]));
+                    add(idx.shallow_clone(), self.overfits[k].query.forward(&li_hat.index_select(0, &idx), i, &self.overfit_kv[k]));
                 }
                 let idx = where_(&mine.logical_and(&pure_overfit.logical_not()));
                 if idx.size()[0] > 0 {
-                    let q = self.query_blended(k, i, &li.index_select(0, &idx), &lambda_query.index_select(0, &idx));
+                    let l = lambda_query.index_select(0, &idx).unsqueeze(-1);
+                    let mixed: Tensor = (1.0 - &l) * li_hat.index_select(0, &idx) + &l * li.index_select(0, &idx);
+                    let q = self.query_blended(k, i, &mixed, &l.squeeze_dim(-1));
                     add(idx.shallow_clone(), q);
                 }
             }

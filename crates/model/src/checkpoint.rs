@@ -122,3 +122,38 @@ impl Checkpoint {
         serde_json::from_value(value).map_err(|e| err(&spath, e))
     }
 }
+
+/// A trained network with its weights, ready for inference.
+pub struct LoadedModel {
+    pub vs: nn::VarStore,
+    pub net: crate::NeuFormNet,
+    pub config: Config,
+    pub dir: PathBuf,
+    /// [`content_hash`] of the weights: overfitted files name their model by it.
+    pub hash: String,
+}
+
+/// Loads a model folder (`model.safetensors` + `config.toml`) onto `device`.
+pub fn load_model(dir: &Path, device: tch::Device) -> Result<LoadedModel, String> {
+    let ck = Checkpoint::open(dir)?;
+    let mut vs = nn::VarStore::new(device);
+    let net = crate::NeuFormNet::new(&vs.root(), &ck.config.model);
+    ck.load_weights(&mut vs)?;
+    let hash = content_hash(&vs);
+    Ok(LoadedModel { vs, net, config: ck.config, dir: dir.to_path_buf(), hash })
+}
+
+/// A hash of the weights themselves (names, shapes and values, in name
+/// order), independent of how the file was written: FNV-1a 64, as hex.
+pub fn content_hash(vs: &nn::VarStore) -> String {
+    let mut acc = Vec::new();
+    for (name, t) in sorted_variables(vs) {
+        let t = t.to(tch::Device::Cpu).to_kind(tch::Kind::Float).contiguous();
+        let values: Vec<f32> = Vec::try_from(t.flatten(0, -1)).expect("a float tensor");
+        let mut bytes = name.into_bytes();
+        bytes.extend(t.size().iter().flat_map(|d| d.to_le_bytes()));
+        bytes.extend(values.iter().flat_map(|v| v.to_le_bytes()));
+        acc.extend_from_slice(&neuform_data::prepare::fnv1a(&bytes).to_le_bytes());
+    }
+    format!("{:016x}", neuform_data::prepare::fnv1a(&acc))
+}

@@ -1,0 +1,431 @@
+//! `neuform overfit`, `neuform edit`, `neuform mix` and `neuform demo`.
+
+use crate::data::progress;
+use crate::model::{load_model, shipped_model};
+use anyhow::{anyhow, bail, Context, Result};
+use clap::Args;
+use neuform_data::prepare::PreparedShape;
+use neuform_geometry::render::write_png;
+use neuform_geometry::TriMesh;
+use neuform_method::compose::{Composition, Placement, Swap, Variant};
+use neuform_method::edit::{EditFile, PartRef};
+use neuform_method::output;
+use neuform_method::overfit::{overfit, read_record, OverfitOptions, OverfitTarget, Overfitted};
+use neuform_method::{BlendMode, Policy};
+use neuform_model::checkpoint::LoadedModel;
+use serde::{Deserialize, Serialize};
+use std::path::{Path, PathBuf};
+use std::time::Instant;
+
+#[derive(Args)]
+pub struct OverfitArgs {
+    /// A prepared shape folder (`neuform data prepare`).
+    #[arg(long)]
+    shape: PathBuf,
+    /// The generalizable model. Default: the shipped one for the shape's category.
+    #[arg(long)]
+    model: Option<PathBuf>,
+    /// The overfitted file to write (safetensors).
+    #[arg(long)]
+    out: PathBuf,
+    /// Optimizer steps (4096 query points each).
+    #[arg(long, default_value_t = OverfitOptions::default().steps)]
+    steps: usize,
+    #[arg(long, default_value_t = OverfitOptions::default().learning_rate)]
+    learning_rate: f64,
+    #[arg(long)]
+    cuda: bool,
+}
+
+fn model_for(model: &Option<PathBuf>, category: &str, cuda: bool) -> Result<LoadedModel> {
+    let dir = model.clone().unwrap_or_else(|| shipped_model(category));
+    if !dir.join("model.safetensors").exists() {
+        bail!("no model at {} (train one with `neuform train`, or pass --model)", dir.display());
+    }
+    load_model(&dir, cuda)
+}
+
+/// Overfits with a progress bar; returns the result and its seconds.
+fn overfit_with_progress(general: &LoadedModel, shape: &PreparedShape, options: &OverfitOptions) -> Result<Overfitted> {
+    let target = OverfitTarget::from_prepared(shape, general.vs.device());
+    let bar = progress(options.steps as u64, &format!("overfit {}", shape.id));
+    let result = overfit(general, &target, options, |_, loss| {
+        bar.inc(1);
+        bar.set_message(format!("overfit {} loss {loss:.4}", shape.id));
+    })
+    .map_err(anyhow::Error::msg)?;
+    bar.finish_and_clear();
+    let r = &result.record;
+    tracing::info!(
+        "{}: {} steps in {:.1} s, IoU on non-joint training points {:.3} -> {:.3} ({} points, {} joint points left out)",
+        r.shape_id,
+        r.options.steps,
+        r.seconds,
+        r.iou_before,
+        r.iou_after,
+        r.training_points,
+        r.joint_points_left_out
+    );
+    Ok(result)
+}
+
+pub fn run_overfit(a: OverfitArgs) -> Result<()> {
+    let shape = neuform_data::prepare::load(&a.shape)?;
+    let general = model_for(&a.model, &shape.category, a.cuda)?;
+    let options = OverfitOptions { steps: a.steps, learning_rate: a.learning_rate, ..Default::default() };
+    let result = overfit_with_progress(&general, &shape, &options)?;
+    if let Some(parent) = a.out.parent() {
+        std::fs::create_dir_all(parent)?;
+    }
+    result.save(&a.out).map_err(anyhow::Error::msg)?;
+    tracing::info!("wrote {}", a.out.display());
+    Ok(())
+}
+
+/// Options shared by `edit` and `mix`.
+#[derive(Args, Clone)]
+pub struct ResultArgs {
+    /// The generalizable model. Default: the shipped one for the category of the overfitted shape.
+    #[arg(long)]
+    model: Option<PathBuf>,
+    /// Output folder.
+    #[arg(long)]
+    out: PathBuf,
+    /// Blending-field policy: all (the generalizable network at every joint) or changed (only near changed parts).
+    #[arg(long, default_value = "all")]
+    policy: String,
+    /// What is blended: parameters (NeuForm), query-only, occupancy-only, or occupancy (direct blending of the two fields).
+    #[arg(long, default_value = "parameters")]
+    mode: String,
+    /// Marching-cubes resolution.
+    #[arg(long, default_value_t = 128)]
+    resolution: usize,
+    #[arg(long)]
+    cuda: bool,
+}
+
+impl ResultArgs {
+    fn parsed(&self) -> Result<(Policy, BlendMode)> {
+        let policy = Policy::parse(&self.policy).ok_or_else(|| anyhow!("unknown --policy {:?}: expected all or changed", self.policy))?;
+        let mode = BlendMode::parse(&self.mode).ok_or_else(|| anyhow!("unknown --mode {:?}: expected parameters, query-only, occupancy-only or occupancy", self.mode))?;
+        if self.resolution < 16 || self.resolution > 1024 {
+            bail!("--resolution {} must lie between 16 and 1024", self.resolution);
+        }
+        Ok((policy, mode))
+    }
+}
+
+#[derive(Args)]
+pub struct EditArgs {
+    /// The overfitted file of the shape to edit (`neuform overfit`).
+    #[arg(long)]
+    overfit: PathBuf,
+    /// The edit file (TOML or JSON; see `neuform_method::edit` or the README).
+    #[arg(long)]
+    edit: PathBuf,
+    /// Optionally the prepared shape, to check that the overfitted file is its own.
+    #[arg(long)]
+    shape: Option<PathBuf>,
+    #[command(flatten)]
+    result: ResultArgs,
+}
+
+/// Loads the model an overfitted file names (or `model`) and the file.
+fn load_overfitted(path: &Path, model: &Option<PathBuf>, cuda: bool) -> Result<(LoadedModel, Overfitted)> {
+    let record = read_record(path).map_err(anyhow::Error::msg)?;
+    let general = model_for(model, &record.category, cuda)?;
+    let o = Overfitted::load(path, &general).map_err(anyhow::Error::msg)?;
+    Ok((general, o))
+}
+
+/// Timings and sizes of one written result.
+#[derive(Serialize, Deserialize, Debug, Default, Clone)]
+pub struct ResultReport {
+    pub parts: usize,
+    pub changed_parts: Vec<String>,
+    pub policy: String,
+    pub mode: String,
+    pub resolution: usize,
+    /// (variant, triangles, field evaluations, seconds)
+    pub meshes: Vec<(String, usize, usize, f64)>,
+    pub pictures_seconds: f64,
+}
+
+/// Extracts NeuForm's, the generalizable and the overfitted meshes of a
+/// composition and writes them with the pictures into `out`.
+fn write_result(c: &Composition, mode: BlendMode, resolution: usize, out: &Path) -> Result<(ResultReport, TriMesh)> {
+    std::fs::create_dir_all(out).with_context(|| format!("creating {}", out.display()))?;
+    let variants = [Variant::Generalizable, Variant::NeuForm(mode), Variant::Overfitted];
+    let mut meshes = Vec::new();
+    let mut report = ResultReport {
+        parts: c.cuboids.len(),
+        changed_parts: c.changed().iter().map(|&i| format!("{i} {}", c.names[i])).collect(),
+        policy: c.field.policy.name().into(),
+        mode: mode.name().into(),
+        resolution,
+        ..Default::default()
+    };
+    let bar = progress(variants.len() as u64, "extract");
+    for v in variants {
+        bar.set_message(format!("extract {}", v.name()));
+        let start = Instant::now();
+        let (mut mesh, stats) = output::extract(&c.field(v), resolution);
+        let secs = start.elapsed().as_secs_f64();
+        if mesh.faces.is_empty() {
+            bar.suspend(|| tracing::warn!("{}: the field has no inside", v.name()));
+        }
+        output::label_by_nearest(&mut mesh, &c.cuboids);
+        output::write_formats(out, v.name(), &mesh)?;
+        report.meshes.push((v.name().into(), mesh.faces.len(), stats.evaluations, secs));
+        bar.suspend(|| tracing::info!("{}: {} triangles, {} evaluations, {:.1} s", v.name(), mesh.faces.len(), stats.evaluations, secs));
+        meshes.push(mesh);
+        bar.inc(1);
+    }
+    bar.finish_and_clear();
+    let start = Instant::now();
+    write_png(&out.join("comparison.png"), &output::comparison_sheet(&[&meshes[0], &meshes[1], &meshes[2]], &c.cuboids, 320))?;
+    write_png(&out.join("lambda_surface.png"), &output::lambda_surface(&meshes[1], c, 320))?;
+    let center = c.focus();
+    write_png(&out.join("lambda_slices.png"), &output::lambda_slices(c, Variant::NeuForm(mode), center, 256))?;
+    report.pictures_seconds = start.elapsed().as_secs_f64();
+    neuform_geometry::write_atomic(&out.join("result.json"), &serde_json::to_vec_pretty(&report)?)?;
+    let neuform = meshes.swap_remove(1);
+    Ok((report, neuform))
+}
+
+pub fn run_edit(a: EditArgs) -> Result<()> {
+    let (policy, mode) = a.result.parsed()?;
+    let edits = EditFile::read(&a.edit)?;
+    let (general, o) = load_overfitted(&a.overfit, &a.result.model, a.result.cuda)?;
+    if let Some(s) = &a.shape {
+        let shape = neuform_data::prepare::load(s)?;
+        o.check_shape(&shape.id, &shape.cuboids).map_err(anyhow::Error::msg)?;
+    }
+    let (c, _) = Composition::edit(&general, &o, &edits, policy).map_err(anyhow::Error::msg)?;
+    let (report, _) = write_result(&c, mode, a.result.resolution, &a.result.out)?;
+    neuform_geometry::write_atomic(&a.result.out.join("edit.toml"), edits.to_toml().as_bytes())?;
+    tracing::info!("edited {} ({} changed parts) -> {}", o.record.shape_id, report.changed_parts.len(), a.result.out.display());
+    Ok(())
+}
+
+/// A mix recipe file: the recipient and its swaps.
+#[derive(Serialize, Deserialize, Debug, Clone)]
+#[serde(deny_unknown_fields)]
+pub struct MixRecipe {
+    pub recipient: PathBuf,
+    #[serde(rename = "swap")]
+    pub swaps: Vec<SwapEntry>,
+}
+
+#[derive(Serialize, Deserialize, Debug, Clone)]
+#[serde(deny_unknown_fields)]
+pub struct SwapEntry {
+    /// The donor's overfitted file.
+    pub donor: PathBuf,
+    /// The donor's parts (indices or names).
+    pub parts: Vec<PartRef>,
+    /// The recipient's parts they replace.
+    pub replace: Vec<PartRef>,
+    #[serde(default)]
+    pub placement: Placement,
+}
+
+#[derive(Args)]
+pub struct MixArgs {
+    /// A recipe file (TOML): `recipient = "a.safetensors"` and `[[swap]]`
+    /// tables with donor, parts, replace and placement (fit or donor).
+    #[arg(long, conflicts_with_all = ["recipient", "donor"])]
+    recipe: Option<PathBuf>,
+    /// The recipient's overfitted file (for one swap without a recipe).
+    #[arg(long)]
+    recipient: Option<PathBuf>,
+    /// The donor's overfitted file.
+    #[arg(long)]
+    donor: Option<PathBuf>,
+    /// The donor's parts, by name or index (comma-separated).
+    #[arg(long, value_delimiter = ',')]
+    parts: Vec<String>,
+    /// The recipient's parts they replace. Default: the same names as --parts.
+    #[arg(long, value_delimiter = ',')]
+    replace: Vec<String>,
+    /// fit (into the replaced parts' box) or donor (where they were in the donor).
+    #[arg(long, default_value = "fit")]
+    placement: String,
+    #[command(flatten)]
+    result: ResultArgs,
+}
+
+fn part_refs(v: &[String]) -> Vec<PartRef> {
+    v.iter().map(|s| s.trim().parse::<usize>().map(PartRef::Index).unwrap_or_else(|_| PartRef::Name(s.trim().to_string()))).collect()
+}
+
+impl MixArgs {
+    fn recipe(&self) -> Result<MixRecipe> {
+        if let Some(p) = &self.recipe {
+            let text = std::fs::read_to_string(p).with_context(|| format!("reading {}", p.display()))?;
+            return toml::from_str(&text).map_err(|e| anyhow!("{}: not a valid mix recipe: {e}", p.display()));
+        }
+        let (Some(recipient), Some(donor)) = (&self.recipient, &self.donor) else {
+            bail!("give --recipe FILE, or --recipient, --donor and --parts");
+        };
+        if self.parts.is_empty() {
+            bail!("--parts names the donor's parts to take");
+        }
+        let placement = Placement::parse(&self.placement).ok_or_else(|| anyhow!("unknown --placement {:?}: expected fit or donor", self.placement))?;
+        let replace = if self.replace.is_empty() { &self.parts } else { &self.replace };
+        Ok(MixRecipe { recipient: recipient.clone(), swaps: vec![SwapEntry { donor: donor.clone(), parts: part_refs(&self.parts), replace: part_refs(replace), placement }] })
+    }
+}
+
+pub fn run_mix(a: MixArgs) -> Result<()> {
+    let (policy, mode) = a.result.parsed()?;
+    let recipe = a.recipe()?;
+    let (general, recipient) = load_overfitted(&recipe.recipient, &a.result.model, a.result.cuda)?;
+    let donors: Vec<Overfitted> = recipe.swaps.iter().map(|s| Overfitted::load(&s.donor, &general).map_err(anyhow::Error::msg)).collect::<Result<_>>()?;
+    let swaps: Vec<Swap> = recipe.swaps.iter().zip(&donors).map(|(s, d)| Swap { donor: d, parts: s.parts.clone(), replace: s.replace.clone(), placement: s.placement }).collect();
+    let c = Composition::mix(&general, &recipient, &swaps, policy).map_err(anyhow::Error::msg)?;
+    write_result(&c, mode, a.result.resolution, &a.result.out)?;
+    neuform_geometry::write_atomic(&a.result.out.join("recipe.toml"), toml::to_string_pretty(&recipe)?.as_bytes())?;
+    tracing::info!("mixed into {} -> {}", recipient.record.shape_id, a.result.out.display());
+    Ok(())
+}
+
+#[derive(Args)]
+pub struct DemoArgs {
+    /// Output folder for everything the demo makes.
+    #[arg(long, default_value = "neuform-demo")]
+    out: PathBuf,
+    /// The chair to edit (a procedural seed; not one the shipped model was trained on).
+    #[arg(long, default_value_t = 7)]
+    seed: u64,
+    /// The chair that gives its back.
+    #[arg(long, default_value_t = 23)]
+    donor_seed: u64,
+    /// Overfitting steps per shape.
+    #[arg(long, default_value_t = OverfitOptions::default().steps)]
+    steps: usize,
+    /// Marching-cubes resolution.
+    #[arg(long, default_value_t = 128)]
+    resolution: usize,
+    #[arg(long)]
+    cuda: bool,
+}
+
+/// The demo's edit: longer legs (stretched down from their tops) and a taller back.
+pub const DEMO_EDIT: &str = r#"# Longer legs, stretched down from their tops.
+[[edit]]
+parts = ["leg"]
+scale = [1.0, 1.35, 1.0]
+pivot = "top"
+
+# A taller back, stretched up from its bottom.
+[[edit]]
+parts = ["chair_back"]
+scale = [1.0, 1.3, 1.0]
+pivot = "bottom"
+"#;
+
+pub fn run_demo(a: DemoArgs) -> Result<()> {
+    let total = Instant::now();
+    let out = &a.out;
+    std::fs::create_dir_all(out)?;
+    let mut timings: Vec<(String, f64)> = Vec::new();
+    let mut time = |what: &str, start: Instant| {
+        let s = start.elapsed().as_secs_f64();
+        tracing::info!("{what}: {s:.1} s");
+        timings.push((what.to_string(), s));
+    };
+
+    // 1. Two procedural chairs, prepared.
+    let start = Instant::now();
+    let mut shapes = Vec::new();
+    for seed in [a.seed, a.donor_seed] {
+        let dir = neuform_data::synth::synth_shape("chair", seed, &out.join("shapes"), 128)?;
+        let part_shape = neuform_data::partnet::read_shape(&dir)?;
+        let prepared = neuform_data::prepare::prepare_shape(&part_shape, &Default::default())?;
+        shapes.push(prepared);
+    }
+    time("synthesise and prepare two chairs", start);
+    let (shape, donor_shape) = (&shapes[0], &shapes[1]);
+    for (s, role) in [(shape, "recipient"), (donor_shape, "donor")] {
+        if !s.part_names.iter().any(|n| n == "chair_back") {
+            bail!("the {role} chair (seed {}) has no chair_back; pick another seed", if role == "donor" { a.donor_seed } else { a.seed });
+        }
+    }
+    if !shape.part_names.iter().any(|n| n == "leg") {
+        bail!("chair seed {} has no legs to stretch (its parts: {}); pick another --seed", a.seed, shape.part_names.join(", "));
+    }
+
+    // 2. The shipped model, and each chair overfitted.
+    let general = model_for(&None, "chair", a.cuda)?;
+    let options = OverfitOptions { steps: a.steps, ..Default::default() };
+    let start = Instant::now();
+    let o = overfit_with_progress(&general, shape, &options)?;
+    time(&format!("overfit {} ({} steps)", shape.id, a.steps), start);
+    o.save(&out.join(format!("{}.overfit.safetensors", shape.id))).map_err(anyhow::Error::msg)?;
+    let start = Instant::now();
+    let d = overfit_with_progress(&general, donor_shape, &options)?;
+    time(&format!("overfit {} ({} steps)", donor_shape.id, a.steps), start);
+    d.save(&out.join(format!("{}.overfit.safetensors", donor_shape.id))).map_err(anyhow::Error::msg)?;
+
+    // 3. Reconstruction, the edit and the part swap.
+    let start = Instant::now();
+    let c = Composition::unedited(&general, &o, Policy::All).map_err(anyhow::Error::msg)?;
+    let (recon, _) = write_result(&c, BlendMode::Parameters, a.resolution, &out.join("reconstruction"))?;
+    time("reconstruction: three meshes and pictures", start);
+    let start = Instant::now();
+    let edits: EditFile = toml::from_str(DEMO_EDIT).expect("the demo's edit parses");
+    neuform_geometry::write_atomic(&out.join("edit.toml"), DEMO_EDIT.as_bytes())?;
+    let (c, _) = Composition::edit(&general, &o, &edits, Policy::All).map_err(anyhow::Error::msg)?;
+    let (edit, _) = write_result(&c, BlendMode::Parameters, a.resolution, &out.join("edit"))?;
+    time("edit: three meshes and pictures", start);
+    let start = Instant::now();
+    let back = vec![PartRef::Name("chair_back".into())];
+    let swaps = [Swap { donor: &d, parts: back.clone(), replace: back, placement: Placement::Fit }];
+    let c = Composition::mix(&general, &o, &swaps, Policy::All).map_err(anyhow::Error::msg)?;
+    let (mix, _) = write_result(&c, BlendMode::Parameters, a.resolution, &out.join("mix"))?;
+    time("mix: three meshes and pictures", start);
+
+    // 4. Pictures of the inputs, and the report.
+    for s in &shapes {
+        let mut scene = neuform_geometry::render::Scene::default();
+        scene.add_mesh_by_part(&s.surface);
+        for cuboid in &s.cuboids {
+            scene.add_cuboid(cuboid, [90, 90, 90]);
+        }
+        write_png(&out.join(format!("{}.png", s.id)), &neuform_geometry::render::render_sheet(&scene, 320))?;
+    }
+    let report = demo_report(&a, shape, donor_shape, [&o, &d], [("reconstruction", &recon), ("edit", &edit), ("mix", &mix)], &timings, total.elapsed().as_secs_f64());
+    neuform_geometry::write_atomic(&out.join("report.md"), report.as_bytes())?;
+    tracing::info!("demo finished in {:.0} s: {}", total.elapsed().as_secs_f64(), out.join("report.md").display());
+    Ok(())
+}
+
+fn demo_report(a: &DemoArgs, shape: &PreparedShape, donor: &PreparedShape, overfits: [&Overfitted; 2], results: [(&str, &ResultReport); 3], timings: &[(String, f64)], total: f64) -> String {
+    use std::fmt::Write;
+    let mut s = String::new();
+    let _ = writeln!(s, "# NeuForm demo\n");
+    let _ = writeln!(s, "Chair `{}` (parts: {}) is overfitted, edited (longer legs, a taller back: `edit.toml`), and given the back of chair `{}` (parts: {}).\n", shape.id, shape.part_names.join(", "), donor.id, donor.part_names.join(", "));
+    let _ = writeln!(s, "Pictures of the inputs: `{}.png`, `{}.png` (surfaces with their cuboids).\n", shape.id, donor.id);
+    let _ = writeln!(s, "In each of `reconstruction/`, `edit/` and `mix/`: `generalizable.*`, `neuform.*` and `overfitted.*` (OBJ, PLY, GLB), `comparison.png` (columns: generalizable, NeuForm, overfitted; rows: three-quarter and side view), `lambda_surface.png` (NeuForm's surface coloured by the blending factor: blue = overfitted, red = generalizable) and `lambda_slices.png` (the field in three axis slices through the changed parts, the shape's inside darkened, its outline black).\n");
+    let _ = writeln!(s, "## Overfitting\n");
+    let _ = writeln!(s, "| shape | steps | seconds | IoU before | IoU after | training points | joint points left out |\n|---|---|---|---|---|---|---|");
+    for o in overfits {
+        let r = &o.record;
+        let _ = writeln!(s, "| {} | {} | {:.1} | {:.3} | {:.3} | {} | {} |", r.shape_id, r.options.steps, r.seconds, r.iou_before, r.iou_after, r.training_points, r.joint_points_left_out);
+    }
+    let _ = writeln!(s, "\nIoU on the non-joint training points: before = the generalizable network, after = the overfitted one.\n");
+    let _ = writeln!(s, "## Meshes (marching cubes at {}^3)\n", a.resolution);
+    let _ = writeln!(s, "| result | changed parts | variant | triangles | field evaluations | seconds |\n|---|---|---|---|---|---|");
+    for (name, r) in results {
+        for (v, tri, ev, secs) in &r.meshes {
+            let _ = writeln!(s, "| {name} | {} | {v} | {tri} | {ev} | {secs:.1} |", if r.changed_parts.is_empty() { "none".to_string() } else { r.changed_parts.join(", ") });
+        }
+    }
+    let _ = writeln!(s, "\n## Timings\n\n| step | seconds |\n|---|---|");
+    for (what, secs) in timings {
+        let _ = writeln!(s, "| {what} | {secs:.1} |");
+    }
+    let _ = writeln!(s, "| total | {total:.1} |");
+    s
+}

@@ -1,0 +1,179 @@
+//! The blending field `lambda(x)` (paper, Eq. 6): 1 where the generalizable
+//! network must decide (joints, and where the configuration changed), 0
+//! where the overfitted network is reliable.
+//!
+//! `lambda(x) = kappa(min over C in S of d(x, C))`, where `S` is a set of
+//! cuboids minus `C_min`, the edited cuboid nearest to `x`. The paper's
+//! equation and the sentence after it disagree about `S` (see
+//! `../shared/notes/paper-reading.md`); both readings are a [`Policy`].
+
+use glam::DVec3;
+use neuform_geometry::kernel::triweight;
+use neuform_geometry::Cuboid;
+
+/// Which cuboids make the set `S` of Eq. 6.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Policy {
+    /// Every cuboid of the original and the edited part set (an unchanged one
+    /// counts once): the generalizable network at every joint, edited or not.
+    All,
+    /// Only joints that involve a changed part (the changed cuboids at
+    /// their original and edited places, and every cuboid near a changed
+    /// one): with no edit, lambda is 0 everywhere.
+    Changed,
+}
+
+impl Policy {
+    pub fn parse(s: &str) -> Option<Self> {
+        match s {
+            "all" => Some(Policy::All),
+            "changed" => Some(Policy::Changed),
+            _ => None,
+        }
+    }
+
+    pub fn name(self) -> &'static str {
+        match self {
+            Policy::All => "all",
+            Policy::Changed => "changed",
+        }
+    }
+}
+
+/// The cuboids of an original and an edited (or mixed) part set, which of
+/// them changed, and which edited part is which original one.
+///
+/// `C_min`, the edited cuboid nearest to `x`, is left out of `S` together
+/// with its own original place. Eq. 6 read literally keeps the original
+/// place, so that wherever a scaled or slightly moved part overlaps where it
+/// was, lambda is 1 and the part loses the overfitted detail the method is
+/// for (the paper's teaser keeps the edited backrest's detail); a point near
+/// only one part, edited or not, is one where "the overfitted occupancy
+/// undergoes the same transformation as the nearest cuboid", which is the
+/// paper's stated reason for using it there.
+#[derive(Clone, Debug)]
+pub struct BlendingField {
+    original: Vec<Cuboid>,
+    original_changed: Vec<bool>,
+    edited: Vec<Cuboid>,
+    /// `origin[i] = Some(j)`: edited part `i` is original part `j` (changed
+    /// or not); `None`: it came from elsewhere (a donor shape).
+    origin: Vec<Option<usize>>,
+    edited_changed: Vec<bool>,
+    pub policy: Policy,
+    pub rho: f64,
+}
+
+impl BlendingField {
+    /// `changed[i]` says whether edited part `i` differs from its origin (a
+    /// part without origin always counts as changed). An original part is
+    /// changed unless an unchanged edited part comes from it.
+    pub fn new(original: &[Cuboid], edited: &[Cuboid], origin: &[Option<usize>], changed: &[bool], policy: Policy, rho: f64) -> Self {
+        assert!(edited.len() == origin.len() && edited.len() == changed.len(), "one origin and one changed flag per edited part");
+        let kept: std::collections::HashSet<usize> = origin.iter().zip(changed).filter(|(_, &c)| !c).filter_map(|(o, _)| *o).collect();
+        Self {
+            original: original.to_vec(),
+            original_changed: (0..original.len()).map(|j| !kept.contains(&j)).collect(),
+            edited: edited.to_vec(),
+            origin: origin.to_vec(),
+            edited_changed: origin.iter().zip(changed).map(|(o, &c)| c || o.is_none()).collect(),
+            policy,
+            rho,
+        }
+    }
+
+    /// The field of an unedited shape.
+    pub fn unedited(cuboids: &[Cuboid], policy: Policy, rho: f64) -> Self {
+        let origin: Vec<Option<usize>> = (0..cuboids.len()).map(Some).collect();
+        Self::new(cuboids, cuboids, &origin, &vec![false; cuboids.len()], policy, rho)
+    }
+
+    /// `lambda(x)` in [0, 1].
+    pub fn lambda(&self, x: DVec3) -> f64 {
+        let d: Vec<f64> = self.edited.iter().map(|c| c.signed_distance(x)).collect();
+        let Some(nearest) = (0..d.len()).min_by(|&a, &b| d[a].total_cmp(&d[b])) else { return 0.0 };
+        let mut best = f64::INFINITY;
+        for (i, &di) in d.iter().enumerate() {
+            // `changed`: a joint counts when either of its two parts changed.
+            if i != nearest && (self.policy == Policy::All || self.edited_changed[i] || self.edited_changed[nearest]) {
+                best = best.min(di);
+            }
+        }
+        for (j, c) in self.original.iter().enumerate() {
+            if self.original_changed[j] && self.origin[nearest] != Some(j) {
+                best = best.min(c.signed_distance(x));
+            }
+        }
+        if best.is_finite() { triweight(best, self.rho) } else { 0.0 }
+    }
+
+    /// Joint regions, as the metrics split them: `lambda >= 0.5`.
+    pub fn is_joint(&self, x: DVec3) -> bool {
+        self.lambda(x) >= 0.5
+    }
+
+    /// Whether any cuboid changed (with [`Policy::Changed`], lambda is 0 otherwise).
+    pub fn has_changes(&self) -> bool {
+        self.original_changed.iter().chain(&self.edited_changed).any(|&c| c)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn two_boxes() -> Vec<Cuboid> {
+        // Two unit cubes side by side along x, a gap of 0.1 between them.
+        vec![Cuboid::axis_aligned(DVec3::new(-0.55, 0.0, 0.0), DVec3::ONE), Cuboid::axis_aligned(DVec3::new(0.55, 0.0, 0.0), DVec3::ONE)]
+    }
+
+    #[test]
+    fn unedited_all_policy_is_the_kernel_of_the_second_nearest_cuboid() {
+        let c = two_boxes();
+        let f = BlendingField::unedited(&c, Policy::All, 0.35);
+        // At the gap's middle both cuboids are 0.05 away: kappa(0.05).
+        let x = DVec3::new(0.0, 0.0, 0.0);
+        assert!((f.lambda(x) - triweight(0.05, 0.35)).abs() < 1e-12);
+        // Deep inside the left cube, the right one is 0.6 away: beyond rho.
+        assert_eq!(f.lambda(DVec3::new(-0.7, 0.0, 0.0)), 0.0);
+        // A hand-computed case: at x = -0.2 (inside the left cube, 0.25 from
+        // the right one), lambda = (1 - (0.25/0.35)^2)^3.
+        let t: f64 = 0.25 / 0.35;
+        assert!((f.lambda(DVec3::new(-0.2, 0.0, 0.0)) - (1.0 - t * t).powi(3)).abs() < 1e-12);
+        assert!(f.is_joint(DVec3::new(0.0, 0.0, 0.0)));
+        assert!(!f.is_joint(DVec3::new(-0.2, 0.0, 0.0)), "kappa(0.25) = {}", f.lambda(DVec3::new(-0.2, 0.0, 0.0)));
+        // The changed policy with no edit is 0 everywhere.
+        let g = BlendingField::unedited(&c, Policy::Changed, 0.35);
+        assert_eq!(g.lambda(x), 0.0);
+        assert!(!g.has_changes());
+    }
+
+    #[test]
+    fn a_moved_cuboid_calls_the_generalizable_network_where_it_was_and_is() {
+        let c = two_boxes();
+        let moved = vec![c[0], c[1].translated(DVec3::new(0.0, 2.0, 0.0))];
+        let f = BlendingField::new(&c, &moved, &[Some(0), Some(1)], &[false, true], Policy::Changed, 0.35);
+        assert!(f.has_changes());
+        // Where the right cube used to be (now empty), lambda is 1.
+        assert_eq!(f.lambda(DVec3::new(0.55, 0.0, 0.0)), 1.0);
+        // Inside the moved cube, its old place is far, and it is nearest to itself: 0.
+        assert_eq!(f.lambda(DVec3::new(0.55, 2.2, 0.0)), 0.0);
+        // Deep in the untouched left cube, nothing changed nearby: 0.
+        assert_eq!(f.lambda(DVec3::new(-0.9, 0.0, 0.0)), 0.0);
+        // A part stretched where it was keeps its own (overfitted) inside:
+        // its original place is not held against it.
+        let stretched = vec![c[0], Cuboid { size: DVec3::new(1.0, 1.6, 1.0), ..c[1] }];
+        let g = BlendingField::new(&c, &stretched, &[Some(0), Some(1)], &[false, true], Policy::Changed, 0.35);
+        assert_eq!(g.lambda(DVec3::new(0.9, 0.0, 0.0)), 0.0);
+        // Near its joint with the other cube, the generalizable network decides.
+        assert!(g.lambda(DVec3::new(0.1, 0.0, 0.0)) > 0.5);
+        // A donor's part standing in for the right cube keeps its inside; a
+        // part with no origin does not (the right cube's place counts there).
+        let donor = vec![c[0], Cuboid::axis_aligned(DVec3::new(0.55, 0.0, 0.0), DVec3::splat(0.5))];
+        let m = BlendingField::new(&c, &donor, &[Some(0), Some(1)], &[false, true], Policy::Changed, 0.35);
+        assert_eq!(m.lambda(DVec3::new(0.6, 0.0, 0.0)), 0.0);
+        let m = BlendingField::new(&c, &donor, &[Some(0), None], &[false, true], Policy::Changed, 0.35);
+        assert_eq!(m.lambda(DVec3::new(0.6, 0.0, 0.0)), 1.0);
+    }
+}

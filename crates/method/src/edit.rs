@@ -1,0 +1,368 @@
+//! Edits of a part set (paper, "Shape editing": modify cuboid parameters):
+//! translate, scale and rotate (rotation goes beyond the paper) parts named
+//! by index or PartNet name, optionally with their mirror partners, read
+//! from a TOML or JSON file.
+//!
+//! ```toml
+//! [[edit]]
+//! parts = ["leg"]            # every part named "leg"; or indices: [1, 2]
+//! scale = [1.0, 1.4, 1.0]    # world axes, applied along each cuboid's nearest axis
+//! pivot = "top"              # "center" (default), "top", "bottom", or [x, y, z]
+//!
+//! [[edit]]
+//! parts = [9]
+//! translate = [0.0, 0.05, 0.0]
+//! rotate = { axis = [1.0, 0.0, 0.0], degrees = 10.0 }
+//! symmetric = true           # also edit the mirror partner (x -> -x) the mirrored way
+//! ```
+//!
+//! Within one edit the order is scale, then rotate, then translate, about
+//! each part's own pivot. Edits apply in file order.
+
+use glam::{DAffine3, DMat3, DVec3};
+use neuform_geometry::Cuboid;
+use serde::{Deserialize, Serialize};
+use std::path::Path;
+
+#[derive(Debug, thiserror::Error)]
+pub enum EditError {
+    #[error("{0}")]
+    Invalid(String),
+    #[error("{path}: {message}")]
+    File { path: String, message: String },
+}
+
+/// A part named by its index in the part set or by its PartNet name (all
+/// parts of that name).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(untagged)]
+pub enum PartRef {
+    Index(usize),
+    Name(String),
+}
+
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(untagged)]
+pub enum Pivot {
+    Named(String),
+    Point([f64; 3]),
+}
+
+impl Default for Pivot {
+    fn default() -> Self {
+        Pivot::Named("center".into())
+    }
+}
+
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Rotation {
+    pub axis: [f64; 3],
+    pub degrees: f64,
+}
+
+/// One edit of one or more parts.
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Edit {
+    pub parts: Vec<PartRef>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub translate: Option<[f64; 3]>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub scale: Option<[f64; 3]>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub rotate: Option<Rotation>,
+    #[serde(default)]
+    pub pivot: Pivot,
+    #[serde(default)]
+    pub symmetric: bool,
+}
+
+/// An edit file: a list of edits.
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct EditFile {
+    #[serde(default, rename = "edit")]
+    pub edits: Vec<Edit>,
+}
+
+impl EditFile {
+    /// Reads a `.toml` or `.json` edit file.
+    pub fn read(path: &Path) -> Result<Self, EditError> {
+        let file = |message: String| EditError::File { path: path.display().to_string(), message };
+        let text = std::fs::read_to_string(path).map_err(|e| file(e.to_string()))?;
+        let parsed = if path.extension().is_some_and(|e| e == "json") {
+            serde_json::from_str(&text).map_err(|e| file(format!("not a valid edit file: {e}")))?
+        } else {
+            toml::from_str(&text).map_err(|e| file(format!("not a valid edit file: {e}")))?
+        };
+        Ok(parsed)
+    }
+
+    pub fn to_toml(&self) -> String {
+        toml::to_string_pretty(self).expect("edits serialise")
+    }
+
+    /// Applies the edits to `cuboids` (named `names`), checking everything
+    /// first: a missing part, a scale of zero or less, a NaN or a zero
+    /// rotation axis is an error before any work.
+    pub fn apply(&self, cuboids: &[Cuboid], names: &[String]) -> Result<EditedParts, EditError> {
+        let mut current = cuboids.to_vec();
+        for (k, e) in self.edits.iter().enumerate() {
+            let invalid = |m: String| EditError::Invalid(format!("edit {}: {m}", k + 1));
+            e.validate().map_err(invalid)?;
+            let mut selected = resolve(&e.parts, names).map_err(invalid)?;
+            let mut mirrored = Vec::new();
+            if e.symmetric {
+                for &i in &selected {
+                    let j = mirror_partner(&current, i).ok_or_else(|| invalid(format!("part {i} ({}) has no mirror partner across x = 0", names[i])))?;
+                    if j != i && !selected.contains(&j) && !mirrored.contains(&j) {
+                        mirrored.push(j);
+                    }
+                }
+            }
+            selected.sort_unstable();
+            for &i in &selected {
+                current[i] = e.transform(&current[i], false);
+            }
+            for &j in &mirrored {
+                current[j] = e.transform(&current[j], true);
+            }
+        }
+        let changed = current.iter().zip(cuboids).map(|(a, b)| !same_cuboid(a, b)).collect();
+        let maps = cuboids.iter().zip(&current).map(|(a, b)| a.affine_to(b)).collect();
+        Ok(EditedParts { cuboids: current, changed, maps })
+    }
+}
+
+/// The result of edits: the new cuboids, which parts changed, and the map of each part's geometry (local
+/// frame to local frame), with which the exact edited ground truth of a
+/// procedural shape is made.
+#[derive(Clone, Debug)]
+pub struct EditedParts {
+    pub cuboids: Vec<Cuboid>,
+    pub changed: Vec<bool>,
+    pub maps: Vec<DAffine3>,
+}
+
+impl EditedParts {
+    pub fn changed_parts(&self) -> Vec<usize> {
+        (0..self.changed.len()).filter(|&i| self.changed[i]).collect()
+    }
+}
+
+fn same_cuboid(a: &Cuboid, b: &Cuboid) -> bool {
+    (a.center - b.center).abs().max_element() < 1e-9 && (a.size - b.size).abs().max_element() < 1e-9 && (a.rotation - b.rotation).abs().to_cols_array().iter().all(|v| *v < 1e-9)
+}
+
+/// The parts `refs` name; an error for an index out of range or a name no part has.
+pub fn resolve(refs: &[PartRef], names: &[String]) -> Result<Vec<usize>, String> {
+    if refs.is_empty() {
+        return Err("no parts named".into());
+    }
+    let mut out = Vec::new();
+    for r in refs {
+        match r {
+            PartRef::Index(i) if *i < names.len() => out.push(*i),
+            PartRef::Index(i) => return Err(format!("part {i} does not exist (the shape has {} parts: 0 to {})", names.len(), names.len().saturating_sub(1))),
+            PartRef::Name(n) => {
+                let found: Vec<usize> = names.iter().enumerate().filter(|(_, m)| *m == n).map(|(i, _)| i).collect();
+                if found.is_empty() {
+                    let mut known: Vec<&String> = names.iter().collect();
+                    known.sort();
+                    known.dedup();
+                    return Err(format!("no part is named {n:?} (the shape's parts: {})", known.iter().map(|s| s.as_str()).collect::<Vec<_>>().join(", ")));
+                }
+                out.extend(found);
+            }
+        }
+    }
+    out.sort_unstable();
+    out.dedup();
+    Ok(out)
+}
+
+/// The part whose cuboid is the mirror image (x -> -x) of part `i`'s: the
+/// nearest mirrored centre with a similar size, or `i` itself when it
+/// straddles the plane.
+pub fn mirror_partner(cuboids: &[Cuboid], i: usize) -> Option<usize> {
+    let c = &cuboids[i];
+    let m = DVec3::new(-c.center.x, c.center.y, c.center.z);
+    let scale = c.size.max_element().max(1e-6);
+    let sorted = |s: DVec3| {
+        let mut v = s.to_array();
+        v.sort_by(f64::total_cmp);
+        DVec3::from_array(v)
+    };
+    cuboids
+        .iter()
+        .enumerate()
+        .map(|(j, d)| (j, (d.center - m).length() / scale + (sorted(d.size) - sorted(c.size)).abs().max_element() / scale))
+        .filter(|&(_, cost)| cost < 0.25)
+        .min_by(|a, b| a.1.total_cmp(&b.1))
+        .map(|(j, _)| j)
+}
+
+/// `c` scaled by the world-axis factors `s` about `pivot`. A world-axis
+/// scale keeps a rotated box a box only along its own axes: each local axis
+/// takes the factor of the world axis it is nearest to.
+pub fn scale_about(c: &Cuboid, pivot: DVec3, s: DVec3) -> Cuboid {
+    let mut local = [1.0; 3];
+    for (k, f) in local.iter_mut().enumerate() {
+        let axis = c.rotation.col(k).abs();
+        *f = if axis.x >= axis.y && axis.x >= axis.z { s.x } else if axis.y >= axis.z { s.y } else { s.z };
+    }
+    Cuboid { center: pivot + (c.center - pivot) * s, size: c.size * DVec3::from_array(local), rotation: c.rotation }
+}
+
+const MIRROR: DVec3 = DVec3::new(-1.0, 1.0, 1.0);
+
+impl Edit {
+    fn validate(&self) -> Result<(), String> {
+        let finite = |v: &[f64]| v.iter().all(|x| x.is_finite());
+        if self.translate.is_none() && self.scale.is_none() && self.rotate.is_none() {
+            return Err("nothing to do: give translate, scale or rotate".into());
+        }
+        if let Some(t) = self.translate {
+            if !finite(&t) {
+                return Err(format!("translate {t:?} is not finite"));
+            }
+        }
+        if let Some(s) = self.scale {
+            if !finite(&s) || s.iter().any(|&x| x <= 0.0) {
+                return Err(format!("scale {s:?} must be finite and greater than 0"));
+            }
+            if s.iter().any(|&x| !(1e-3..=1e3).contains(&x)) {
+                return Err(format!("scale {s:?} is absurd (allowed: 0.001 to 1000)"));
+            }
+        }
+        if let Some(r) = &self.rotate {
+            if !finite(&r.axis) || !r.degrees.is_finite() || DVec3::from_array(r.axis).length() < 1e-9 {
+                return Err(format!("rotate needs a finite, non-zero axis and finite degrees (got axis {:?}, {} degrees)", r.axis, r.degrees));
+            }
+        }
+        match &self.pivot {
+            Pivot::Named(n) if !["center", "top", "bottom"].contains(&n.as_str()) => Err(format!("pivot {n:?}: expected \"center\", \"top\", \"bottom\" or [x, y, z]")),
+            Pivot::Point(p) if !finite(p) => Err(format!("pivot {p:?} is not finite")),
+            _ => Ok(()),
+        }
+    }
+
+    fn pivot_of(&self, c: &Cuboid, mirrored: bool) -> DVec3 {
+        let k = c.corners();
+        let (lo, hi) = k.iter().fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), p| (lo.min(p.y), hi.max(p.y)));
+        match &self.pivot {
+            Pivot::Named(n) if n == "top" => DVec3::new(c.center.x, hi, c.center.z),
+            Pivot::Named(n) if n == "bottom" => DVec3::new(c.center.x, lo, c.center.z),
+            Pivot::Point(p) if mirrored => DVec3::from_array(*p) * MIRROR,
+            Pivot::Point(p) => DVec3::from_array(*p),
+            _ => c.center,
+        }
+    }
+
+    /// The edited cuboid; `mirrored` applies the mirror image of the edit.
+    fn transform(&self, c: &Cuboid, mirrored: bool) -> Cuboid {
+        let pivot = self.pivot_of(c, mirrored);
+        let mut out = *c;
+        if let Some(s) = self.scale {
+            out = scale_about(&out, pivot, DVec3::from_array(s));
+        }
+        if let Some(r) = &self.rotate {
+            let mut axis = DVec3::from_array(r.axis).normalize();
+            let mut angle = r.degrees.to_radians();
+            if mirrored {
+                // Reflection conjugates a rotation into the mirrored axis, reversed.
+                axis *= MIRROR;
+                angle = -angle;
+            }
+            let rot = DMat3::from_axis_angle(axis, angle);
+            out = Cuboid { center: pivot + rot * (out.center - pivot), size: out.size, rotation: rot * out.rotation };
+        }
+        if let Some(t) = self.translate {
+            let t = DVec3::from_array(t);
+            out = out.translated(if mirrored { t * MIRROR } else { t });
+        }
+        out
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn chair() -> (Vec<Cuboid>, Vec<String>) {
+        let b = |c: [f64; 3], s: [f64; 3]| Cuboid::axis_aligned(DVec3::from_array(c), DVec3::from_array(s));
+        let cuboids = vec![
+            b([0.0, 0.0, 0.0], [1.0, 0.1, 1.0]),
+            b([-0.4, -0.5, -0.4], [0.1, 0.9, 0.1]),
+            b([0.4, -0.5, -0.4], [0.1, 0.9, 0.1]),
+            b([-0.45, 0.3, 0.0], [0.08, 0.4, 0.8]),
+            b([0.45, 0.3, 0.0], [0.08, 0.4, 0.8]),
+        ];
+        let names = ["chair_seat", "leg", "leg", "chair_arm", "chair_arm"].map(String::from).to_vec();
+        (cuboids, names)
+    }
+
+    #[test]
+    fn names_select_every_part_of_that_name_and_bad_references_are_refused() {
+        let (_, names) = chair();
+        assert_eq!(resolve(&[PartRef::Name("leg".into())], &names).unwrap(), vec![1, 2]);
+        assert_eq!(resolve(&[PartRef::Index(0), PartRef::Name("leg".into())], &names).unwrap(), vec![0, 1, 2]);
+        let e = resolve(&[PartRef::Name("armrest".into())], &names).unwrap_err();
+        assert!(e.contains("armrest") && e.contains("chair_arm"), "{e}");
+        assert!(resolve(&[PartRef::Index(5)], &names).unwrap_err().contains("does not exist"));
+    }
+
+    #[test]
+    fn scaling_legs_from_the_top_keeps_their_tops_and_stretches_their_maps() {
+        let (c, names) = chair();
+        let file: EditFile = toml::from_str("[[edit]]\nparts = [\"leg\"]\nscale = [1.0, 1.5, 1.0]\npivot = \"top\"\n").unwrap();
+        let e = file.apply(&c, &names).unwrap();
+        assert_eq!(e.changed_parts(), vec![1, 2]);
+        assert!(!e.changed[0]);
+        for i in [1, 2] {
+            let top = |q: &Cuboid| q.corners().iter().map(|p| p.y).fold(f64::NEG_INFINITY, f64::max);
+            let bottom = |q: &Cuboid| q.corners().iter().map(|p| p.y).fold(f64::INFINITY, f64::min);
+            assert!((top(&e.cuboids[i]) - top(&c[i])).abs() < 1e-12);
+            assert!((bottom(&e.cuboids[i]) - (top(&c[i]) - 1.5 * 0.9)).abs() < 1e-12);
+            // The part's geometry map carries the old bottom to the new one.
+            let old_bottom = DVec3::new(c[i].center.x, bottom(&c[i]), c[i].center.z);
+            let new_bottom = e.maps[i].transform_point3(old_bottom);
+            assert!((new_bottom.y - bottom(&e.cuboids[i])).abs() < 1e-12);
+        }
+    }
+
+    #[test]
+    fn symmetric_edits_move_the_mirror_partner_the_mirrored_way() {
+        let (c, names) = chair();
+        let file: EditFile = toml::from_str("[[edit]]\nparts = [3]\ntranslate = [-0.1, 0.05, 0.0]\nrotate = { axis = [0.0, 0.0, 1.0], degrees = 10.0 }\nsymmetric = true\n").unwrap();
+        let e = file.apply(&c, &names).unwrap();
+        assert_eq!(e.changed_parts(), vec![3, 4]);
+        let (a, b) = (&e.cuboids[3], &e.cuboids[4]);
+        assert!((a.center * MIRROR - b.center).length() < 1e-12, "{:?} vs {:?}", a.center, b.center);
+        // Every corner of one is the mirror image of a corner of the other.
+        for p in a.corners() {
+            assert!(b.corners().iter().any(|q| (p * MIRROR - *q).length() < 1e-9));
+        }
+    }
+
+    #[test]
+    fn bad_edits_are_errors_before_any_work() {
+        let (c, names) = chair();
+        for (text, needle) in [
+            ("[[edit]]\nparts = [\"armrest\"]\ntranslate = [0.0, 0.1, 0.0]\n", "armrest"),
+            ("[[edit]]\nparts = [0]\nscale = [1.0, 0.0, 1.0]\n", "greater than 0"),
+            ("[[edit]]\nparts = [0]\nscale = [1.0, -2.0, 1.0]\n", "greater than 0"),
+            ("[[edit]]\nparts = [0]\nscale = [1.0, 1e9, 1.0]\n", "absurd"),
+            ("[[edit]]\nparts = [0]\ntranslate = [nan, 0.0, 0.0]\n", "finite"),
+            ("[[edit]]\nparts = [0]\n", "nothing to do"),
+            ("[[edit]]\nparts = [0]\nrotate = { axis = [0.0, 0.0, 0.0], degrees = 5.0 }\n", "axis"),
+            ("[[edit]]\nparts = [1]\ntranslate = [0.0, 0.1, 0.0]\npivot = \"middle\"\n", "pivot"),
+        ] {
+            let file: EditFile = toml::from_str(text).unwrap();
+            let err = file.apply(&c, &names).unwrap_err().to_string();
+            assert!(err.contains(needle), "{text}: {err}");
+        }
+        assert!(toml::from_str::<EditFile>("[[edit]]\nparts = [0]\nmove = [1, 2, 3]\n").is_err(), "unknown keys are refused");
+    }
+}

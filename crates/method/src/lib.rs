@@ -1,0 +1,17 @@
+//! The NeuForm method on top of the networks: overfitting one shape
+//! ([`overfit`]), the blending field ([`blending_field`]), edits ([`edit`]),
+//! compositions of edited or mixed parts evaluated blended or by either
+//! network alone ([`compose`]), and the meshes and pictures of the results
+//! ([`output`]).
+
+pub mod blending_field;
+pub mod compose;
+pub mod edit;
+pub mod output;
+pub mod overfit;
+
+pub use blending_field::{BlendingField, Policy};
+pub use compose::{Composition, Placement, Swap, Variant};
+pub use edit::{EditFile, EditedParts};
+pub use neuform_model::blend::BlendMode;
+pub use overfit::{overfit, OverfitOptions, Overfitted};

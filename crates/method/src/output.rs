@@ -1,0 +1,113 @@
+//! Meshes and pictures of results: extraction with the hierarchical
+//! marching cubes, part labels by nearest cuboid, the three formats, side
+//! by side comparison sheets, and pictures of the blending field.
+
+use crate::compose::{Composition, Variant};
+use glam::DVec3;
+use image::{Rgb, RgbImage};
+use neuform_geometry::marching::{extract_hierarchical, BatchField, ExtractionStats, Grid, Hierarchy};
+use neuform_geometry::mesh::Aabb;
+use neuform_geometry::render::{heat_color, render_view_in, sheet, Scene, View};
+use neuform_geometry::{Cuboid, TriMesh};
+use std::path::Path;
+
+/// The surface of a field (negative inside) in the normalised cube, at
+/// `resolution` cells per axis, evaluated coarse-to-fine.
+pub fn extract(field: &dyn BatchField, resolution: usize) -> (TriMesh, ExtractionStats) {
+    let grid = Grid::cube(1.05, resolution);
+    extract_hierarchical(field, grid, 0.0, Hierarchy { coarse_resolution: (resolution / 4).max(8), dilation: 1, lipschitz: None })
+}
+
+/// Labels each face with its nearest cuboid (how parts are defined).
+pub fn label_by_nearest(mesh: &mut TriMesh, cuboids: &[Cuboid]) {
+    mesh.face_parts = (0..mesh.faces.len())
+        .map(|f| {
+            let [p, q, r] = mesh.triangle(f);
+            let c = (p + q + r) / 3.0;
+            cuboids.iter().enumerate().map(|(i, b)| (i, b.signed_distance(c))).fold((0, f64::INFINITY), |a, b| if b.1 < a.1 { b } else { a }).0 as u32
+        })
+        .collect();
+}
+
+/// Writes `stem.obj`, `stem.ply` and `stem.glb` into `dir`.
+pub fn write_formats(dir: &Path, stem: &str, mesh: &TriMesh) -> neuform_geometry::Result<()> {
+    for ext in ["obj", "ply", "glb"] {
+        neuform_geometry::io::write_mesh(&dir.join(format!("{stem}.{ext}")), mesh)?;
+    }
+    Ok(())
+}
+
+/// Meshes side by side (one column each, in order), in two views (front-left
+/// three-quarter and side), framed alike, with the cuboids drawn thin.
+pub fn comparison_sheet(meshes: &[&TriMesh], cuboids: &[Cuboid], size: usize) -> RgbImage {
+    let scenes: Vec<Scene> = meshes
+        .iter()
+        .map(|m| {
+            let mut s = Scene::default();
+            s.add_mesh_by_part(m);
+            for c in cuboids {
+                s.add_cuboid(c, [90, 90, 90]);
+            }
+            s
+        })
+        .collect();
+    let bounds = scenes.iter().fold(Aabb::EMPTY, |b, s| b.union(s.bounds()));
+    let mut images = Vec::new();
+    for view in [View::SHEET[0], View::SHEET[2]] {
+        for s in &scenes {
+            images.push(render_view_in(s, view, size, bounds));
+        }
+    }
+    sheet(&images, meshes.len())
+}
+
+/// The blended surface coloured by lambda (blue 0: overfitted, red 1:
+/// generalizable), four views.
+pub fn lambda_surface(mesh: &TriMesh, composition: &Composition, size: usize) -> RgbImage {
+    let values: Vec<f64> = (0..mesh.faces.len())
+        .map(|f| {
+            let [p, q, r] = mesh.triangle(f);
+            composition.lambda((p + q + r) / 3.0)
+        })
+        .collect();
+    let mut scene = Scene::default();
+    scene.add_mesh_heat(mesh, &values);
+    let bounds = scene.bounds();
+    let views: Vec<RgbImage> = View::SHEET.iter().map(|v| render_view_in(&scene, *v, size, bounds)).collect();
+    sheet(&views, 4)
+}
+
+/// Three axis slices of lambda through `center` (x = const seen from the
+/// side, z = const from the front, y = const from above), heat-coloured,
+/// with the inside of `variant`'s shape darkened and its outline black.
+pub fn lambda_slices(composition: &Composition, variant: Variant, center: DVec3, size: usize) -> RgbImage {
+    let half = 1.05;
+    let coord = |k: usize| -half + 2.0 * half * (k as f64 + 0.5) / size as f64;
+    let planes: [Box<dyn Fn(f64, f64) -> DVec3>; 3] = [
+        Box::new(move |u, v| DVec3::new(center.x, v, u)),
+        Box::new(move |u, v| DVec3::new(u, v, center.z)),
+        Box::new(move |u, v| DVec3::new(u, center.y, -v)),
+    ];
+    let images: Vec<RgbImage> = planes
+        .iter()
+        .map(|plane| {
+            let points: Vec<DVec3> = (0..size * size).map(|k| plane(coord(k % size), -coord(k / size))).collect();
+            let logits = composition.logits(&points, variant);
+            let inside: Vec<bool> = logits.iter().map(|&l| l > 0.0).collect();
+            let mut img = RgbImage::new(size as u32, size as u32);
+            for (k, p) in points.iter().enumerate() {
+                let (x, y) = (k % size, k / size);
+                let mut c = heat_color(composition.lambda(*p));
+                let edge = (x + 1 < size && inside[k] != inside[k + 1]) || (y + 1 < size && inside[k] != inside[k + size]);
+                if edge {
+                    c = [0, 0, 0];
+                } else if inside[k] {
+                    c = c.map(|v| (v as f64 * 0.55) as u8);
+                }
+                img.put_pixel(x as u32, y as u32, Rgb(c));
+            }
+            img
+        })
+        .collect();
+    sheet(&images, 3)
+}

@@ -1,0 +1,331 @@
+//! The overfitted representation (paper, "Overfitted Shape Representation"):
+//! a copy of the generalizable network whose part query network `f^x` and
+//! occupancy network `f^o` are fine-tuned on one shape, with the part
+//! latents frozen to the generalizable network's values for that shape's
+//! part set (Eq. 5), and the aggregation weights annealed from the kernel
+//! weights to one-hot nearest-cuboid weights over training. Joint regions
+//! get no ground truth (the paper's reconstruction protocol): points whose
+//! unedited blending factor is at least 0.5 are left out.
+//!
+//! The result is one small safetensors file: the fine-tuned `query.*` and
+//! `occupancy.*` tensors, the frozen part set (cuboids, names, encoder
+//! features `g_i` and latents `p_bar_i`), and a record that names the
+//! generalizable model by the content hash of its weights. It is
+//! self-contained: editing needs it and the generalizable model, not the
+//! shape's data.
+
+use crate::blending_field::{BlendingField, Policy};
+use neuform_data::prepare::PreparedShape;
+use neuform_geometry::{Cuboid, DVec3};
+use neuform_model::checkpoint::LoadedModel;
+use neuform_model::dataset::{iou, TrainShape};
+use neuform_model::network::{triweight, NeuFormNet};
+use neuform_model::train::Adam;
+use rand::{RngExt, SeedableRng};
+use rand_chacha::ChaCha8Rng;
+use serde::{Deserialize, Serialize};
+use std::collections::HashMap;
+use std::path::Path;
+use tch::{nn, Kind, Tensor};
+
+pub const FORMAT_VERSION: u32 = 1;
+
+/// How to overfit; every value is recorded in the result.
+#[derive(Clone, Debug, Serialize, Deserialize, PartialEq)]
+#[serde(default, deny_unknown_fields)]
+pub struct OverfitOptions {
+    pub steps: usize,
+    pub learning_rate: f64,
+    /// The learning rate falls exponentially to this fraction of itself by the last step.
+    pub final_learning_rate_fraction: f64,
+    pub query_points: usize,
+    pub uniform_fraction: f64,
+    /// Training points whose unedited blending factor (policy `all`) is at
+    /// least this are joint regions, and are left out.
+    pub joint_threshold: f64,
+    pub seed: u64,
+}
+
+impl Default for OverfitOptions {
+    fn default() -> Self {
+        Self { steps: 400, learning_rate: 5e-4, final_learning_rate_fraction: 0.1, query_points: 4096, uniform_fraction: 0.125, joint_threshold: 0.5, seed: 0 }
+    }
+}
+
+/// What an overfitted file says about itself.
+#[derive(Clone, Debug, Serialize, Deserialize, PartialEq)]
+pub struct OverfitRecord {
+    pub format_version: u32,
+    /// [`neuform_model::checkpoint::content_hash`] of the generalizable model.
+    pub model_hash: String,
+    pub shape_id: String,
+    pub category: String,
+    pub part_names: Vec<String>,
+    /// The frozen part set's cuboid codes (centre, size, 6-d rotation).
+    pub frozen_cuboids: Vec<[f64; 12]>,
+    pub options: OverfitOptions,
+    pub seconds: f64,
+    /// Mean loss over the last tenth of the steps.
+    pub final_loss: f64,
+    /// IoU on the training points (non-joint), before and after.
+    pub iou_before: f64,
+    pub iou_after: f64,
+    pub training_points: usize,
+    pub joint_points_left_out: usize,
+}
+
+/// An overfitted network with its frozen part set.
+pub struct Overfitted {
+    pub vs: nn::VarStore,
+    pub net: NeuFormNet,
+    /// Encoder features `g_i` of the frozen parts (n, d).
+    pub features: Tensor,
+    /// Frozen latents `p_bar_i` (n, d).
+    pub latents: Tensor,
+    pub record: OverfitRecord,
+}
+
+/// A part set with ground truth to overfit to: the frozen cuboids, the
+/// parts' encoder points, and occupancy-labelled query points (uniform and
+/// near-surface).
+pub struct OverfitTarget<'a> {
+    pub id: &'a str,
+    pub category: &'a str,
+    pub names: &'a [String],
+    pub cuboids: &'a [Cuboid],
+    pub shape: TrainShape,
+}
+
+impl<'a> OverfitTarget<'a> {
+    pub fn from_prepared(p: &'a PreparedShape, device: tch::Device) -> Self {
+        Self { id: &p.id, category: &p.category, names: &p.part_names, cuboids: &p.cuboids, shape: TrainShape::new(p, device) }
+    }
+}
+
+/// A fresh copy of `general` (weights copied) on its device.
+fn copy_of(general: &LoadedModel) -> Result<(nn::VarStore, NeuFormNet), String> {
+    let mut vs = nn::VarStore::new(general.vs.device());
+    let net = NeuFormNet::new(&vs.root(), &general.config.model);
+    vs.copy(&general.vs).map_err(|e| format!("cannot copy the model: {e}"))?;
+    Ok((vs, net))
+}
+
+/// Keeps the points (and labels) outside joint regions.
+fn non_joint(points: &Tensor, occupancy: &Tensor, field: &BlendingField, threshold: f64) -> (Tensor, Tensor, usize) {
+    let flat: Vec<f32> = Vec::try_from(points.to(tch::Device::Cpu).flatten(0, -1)).expect("float points");
+    let keep: Vec<i64> = flat
+        .chunks_exact(3)
+        .enumerate()
+        .filter(|(_, p)| field.lambda(DVec3::new(p[0] as f64, p[1] as f64, p[2] as f64)) < threshold)
+        .map(|(i, _)| i as i64)
+        .collect();
+    let dropped = flat.len() / 3 - keep.len();
+    let idx = Tensor::from_slice(&keep).to(points.device());
+    (points.index_select(0, &idx), occupancy.index_select(0, &idx), dropped)
+}
+
+/// Aggregation weights at training progress `t` in [0, 1]: kernel weights
+/// at the start, one-hot nearest-cuboid weights at the end.
+pub fn annealed_weights(signed_distance: &Tensor, rho: f64, t: f64) -> Tensor {
+    let nearest = signed_distance.argmin(1, false).one_hot(signed_distance.size()[1]).to_kind(Kind::Float);
+    triweight(signed_distance, rho) * (1.0 - t) + nearest * t
+}
+
+/// Overfits copies of `general`'s f^x and f^o to `target`. `on_step` sees
+/// (step, loss) after each step.
+pub fn overfit(general: &LoadedModel, target: &OverfitTarget, options: &OverfitOptions, mut on_step: impl FnMut(usize, f64)) -> Result<Overfitted, String> {
+    if target.cuboids.len() > general.config.model.max_parts {
+        return Err(format!("shape {} has {} parts; the model supports {}", target.id, target.cuboids.len(), general.config.model.max_parts));
+    }
+    if options.steps == 0 || options.query_points == 0 || !(options.learning_rate > 0.0) {
+        return Err("overfitting needs steps > 0, query points > 0 and a positive learning rate".into());
+    }
+    let start = std::time::Instant::now();
+    let s = &target.shape;
+    let (features, latents) = tch::no_grad(|| {
+        let g = general.net.encode_parts(&s.part_points);
+        let p = general.net.mix_parts(&g, &s.cuboids);
+        (g, p)
+    });
+    let field = BlendingField::unedited(target.cuboids, Policy::All, general.config.model.rho);
+    let (uniform, uniform_occ, du) = non_joint(&s.uniform, &s.uniform_occupancy, &field, options.joint_threshold);
+    let (near, near_occ, dn) = non_joint(&s.near, &s.near_occupancy, &field, options.joint_threshold);
+    if uniform.size()[0] == 0 || near.size()[0] == 0 {
+        return Err(format!("shape {}: every training point lies in a joint region", target.id));
+    }
+    let (vs, net) = copy_of(general)?;
+    let mut adam = Adam::new(&vs, &["query.", "occupancy."]);
+    let mut rng = ChaCha8Rng::seed_from_u64(options.seed);
+    let nu = ((options.query_points as f64) * options.uniform_fraction).round() as usize;
+    let nn_ = options.query_points - nu;
+    let rho = general.config.model.rho;
+    let all_points = Tensor::cat(&[&uniform, &near], 0);
+    let all_occ = Tensor::cat(&[&uniform_occ, &near_occ], 0);
+    let evaluate_iou = |net: &NeuFormNet, t: f64| {
+        tch::no_grad(|| {
+            let ctx = net.context_from_latents(latents.shallow_clone(), &s.cuboids);
+            let mut logits = Vec::new();
+            for chunk in all_points.split(16384, 0) {
+                let local = ctx.frames.local(&chunk);
+                let w = annealed_weights(&ctx.frames.signed_distance(&local), rho, t);
+                logits.push(net.logits_with_weights(&ctx, &local, &w));
+            }
+            iou(&Tensor::cat(&logits, 0), &all_occ)
+        })
+    };
+    // Before: the generalizable network as it is (kernel weights).
+    let iou_before = evaluate_iou(&net, 0.0);
+    let mut tail = Vec::new();
+    for step in 0..options.steps {
+        let t = if options.steps > 1 { step as f64 / (options.steps - 1) as f64 } else { 1.0 };
+        let lr = options.learning_rate * options.final_learning_rate_fraction.powf(t);
+        let pick = |n: i64, k: usize, rng: &mut ChaCha8Rng| Tensor::from_slice(&(0..k).map(|_| rng.random_range(0..n)).collect::<Vec<i64>>()).to(uniform.device());
+        let iu = pick(uniform.size()[0], nu, &mut rng);
+        let inn = pick(near.size()[0], nn_, &mut rng);
+        let x = Tensor::cat(&[uniform.index_select(0, &iu), near.index_select(0, &inn)], 0);
+        let y = Tensor::cat(&[uniform_occ.index_select(0, &iu), near_occ.index_select(0, &inn)], 0);
+        adam.zero_grad();
+        let ctx = net.context_from_latents(latents.shallow_clone(), &s.cuboids);
+        let local = ctx.frames.local(&x);
+        let w = annealed_weights(&ctx.frames.signed_distance(&local), rho, t);
+        let loss = net.logits_with_weights(&ctx, &local, &w).binary_cross_entropy_with_logits::<Tensor>(&y, None, None, tch::Reduction::Mean);
+        let value = loss.double_value(&[]);
+        if !value.is_finite() {
+            return Err(format!("shape {}: the overfitting loss became {value} at step {step}", target.id));
+        }
+        loss.backward();
+        adam.step(lr);
+        if step >= options.steps - options.steps.div_ceil(10) {
+            tail.push(value);
+        }
+        on_step(step, value);
+    }
+    let iou_after = evaluate_iou(&net, 1.0);
+    let record = OverfitRecord {
+        format_version: FORMAT_VERSION,
+        model_hash: general.hash.clone(),
+        shape_id: target.id.to_string(),
+        category: target.category.to_string(),
+        part_names: target.names.to_vec(),
+        frozen_cuboids: target.cuboids.iter().map(Cuboid::code).collect(),
+        options: options.clone(),
+        seconds: start.elapsed().as_secs_f64(),
+        final_loss: tail.iter().sum::<f64>() / tail.len().max(1) as f64,
+        iou_before,
+        iou_after,
+        training_points: all_points.size()[0] as usize,
+        joint_points_left_out: du + dn,
+    };
+    Ok(Overfitted { vs, net, features, latents, record })
+}
+
+fn tensor_bytes(t: &Tensor) -> (Vec<usize>, Vec<u8>) {
+    let t = t.to(tch::Device::Cpu).to_kind(Kind::Float).contiguous();
+    let values: Vec<f32> = Vec::try_from(t.flatten(0, -1)).expect("a float tensor");
+    (t.size().iter().map(|&d| d as usize).collect(), values.iter().flat_map(|v| v.to_le_bytes()).collect())
+}
+
+impl Overfitted {
+    /// The frozen part set's cuboids.
+    pub fn cuboids(&self) -> Vec<Cuboid> {
+        self.record.frozen_cuboids.iter().map(|c| Cuboid::from_code(*c)).collect()
+    }
+
+    /// Writes the file atomically.
+    pub fn save(&self, path: &Path) -> Result<(), String> {
+        let mut named: Vec<(String, (Vec<usize>, Vec<u8>))> = self
+            .vs
+            .variables()
+            .into_iter()
+            .filter(|(n, _)| n.starts_with("query.") || n.starts_with("occupancy."))
+            .map(|(n, t)| (n, tensor_bytes(&t)))
+            .collect();
+        named.push(("frozen.features".into(), tensor_bytes(&self.features)));
+        named.push(("frozen.latents".into(), tensor_bytes(&self.latents)));
+        named.sort_by(|a, b| a.0.cmp(&b.0));
+        let views: Vec<(String, safetensors::tensor::TensorView)> = named
+            .iter()
+            .map(|(n, (shape, data))| (n.clone(), safetensors::tensor::TensorView::new(safetensors::Dtype::F32, shape.clone(), data).expect("shape matches data")))
+            .collect();
+        let meta: HashMap<String, String> = [("neuform_overfit".to_string(), serde_json::to_string(&self.record).unwrap())].into();
+        let bytes = safetensors::serialize(views, Some(meta)).map_err(|e| format!("{}: {e}", path.display()))?;
+        neuform_geometry::write_atomic(path, &bytes).map_err(|e| e.to_string())
+    }
+
+    /// Reads a file made from `general`; refuses one made from another
+    /// model, a corrupt one, or one of another format.
+    pub fn load(path: &Path, general: &LoadedModel) -> Result<Self, String> {
+        let bad = |m: String| format!("{}: {m}", path.display());
+        let bytes = std::fs::read(path).map_err(|e| bad(e.to_string()))?;
+        let st = safetensors::SafeTensors::deserialize(&bytes).map_err(|e| bad(format!("not an overfitted file: {e}")))?;
+        let (_, header) = safetensors::SafeTensors::read_metadata(&bytes).map_err(|e| bad(e.to_string()))?;
+        let text = header.metadata().as_ref().and_then(|m| m.get("neuform_overfit")).ok_or_else(|| bad("not an overfitted file (no neuform_overfit record)".into()))?;
+        let record: OverfitRecord = serde_json::from_str(text).map_err(|e| bad(format!("unreadable record: {e}")))?;
+        if record.format_version != FORMAT_VERSION {
+            return Err(bad(format!("format version {}, this build reads {FORMAT_VERSION}: overfit again", record.format_version)));
+        }
+        if record.model_hash != general.hash {
+            return Err(bad(format!(
+                "made from another generalizable model (its hash {}, the model at {} has {}): overfit the shape again with this model",
+                record.model_hash,
+                general.dir.display(),
+                general.hash
+            )));
+        }
+        let (vs, net) = copy_of(general)?;
+        let read = |name: &str| -> Result<Tensor, String> {
+            let t = st.tensor(name).map_err(|e| bad(format!("{name}: {e}")))?;
+            if t.dtype() != safetensors::Dtype::F32 {
+                return Err(bad(format!("{name} is {:?}, not F32", t.dtype())));
+            }
+            let values: Vec<f32> = t.data().chunks_exact(4).map(|c| f32::from_le_bytes([c[0], c[1], c[2], c[3]])).collect();
+            let shape: Vec<i64> = t.shape().iter().map(|&d| d as i64).collect();
+            Ok(Tensor::from_slice(&values).view(shape.as_slice()).to(general.vs.device()))
+        };
+        let mut vars = vs.variables();
+        let mut expected = 0;
+        tch::no_grad(|| -> Result<(), String> {
+            for (name, v) in vars.iter_mut().filter(|(n, _)| n.starts_with("query.") || n.starts_with("occupancy.")) {
+                let t = read(name)?;
+                if t.size() != v.size() {
+                    return Err(bad(format!("{name} has shape {:?}, the model wants {:?}", t.size(), v.size())));
+                }
+                v.copy_(&t);
+                expected += 1;
+            }
+            Ok(())
+        })?;
+        if st.len() != expected + 2 {
+            return Err(bad(format!("{} tensors where {} were expected: a file from another model?", st.len(), expected + 2)));
+        }
+        let n = record.frozen_cuboids.len() as i64;
+        let d = general.config.model.width;
+        let features = read("frozen.features")?;
+        let latents = read("frozen.latents")?;
+        if features.size() != [n, d] || latents.size() != [n, d] || record.part_names.len() as i64 != n {
+            return Err(bad(format!("the frozen part set is inconsistent ({n} cuboids, features {:?}, latents {:?})", features.size(), latents.size())));
+        }
+        Ok(Self { vs, net, features, latents, record })
+    }
+
+    /// Refuses to blend with a shape other than the one overfitted: the
+    /// part count and every cuboid must match.
+    pub fn check_shape(&self, id: &str, cuboids: &[Cuboid]) -> Result<(), String> {
+        let mine = self.cuboids();
+        let same = mine.len() == cuboids.len() && mine.iter().zip(cuboids).all(|(a, b)| a.code().iter().zip(b.code()).all(|(x, y)| (x - y).abs() < 1e-5));
+        if same {
+            Ok(())
+        } else {
+            Err(format!("the overfitted file was made from shape {} ({} parts), not from {id} ({} parts, or other cuboids)", self.record.shape_id, mine.len(), cuboids.len()))
+        }
+    }
+}
+
+/// Reads only the record of an overfitted file (to find its model before loading it).
+pub fn read_record(path: &Path) -> Result<OverfitRecord, String> {
+    let bad = |m: String| format!("{}: {m}", path.display());
+    let bytes = std::fs::read(path).map_err(|e| bad(e.to_string()))?;
+    let (_, header) = safetensors::SafeTensors::read_metadata(&bytes).map_err(|e| bad(format!("not an overfitted file: {e}")))?;
+    let text = header.metadata().as_ref().and_then(|m| m.get("neuform_overfit")).ok_or_else(|| bad("not an overfitted file (no neuform_overfit record)".into()))?;
+    serde_json::from_str(text).map_err(|e| bad(format!("unreadable record: {e}")))
+}
