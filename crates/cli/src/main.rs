@@ -3,6 +3,7 @@
 
 mod bench;
 mod data;
+mod eval;
 mod method;
 mod model;
 
@@ -42,6 +43,9 @@ enum Command {
     Mix(method::MixArgs),
     /// The whole story on two procedural chairs with the shipped model: overfit, edit, swap a part; meshes, pictures and a report.
     Demo(method::DemoArgs),
+    /// Measure quality: edits scored against exact ground truth.
+    #[command(subcommand)]
+    Eval(eval::EvalCommand),
     /// Measure speed: winding numbers, hierarchical marching cubes, synthesis and preparation.
     Bench(bench::BenchArgs),
 }
@@ -62,6 +66,7 @@ fn main() {
         Command::Edit(a) => method::run_edit(a),
         Command::Mix(a) => method::run_mix(a),
         Command::Demo(a) => method::run_demo(a),
+        Command::Eval(c) => eval::run(c),
     };
     if let Err(e) = result {
         eprintln!("error: {e:#}");

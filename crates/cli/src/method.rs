@@ -37,7 +37,7 @@ pub struct OverfitArgs {
     cuda: bool,
 }
 
-fn model_for(model: &Option<PathBuf>, category: &str, cuda: bool) -> Result<LoadedModel> {
+pub fn model_for(model: &Option<PathBuf>, category: &str, cuda: bool) -> Result<LoadedModel> {
     let dir = model.clone().unwrap_or_else(|| shipped_model(category));
     if !dir.join("model.safetensors").exists() {
         bail!("no model at {} (train one with `neuform train`, or pass --model)", dir.display());
@@ -46,7 +46,7 @@ fn model_for(model: &Option<PathBuf>, category: &str, cuda: bool) -> Result<Load
 }
 
 /// Overfits with a progress bar; returns the result and its seconds.
-fn overfit_with_progress(general: &LoadedModel, shape: &PreparedShape, options: &OverfitOptions) -> Result<Overfitted> {
+pub fn overfit_with_progress(general: &LoadedModel, shape: &PreparedShape, options: &OverfitOptions) -> Result<Overfitted> {
     let target = OverfitTarget::from_prepared(shape, general.vs.device());
     let bar = progress(options.steps as u64, &format!("overfit {}", shape.id));
     let result = overfit(general, &target, options, |_, loss| {
@@ -296,7 +296,7 @@ pub struct DemoArgs {
     #[arg(long, default_value = "neuform-demo")]
     out: PathBuf,
     /// The chair to edit (a procedural seed; not one the shipped model was trained on).
-    #[arg(long, default_value_t = 7)]
+    #[arg(long, default_value_t = 3)]
     seed: u64,
     /// The chair that gives its back.
     #[arg(long, default_value_t = 23)]

@@ -13,6 +13,7 @@ pub mod io;
 pub mod kernel;
 pub mod marching;
 pub mod mesh;
+pub mod metrics;
 pub mod obb;
 pub mod orient;
 pub mod render;

@@ -7,6 +7,7 @@
 pub mod blending_field;
 pub mod compose;
 pub mod edit;
+pub mod evaluate;
 pub mod output;
 pub mod overfit;
 

@@ -1,0 +1,177 @@
+//! Overfitting, overfitted files, edits and mixes on a tiny model and tiny
+//! procedural chairs made here.
+
+use glam::DVec3;
+use neuform_data::prepare::{prepare_shape, PrepareOptions, PreparedShape};
+use neuform_method::compose::{Composition, Placement, Swap, Variant};
+use neuform_method::edit::{EditFile, PartRef};
+use neuform_method::overfit::{overfit, OverfitOptions, OverfitTarget, Overfitted};
+use neuform_method::{BlendMode, Policy};
+use neuform_model::checkpoint::{load_model, save_model, LoadedModel};
+use neuform_model::{Config, ModelConfig, NeuFormNet, TrainConfig};
+use std::path::Path;
+use tch::{nn, Device};
+
+fn tiny_model(dir: &Path, seed: i64) -> LoadedModel {
+    let config = Config {
+        model: ModelConfig { width: 32, encoder_layers: vec![16, 32], mixing_blocks: 1, query_blocks: 2, heads: 4, ffn_ratio: 2, occupancy_hidden: 32, positional_w0: 10.0, rho: 0.35, max_parts: 16 },
+        train: TrainConfig::default(),
+    };
+    tch::manual_seed(seed);
+    let vs = nn::VarStore::new(Device::Cpu);
+    let _net = NeuFormNet::new(&vs.root(), &config.model);
+    // Residual outputs start at zero; perturb so that every layer matters.
+    tch::no_grad(|| {
+        for (_, mut v) in vs.variables() {
+            let _ = v.g_add_(&(v.randn_like() * 0.05));
+        }
+    });
+    save_model(dir, &config, &vs).unwrap();
+    load_model(dir, Device::Cpu).unwrap()
+}
+
+fn chair(dir: &Path, seed: u64) -> PreparedShape {
+    let shape_dir = neuform_data::synth::synth_shape("chair", seed, dir, 40).unwrap();
+    let shape = neuform_data::partnet::read_shape(&shape_dir).unwrap();
+    let options = PrepareOptions { part_points: 300, uniform_points: 4000, near_points: 4000, surface_resolution: 48, ..Default::default() };
+    prepare_shape(&shape, &options).unwrap()
+}
+
+fn quick(steps: usize) -> OverfitOptions {
+    OverfitOptions { steps, query_points: 512, learning_rate: 2e-3, ..Default::default() }
+}
+
+fn grid_points() -> Vec<DVec3> {
+    let mut v = Vec::new();
+    for i in 0..9 {
+        for j in 0..9 {
+            for k in 0..9 {
+                v.push(DVec3::new(i as f64, j as f64, k as f64) / 4.0 - DVec3::ONE);
+            }
+        }
+    }
+    v
+}
+
+#[test]
+fn overfitting_fits_the_shape_and_its_file_round_trips_and_refuses_mismatches() {
+    let tmp = tempfile::tempdir().unwrap();
+    let general = tiny_model(&tmp.path().join("model"), 1);
+    let shape = chair(tmp.path(), 3);
+    let target = OverfitTarget::from_prepared(&shape, Device::Cpu);
+    let mut losses = Vec::new();
+    let o = overfit(&general, &target, &quick(60), |_, l| losses.push(l)).unwrap();
+    assert_eq!(losses.len(), 60);
+    let first: f64 = losses[..10].iter().sum::<f64>() / 10.0;
+    let last: f64 = losses[50..].iter().sum::<f64>() / 10.0;
+    assert!(last < first, "loss {first} -> {last}");
+    assert!(o.record.joint_points_left_out > 0 && o.record.training_points > 0);
+    assert_eq!(o.record.model_hash, general.hash);
+
+    let path = tmp.path().join("chair.safetensors");
+    o.save(&path).unwrap();
+    let back = Overfitted::load(&path, &general).unwrap();
+    assert_eq!(back.record, o.record);
+    let points = grid_points();
+    let (a, b) = (Composition::unedited(&general, &o, Policy::All).unwrap(), Composition::unedited(&general, &back, Policy::All).unwrap());
+    for v in [Variant::Overfitted, Variant::NeuForm(BlendMode::Parameters)] {
+        assert_eq!(a.logits(&points, v), b.logits(&points, v), "{v:?} after a round trip");
+    }
+    // Another model, another shape, a corrupt file: refused with reasons.
+    let other = tiny_model(&tmp.path().join("other"), 2);
+    let err = Overfitted::load(&path, &other).err().unwrap();
+    assert!(err.contains("another generalizable model"), "{err}");
+    let other_shape = chair(tmp.path(), 4);
+    assert!(o.check_shape(&other_shape.id, &other_shape.cuboids).unwrap_err().contains("was made from shape"));
+    std::fs::write(tmp.path().join("junk.safetensors"), b"not a file").unwrap();
+    assert!(Overfitted::load(&tmp.path().join("junk.safetensors"), &general).err().unwrap().contains("junk.safetensors"));
+    // Without ground truth outside joints nothing can be fitted.
+    let none = OverfitOptions { joint_threshold: 0.0, ..quick(5) };
+    assert!(overfit(&general, &target, &none, |_, _| {}).err().unwrap().contains("joint region"));
+}
+
+#[test]
+fn the_overfitted_occupancy_moves_and_stretches_with_its_cuboids() {
+    // Paper: sigma_hat_{P'}(x) = sigma_hat_P(T^{-1}(x)). Moving every part
+    // by t, or scaling every part about the origin, keeps which cuboid is
+    // nearest, so the whole overfitted field must move or scale with them.
+    let tmp = tempfile::tempdir().unwrap();
+    let general = tiny_model(&tmp.path().join("model"), 1);
+    let shape = chair(tmp.path(), 3);
+    let o = overfit(&general, &OverfitTarget::from_prepared(&shape, Device::Cpu), &quick(10), |_, _| {}).unwrap();
+    let all: Vec<PartRef> = (0..shape.cuboids.len()).map(PartRef::Index).collect();
+    let base = Composition::unedited(&general, &o, Policy::All).unwrap();
+    let points = grid_points();
+    let before = base.logits(&points, Variant::Overfitted);
+    let t = DVec3::new(0.1, -0.05, 0.2);
+    let moved = EditFile { edits: vec![neuform_method::edit::Edit { parts: all.clone(), translate: Some(t.to_array()), ..Default::default() }] };
+    let (c, _) = Composition::edit(&general, &o, &moved, Policy::All).unwrap();
+    let shifted: Vec<DVec3> = points.iter().map(|p| *p + t).collect();
+    let after = c.logits(&shifted, Variant::Overfitted);
+    let worst = before.iter().zip(&after).map(|(a, b)| (a - b).abs()).fold(0.0, f64::max);
+    assert!(worst < 1e-4, "translation: worst difference {worst}");
+    let scaled = EditFile {
+        edits: vec![neuform_method::edit::Edit { parts: all, scale: Some([1.3, 1.3, 1.3]), pivot: neuform_method::edit::Pivot::Point([0.0; 3]), ..Default::default() }],
+    };
+    let (c, _) = Composition::edit(&general, &o, &scaled, Policy::All).unwrap();
+    let stretched: Vec<DVec3> = points.iter().map(|p| *p * 1.3).collect();
+    let after = c.logits(&stretched, Variant::Overfitted);
+    let worst = before.iter().zip(&after).map(|(a, b)| (a - b).abs()).fold(0.0, f64::max);
+    assert!(worst < 1e-4, "scaling: worst difference {worst}");
+    // The generalizable network sees the new part set: it does not simply move.
+    let gen_before = base.logits(&points, Variant::Generalizable);
+    let gen_after = c.logits(&stretched, Variant::Generalizable);
+    assert!(gen_before.iter().zip(&gen_after).any(|(a, b)| (a - b).abs() > 1e-3));
+}
+
+#[test]
+fn blends_stay_between_and_mixes_use_each_parts_own_shape() {
+    let tmp = tempfile::tempdir().unwrap();
+    let general = tiny_model(&tmp.path().join("model"), 1);
+    let a = chair(tmp.path(), 3);
+    let b = chair(tmp.path(), 23);
+    let oa = overfit(&general, &OverfitTarget::from_prepared(&a, Device::Cpu), &quick(10), |_, _| {}).unwrap();
+    let ob = overfit(&general, &OverfitTarget::from_prepared(&b, Device::Cpu), &quick(10), |_, _| {}).unwrap();
+    let points = grid_points();
+    // With no edit, lambda = 0 points are the overfitted network's, lambda = 1 the generalizable one's.
+    let c = Composition::unedited(&general, &oa, Policy::All).unwrap();
+    let (n, g, o) = (c.logits(&points, Variant::NeuForm(BlendMode::Parameters)), c.logits(&points, Variant::Generalizable), c.logits(&points, Variant::Overfitted));
+    let (mut zeros, mut ones) = (0, 0);
+    for (k, p) in points.iter().enumerate() {
+        let l = c.lambda(*p);
+        // (Equal up to float rounding: batches of other sizes.)
+        if l == 0.0 {
+            assert!((n[k] - o[k]).abs() < 1e-5, "{} vs {}", n[k], o[k]);
+            zeros += 1;
+        } else if l == 1.0 {
+            assert!((n[k] - g[k]).abs() < 1e-5, "{} vs {}", n[k], g[k]);
+            ones += 1;
+        }
+    }
+    let between = points.iter().filter(|p| (0.0..1.0).contains(&c.lambda(**p)) && c.lambda(**p) > 0.0).count();
+    assert!(zeros > 0 && between + ones > 0, "{zeros} points at 0, {between} between, {ones} at 1");
+    // The changed policy with no edit is the overfitted network everywhere.
+    let c = Composition::unedited(&general, &oa, Policy::Changed).unwrap();
+    let same = c.logits(&points, Variant::NeuForm(BlendMode::Parameters));
+    assert!(same.iter().zip(&o).all(|(x, y)| (x - y).abs() < 1e-5));
+
+    // Mix b's back into a.
+    let back = vec![PartRef::Name("chair_back".into())];
+    let swaps = [Swap { donor: &ob, parts: back.clone(), replace: back.clone(), placement: Placement::Fit }];
+    let m = Composition::mix(&general, &oa, &swaps, Policy::All).unwrap();
+    let donor_parts: Vec<usize> = (0..m.sources.len()).filter(|&i| m.sources[i].0 == 1).collect();
+    assert_eq!(donor_parts.len(), 1);
+    let i = donor_parts[0];
+    assert_eq!(m.names[i], "chair_back");
+    assert_eq!(m.changed(), vec![i]);
+    // Fit placement: the donor's back fills the recipient's back box.
+    let ab = a.part_names.iter().position(|n| n == "chair_back").unwrap();
+    assert!((m.cuboids[i].center - a.cuboids[ab].center).length() < 1e-9);
+    // Inside the donor's back, away from joints, the donor's overfitted
+    // network decides: the same as b's own, where b's back was (a fitted
+    // copy of it, mapped by the placement).
+    assert!(m.logits(&points, Variant::NeuForm(BlendMode::Parameters)).iter().all(|v| v.is_finite()));
+    // Bad swaps are refused.
+    let bad = [Swap { donor: &ob, parts: vec![PartRef::Name("wing".into())], replace: back, placement: Placement::Donor }];
+    assert!(Composition::mix(&general, &oa, &bad, Policy::All).err().unwrap().contains("wing"));
+}
