@@ -18,7 +18,8 @@ use std::time::Instant;
 
 #[derive(Args)]
 pub struct BenchArgs {
-    /// Which benchmark: winding, marching, pipeline, model, or all.
+    /// Which benchmark: winding, marching, pipeline, model, blend (overfitting time and
+    /// blended evaluation with the shipped chair model), or all.
     #[arg(long, default_value = "all")]
     which: String,
     /// Marching-cubes resolution of the hierarchical-vs-dense comparison.
@@ -27,6 +28,9 @@ pub struct BenchArgs {
     /// Shapes per category for the synth + prepare figure.
     #[arg(long, default_value_t = 6)]
     shapes: u64,
+    /// Overfitting steps of the blend benchmark.
+    #[arg(long, default_value_t = neuform_method::OverfitOptions::default().steps)]
+    steps: usize,
     /// Also write the figures as JSON.
     #[arg(long)]
     json: Option<PathBuf>,
@@ -34,8 +38,8 @@ pub struct BenchArgs {
 
 pub fn run(a: BenchArgs) -> Result<()> {
     let all = a.which == "all";
-    if !all && !["winding", "marching", "pipeline", "model"].contains(&a.which.as_str()) {
-        bail!("unknown benchmark {:?}: expected winding, marching, pipeline, model or all", a.which);
+    if !all && !["winding", "marching", "pipeline", "model", "blend"].contains(&a.which.as_str()) {
+        bail!("unknown benchmark {:?}: expected winding, marching, pipeline, model, blend or all", a.which);
     }
     println!("threads: {}\n", rayon::current_num_threads());
     let mut out = serde_json::Map::new();
@@ -50,6 +54,9 @@ pub fn run(a: BenchArgs) -> Result<()> {
     }
     if all || a.which == "model" {
         out.insert("model".into(), model()?);
+    }
+    if all || a.which == "blend" {
+        out.insert("blend".into(), blend(a.steps)?);
     }
     if let Some(p) = a.json {
         neuform_geometry::write_atomic(&p, &serde_json::to_vec_pretty(&out)?)?;
@@ -229,4 +236,49 @@ fn model() -> Result<serde_json::Value> {
     }
     println!();
     Ok(json!(rows))
+}
+
+/// Overfitting time for one procedural chair with the shipped model, and
+/// points per second of the generalizable network alone, the overfitted
+/// network alone and NeuForm's blend on the demo's edit (longer legs, a
+/// taller back), at the shape's own query points (50k uniform, 50k near
+/// the surface).
+fn blend(steps: usize) -> Result<serde_json::Value> {
+    use neuform_method::compose::{Composition, Variant};
+    use neuform_method::overfit::{overfit, OverfitOptions, OverfitTarget};
+    use neuform_method::{BlendMode, EditFile, Policy};
+    let dir = tempfile_dir()?;
+    let shape_dir = synth_shape("chair", 3, &dir, 128)?;
+    let prepared = neuform_data::prepare::prepare_shape(&neuform_data::partnet::read_shape(&shape_dir)?, &PrepareOptions::default())?;
+    let general = neuform_model::checkpoint::load_model(&crate::model::shipped_model("chair"), tch::Device::Cpu).map_err(anyhow::Error::msg)?;
+    let options = OverfitOptions { steps, ..Default::default() };
+    let t = Instant::now();
+    let o = overfit(&general, &OverfitTarget::from_prepared(&prepared, tch::Device::Cpu), &options, |_, _| {}).map_err(anyhow::Error::msg)?;
+    let overfit_secs = t.elapsed().as_secs_f64();
+    let edits: EditFile = toml::from_str(crate::method::DEMO_EDIT)?;
+    let (c, _) = Composition::edit(&general, &o, &edits, Policy::All).map_err(anyhow::Error::msg)?;
+    let points: Vec<DVec3> = prepared.uniform.points.iter().chain(&prepared.near.points).map(|p| DVec3::new(p[0] as f64, p[1] as f64, p[2] as f64)).collect();
+    let lambdas: Vec<f64> = points.iter().map(|&p| c.lambda(p)).collect();
+    let share = |f: &dyn Fn(f64) -> bool| lambdas.iter().filter(|&&l| f(l)).count() as f64 / lambdas.len() as f64;
+    println!("## Overfitting and blended evaluation (shipped chair model, chair seed 3, {} threads)\n", tch::get_num_threads());
+    println!("overfitting: {steps} steps of {} points in {overfit_secs:.1} s ({:.0} ms per step)\n", options.query_points, 1000.0 * overfit_secs / steps as f64);
+    println!("points: {} (lambda = 0: {:.1}%, between: {:.1}%, = 1: {:.1}%)\n", points.len(), 100.0 * share(&|l| l == 0.0), 100.0 * share(&|l| l > 0.0 && l < 1.0), 100.0 * share(&|l| l == 1.0));
+    println!("| variant | points/s | relative to the generalizable network |\n|---|---|---|");
+    let mut rows = Vec::new();
+    let mut base = f64::NAN;
+    for v in [Variant::Generalizable, Variant::Overfitted, Variant::NeuForm(BlendMode::Parameters), Variant::NeuForm(BlendMode::Occupancy)] {
+        let t = Instant::now();
+        for chunk in points.chunks(16384) {
+            let _ = c.logits(chunk, v);
+        }
+        let pps = points.len() as f64 / t.elapsed().as_secs_f64();
+        if base.is_nan() {
+            base = pps;
+        }
+        println!("| {} | {pps:.0} | {:.2} |", v.name(), pps / base);
+        rows.push(json!({"variant": v.name(), "points_per_s": pps}));
+    }
+    println!("\n(NeuForm's figure includes computing lambda for every point.)\n");
+    let _ = std::fs::remove_dir_all(&dir);
+    Ok(json!({"overfit_steps": steps, "overfit_seconds": overfit_secs, "lambda_zero": share(&|l| l == 0.0), "lambda_between": share(&|l| l > 0.0 && l < 1.0), "variants": rows}))
 }

@@ -111,3 +111,88 @@ fn train_resume_and_reconstruct_a_tiny_model() {
     let (ok, log) = neuform(&["reconstruct", "--shape", shape.to_str().unwrap(), "--model", model.to_str().unwrap(), "--out", out.to_str().unwrap()]);
     assert!(!ok && log.contains("model.safetensors"), "{log}");
 }
+
+fn tiny_config(dir: &Path) -> std::path::PathBuf {
+    let config = dir.join("tiny.toml");
+    std::fs::write(
+        &config,
+        "[model]\nwidth = 32\nencoder_layers = [16, 32]\nmixing_blocks = 1\nquery_blocks = 1\nheads = 4\nffn_ratio = 2\n\
+         occupancy_hidden = 32\npositional_w0 = 10.0\nrho = 0.35\nmax_parts = 16\n\n\
+         [train]\nepochs = 1\nquery_points = 256\nencoder_points = 64\nvalidation_shapes = 1\nvalidation_points = 500\n",
+    )
+    .unwrap();
+    config
+}
+
+#[test]
+fn overfit_edit_and_mix_with_a_tiny_model_and_refuse_bad_input() {
+    let tmp = tempfile::tempdir().unwrap();
+    let t = |p: &str| tmp.path().join(p).to_str().unwrap().to_string();
+    let (ok, log) = neuform(&["data", "synth", "--category", "chair", "--count", "2", "--seed", "3", "--out", &t("chairs"), "--resolution", "40"]);
+    assert!(ok, "{log}");
+    let (ok, log) = neuform(&["data", "prepare", &t("chairs"), "--out", &t("prepared")]);
+    assert!(ok, "{log}");
+    let config = tiny_config(tmp.path());
+    let (ok, log) = neuform(&["train", "--data", &t("prepared"), "--config", config.to_str().unwrap(), "--out", &t("model")]);
+    assert!(ok, "{log}");
+    // A second model of the same config (another seed), to test the hash check.
+    let other = config.to_str().unwrap().replace("tiny.toml", "other.toml");
+    std::fs::write(&other, std::fs::read_to_string(&config).unwrap() + "seed = 9\n").unwrap();
+    let (ok, log) = neuform(&["train", "--data", &t("prepared"), "--config", &other, "--out", &t("other-model")]);
+    assert!(ok, "{log}");
+    for (shape, file) in [("chair-000003", "a.safetensors"), ("chair-000004", "b.safetensors")] {
+        let (ok, log) = neuform(&["overfit", "--shape", &t(&format!("prepared/{shape}")), "--model", &t("model"), "--out", &t(file), "--steps", "8"]);
+        assert!(ok, "{log}");
+        assert!(log.contains("IoU on non-joint training points"), "{log}");
+    }
+    std::fs::write(tmp.path().join("edit.toml"), "[[edit]]\nparts = [\"leg\"]\nscale = [1.0, 1.3, 1.0]\npivot = \"top\"\n").unwrap();
+    let (ok, log) = neuform(&["edit", "--overfit", &t("a.safetensors"), "--edit", &t("edit.toml"), "--model", &t("model"), "--out", &t("edit"), "--resolution", "32", "--shape", &t("prepared/chair-000003")]);
+    assert!(ok, "{log}");
+    for f in ["neuform.obj", "neuform.ply", "neuform.glb", "generalizable.obj", "overfitted.glb", "comparison.png", "lambda_surface.png", "lambda_slices.png", "result.json", "edit.toml"] {
+        assert!(tmp.path().join("edit").join(f).exists(), "{f}: {log}");
+    }
+    assert_eq!(png_size(&tmp.path().join("edit/comparison.png")), (3 * 320, 2 * 320), "three columns, two views");
+    let (ok, log) = neuform(&["mix", "--recipient", &t("a.safetensors"), "--donor", &t("b.safetensors"), "--parts", "chair_back", "--model", &t("model"), "--out", &t("mix"), "--resolution", "32"]);
+    assert!(ok, "{log}");
+    assert!(tmp.path().join("mix/neuform.glb").exists() && tmp.path().join("mix/recipe.toml").exists(), "{log}");
+
+    // Bad input: a clear error before any work, and nothing written.
+    for (edit, needle) in [
+        ("[[edit]]\nparts = [\"wing\"]\ntranslate = [0.0, 0.1, 0.0]\n", "no part is named \"wing\""),
+        ("[[edit]]\nparts = [0]\nscale = [0.0, 1.0, 1.0]\n", "greater than 0"),
+        ("[[edit]]\nparts = [0]\ntranslate = [nan, 0.0, 0.0]\n", "not finite"),
+        ("[[edit]]\nparts = [99]\ntranslate = [0.0, 0.1, 0.0]\n", "does not exist"),
+        ("this is not toml", "not a valid edit file"),
+    ] {
+        std::fs::write(tmp.path().join("bad.toml"), edit).unwrap();
+        let (ok, log) = neuform(&["edit", "--overfit", &t("a.safetensors"), "--edit", &t("bad.toml"), "--model", &t("model"), "--out", &t("bad-out")]);
+        assert!(!ok && log.contains(needle), "{edit}: {log}");
+        assert!(!tmp.path().join("bad-out").exists(), "{edit}: output written despite the error");
+    }
+    let (ok, log) = neuform(&["edit", "--overfit", &t("a.safetensors"), "--edit", &t("edit.toml"), "--model", &t("other-model"), "--out", &t("bad-out")]);
+    assert!(!ok && log.contains("another generalizable model"), "{log}");
+    let (ok, log) = neuform(&["edit", "--overfit", &t("a.safetensors"), "--edit", &t("edit.toml"), "--model", &t("model"), "--out", &t("bad-out"), "--shape", &t("prepared/chair-000004")]);
+    assert!(!ok && log.contains("was made from shape chair-000003"), "{log}");
+    std::fs::write(tmp.path().join("junk.safetensors"), b"junk").unwrap();
+    let (ok, log) = neuform(&["edit", "--overfit", &t("junk.safetensors"), "--edit", &t("edit.toml"), "--model", &t("model"), "--out", &t("bad-out")]);
+    assert!(!ok && log.contains("junk.safetensors"), "{log}");
+    let (ok, log) = neuform(&["mix", "--recipient", &t("a.safetensors"), "--donor", &t("b.safetensors"), "--parts", "wing", "--model", &t("model"), "--out", &t("bad-out")]);
+    assert!(!ok && log.contains("wing"), "{log}");
+    assert!(!tmp.path().join("bad-out").exists());
+}
+
+#[test]
+fn the_demo_runs_on_a_fresh_clone_with_the_shipped_model() {
+    let tmp = tempfile::tempdir().unwrap();
+    let out = tmp.path().join("demo");
+    let (ok, log) = neuform(&["demo", "--out", out.to_str().unwrap(), "--steps", "10", "--resolution", "32"]);
+    assert!(ok, "{log}");
+    let report = std::fs::read_to_string(out.join("report.md")).unwrap();
+    assert!(report.contains("## Overfitting") && report.contains("| total |"), "{report}");
+    for dir in ["reconstruction", "edit", "mix"] {
+        for f in ["neuform.obj", "generalizable.ply", "overfitted.glb", "comparison.png", "lambda_slices.png"] {
+            assert!(out.join(dir).join(f).exists(), "{dir}/{f}");
+        }
+    }
+    assert!(out.join("edit.toml").exists());
+}

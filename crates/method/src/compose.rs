@@ -125,7 +125,8 @@ impl<'a> Composition<'a> {
         let frozen_sizes: Vec<Cuboid> = sources.iter().map(|&(k, j)| overfits[k].cuboids()[j]).collect();
         let stretch: Vec<f32> = frozen_sizes.iter().zip(&cuboids).flat_map(|(f, c)| (f.size / c.size.max(DVec3::splat(1e-9))).to_array().map(|v| v as f32)).collect();
         let stretch = Tensor::from_slice(&stretch).view([cuboids.len() as i64, 3]).to(device);
-        let blended = Blended::new(&general.net, overfits.iter().map(|o| &o.net).collect(), &code, &latents, &frozen, &source_nets, &stretch)?;
+        let modes = overfits.iter().map(|o| o.record.options.nearest_weights).collect();
+        let blended = Blended::new(&general.net, overfits.iter().map(|o| &o.net).collect(), modes, &code, &latents, &frozen, &source_nets, &stretch)?;
         let original = overfits[0].cuboids();
         let field = BlendingField::new(&original, &cuboids, &origin, &changed, policy, general.config.model.rho);
         let names = sources.iter().map(|&(k, j)| overfits[k].record.part_names[j].clone()).collect();

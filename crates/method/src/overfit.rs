@@ -19,7 +19,7 @@ use neuform_data::prepare::PreparedShape;
 use neuform_geometry::{Cuboid, DVec3};
 use neuform_model::checkpoint::LoadedModel;
 use neuform_model::dataset::{iou, TrainShape};
-use neuform_model::network::{triweight, NeuFormNet};
+use neuform_model::network::{nearest_weights, triweight, NearestWeights, NeuFormNet};
 use neuform_model::train::Adam;
 use rand::{RngExt, SeedableRng};
 use rand_chacha::ChaCha8Rng;
@@ -28,7 +28,7 @@ use std::collections::HashMap;
 use std::path::Path;
 use tch::{nn, Kind, Tensor};
 
-pub const FORMAT_VERSION: u32 = 1;
+pub const FORMAT_VERSION: u32 = 2;
 
 /// How to overfit; every value is recorded in the result.
 #[derive(Clone, Debug, Serialize, Deserialize, PartialEq)]
@@ -43,12 +43,14 @@ pub struct OverfitOptions {
     /// Training points whose unedited blending factor (policy `all`) is at
     /// least this are joint regions, and are left out.
     pub joint_threshold: f64,
+    /// The nearest-part weights trained towards (and used when blending).
+    pub nearest_weights: NearestWeights,
     pub seed: u64,
 }
 
 impl Default for OverfitOptions {
     fn default() -> Self {
-        Self { steps: 400, learning_rate: 5e-4, final_learning_rate_fraction: 0.1, query_points: 4096, uniform_fraction: 0.125, joint_threshold: 0.5, seed: 0 }
+        Self { steps: 400, learning_rate: 5e-4, final_learning_rate_fraction: 0.1, query_points: 4096, uniform_fraction: 0.125, joint_threshold: 0.5, nearest_weights: NearestWeights::Kernel, seed: 0 }
     }
 }
 
@@ -125,10 +127,10 @@ fn non_joint(points: &Tensor, occupancy: &Tensor, field: &BlendingField, thresho
 }
 
 /// Aggregation weights at training progress `t` in [0, 1]: kernel weights
-/// at the start, one-hot nearest-cuboid weights at the end.
-pub fn annealed_weights(signed_distance: &Tensor, rho: f64, t: f64) -> Tensor {
-    let nearest = signed_distance.argmin(1, false).one_hot(signed_distance.size()[1]).to_kind(Kind::Float);
-    triweight(signed_distance, rho) * (1.0 - t) + nearest * t
+/// at the start, nearest-part weights at the end (the frozen cuboids are
+/// the network's own, so one signed distance serves both).
+pub fn annealed_weights(signed_distance: &Tensor, rho: f64, t: f64, mode: NearestWeights) -> Tensor {
+    triweight(signed_distance, rho) * (1.0 - t) + nearest_weights(signed_distance, signed_distance, rho, mode) * t
 }
 
 /// Overfits copies of `general`'s f^x and f^o to `target`. `on_step` sees
@@ -167,7 +169,7 @@ pub fn overfit(general: &LoadedModel, target: &OverfitTarget, options: &OverfitO
             let mut logits = Vec::new();
             for chunk in all_points.split(16384, 0) {
                 let local = ctx.frames.local(&chunk);
-                let w = annealed_weights(&ctx.frames.signed_distance(&local), rho, t);
+                let w = annealed_weights(&ctx.frames.signed_distance(&local), rho, t, options.nearest_weights);
                 logits.push(net.logits_with_weights(&ctx, &local, &w));
             }
             iou(&Tensor::cat(&logits, 0), &all_occ)
@@ -187,7 +189,7 @@ pub fn overfit(general: &LoadedModel, target: &OverfitTarget, options: &OverfitO
         adam.zero_grad();
         let ctx = net.context_from_latents(latents.shallow_clone(), &s.cuboids);
         let local = ctx.frames.local(&x);
-        let w = annealed_weights(&ctx.frames.signed_distance(&local), rho, t);
+        let w = annealed_weights(&ctx.frames.signed_distance(&local), rho, t, options.nearest_weights);
         let loss = net.logits_with_weights(&ctx, &local, &w).binary_cross_entropy_with_logits::<Tensor>(&y, None, None, tch::Reduction::Mean);
         let value = loss.double_value(&[]);
         if !value.is_finite() {

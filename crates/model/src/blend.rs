@@ -28,7 +28,7 @@
 //! each point uses the overfitted network of the shape its nearest part
 //! came from.
 
-use crate::network::{triweight, CrossBlock, CuboidFrames, NeuFormNet};
+use crate::network::{box_signed_distance, nearest_weights, triweight, CrossBlock, CuboidFrames, NearestWeights, NeuFormNet};
 use tch::nn::{self, Module};
 use tch::{Kind, Tensor};
 
@@ -139,6 +139,8 @@ pub struct Blended<'a> {
     /// Per part (n, 3): the overfitted side's local coordinates are the
     /// generalizable side's times this (see [`Blended::new`]).
     stretch: Tensor,
+    /// The nearest-part weights each overfitted network was trained with.
+    nearest_modes: Vec<NearestWeights>,
     general_kv: Vec<(Tensor, Tensor)>,
     /// Per overfitted network, the keys and values of its memory of the
     /// frozen latents.
@@ -162,10 +164,14 @@ impl<'a> Blended<'a> {
     /// sigma_hat_P(T_i^{-1}(x))`), while the generalizable network sees the
     /// cuboid as it is; blended points take `(1 - lambda) x_hat + lambda x`,
     /// like every other input of the blend.
-    pub fn new(general: &'a NeuFormNet, overfits: Vec<&'a NeuFormNet>, cuboids: &Tensor, general_latents: &Tensor, frozen_latents: &Tensor, sources: &[usize], stretch: &Tensor) -> Result<Self, String> {
+    #[allow(clippy::too_many_arguments)]
+    pub fn new(general: &'a NeuFormNet, overfits: Vec<&'a NeuFormNet>, nearest_modes: Vec<NearestWeights>, cuboids: &Tensor, general_latents: &Tensor, frozen_latents: &Tensor, sources: &[usize], stretch: &Tensor) -> Result<Self, String> {
         let n = cuboids.size()[0];
         if general_latents.size()[0] != n || frozen_latents.size()[0] != n || sources.len() as i64 != n || stretch.size() != [n, 3] {
             return Err(format!("a part set of {n} cuboids needs {n} latents of each kind, {n} sources and ({n}, 3) stretches"));
+        }
+        if nearest_modes.len() != overfits.len() {
+            return Err("one nearest-weight mode per overfitted network".into());
         }
         if let Some(&s) = sources.iter().find(|&&s| s >= overfits.len()) {
             return Err(format!("part source {s} names no overfitted network (there are {})", overfits.len()));
@@ -193,6 +199,7 @@ impl<'a> Blended<'a> {
                 sources: Tensor::from_slice(&idx).to(cuboids.device()),
                 source_list: sources.to_vec(),
                 stretch: stretch.shallow_clone(),
+                nearest_modes,
                 general_kv,
                 overfit_kv,
                 terms,
@@ -231,10 +238,16 @@ impl<'a> Blended<'a> {
         let kernel = triweight(&sd, self.general.config.rho);
         let nearest = sd.argmin(1, false);
         let n = self.parts() as i64;
-        let one_hot = nearest.one_hot(n).to_kind(Kind::Float);
-        let lq = lambda_query.unsqueeze(-1);
-        let weights: Tensor = (1.0 - &lq) * &one_hot + &lq * &kernel;
         let source = self.sources.index_select(0, &nearest);
+        // The overfitted side's weights, in its own (frozen) cuboids' frames.
+        let own_sd = box_signed_distance(&local_hat, &(&self.frames.half_sizes * &self.stretch));
+        let mut hat = Tensor::zeros_like(&kernel);
+        for (k, &mode) in self.nearest_modes.iter().enumerate() {
+            let mine = source.eq(k as i64).to_kind(Kind::Float).unsqueeze(-1);
+            hat += nearest_weights(&sd, &own_sd, self.general.config.rho, mode) * mine;
+        }
+        let lq = lambda_query.unsqueeze(-1);
+        let weights: Tensor = (1.0 - &lq) * &hat + &lq * &kernel;
         let width = self.general.config.width;
         let mut aggregated = Tensor::zeros([x.size()[0], width], (Kind::Float, x.device()));
         let pure_general = lambda_query.ge(1.0);

@@ -256,10 +256,43 @@ impl CuboidFrames {
 
     /// Exact signed distances of local points (N, n, 3) to the boxes: (N, n).
     pub fn signed_distance(&self, local: &Tensor) -> Tensor {
-        let q = local.abs() - self.half_sizes.unsqueeze(0);
-        let outside = q.clamp_min(0.0).norm_scalaropt_dim(2.0, [2], false);
-        let inside = q.amax([2i64].as_slice(), false).clamp_max(0.0);
-        outside + inside
+        box_signed_distance(local, &self.half_sizes)
+    }
+}
+
+/// Exact signed distances of local points (N, n, 3) to boxes of half sizes (n, 3): (N, n).
+pub fn box_signed_distance(local: &Tensor, half_sizes: &Tensor) -> Tensor {
+    let q = local.abs() - half_sizes.unsqueeze(0);
+    let outside = q.clamp_min(0.0).norm_scalaropt_dim(2.0, [2], false);
+    let inside = q.amax([2i64].as_slice(), false).clamp_max(0.0);
+    outside + inside
+}
+
+/// The overfitted network's aggregation weights (Section "Overfitted Shape
+/// Representation"): only the nearest part counts, either with weight 1
+/// everywhere (the paper's indicator, `OneHot`) or with its triweight
+/// kernel weight (`Kernel`, 1 inside its cuboid, 0 beyond rho, as the
+/// generalizable network has it). Both make the occupancy depend on the
+/// nearest part alone. Measured on procedural chair edits, the indicator's
+/// weight of 1 far from every cuboid, where the generalizable network's
+/// features were never trained (their weight was 0), left floating blobs
+/// that overfitting did not remove; see ARCHITECTURE.md.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Default, serde::Serialize, serde::Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum NearestWeights {
+    OneHot,
+    #[default]
+    Kernel,
+}
+
+/// Nearest-part weights (N, n) from signed distances (N, n) to the cuboids
+/// the nearest part is chosen among, and to the overfitted network's own
+/// (frozen) cuboids, which the kernel is taken of.
+pub fn nearest_weights(signed_distance: &Tensor, own_signed_distance: &Tensor, rho: f64, mode: NearestWeights) -> Tensor {
+    let one_hot = signed_distance.argmin(1, false).one_hot(signed_distance.size()[1]).to_kind(Kind::Float);
+    match mode {
+        NearestWeights::OneHot => one_hot,
+        NearestWeights::Kernel => one_hot * triweight(own_signed_distance, rho),
     }
 }
 

@@ -2,7 +2,7 @@
 //! the interpolated network for each point, on tiny random networks.
 
 use neuform_model::blend::{BlendMode, Blended};
-use neuform_model::network::{triweight, CuboidFrames, NeuFormNet, PartSet};
+use neuform_model::network::{box_signed_distance, nearest_weights, triweight, CuboidFrames, NearestWeights, NeuFormNet, PartSet};
 use neuform_model::ModelConfig;
 use tch::{nn, Device, Kind, Tensor};
 
@@ -50,7 +50,7 @@ fn networks(copies: usize) -> (nn::VarStore, NeuFormNet, Vec<(nn::VarStore, NeuF
 /// and f^o parameters are `(1 - l) theta_hat + l theta`, latents
 /// `(1 - l) p_bar + l p`, weights `(1 - l) w_nearest + l w_kernel`.
 #[allow(clippy::too_many_arguments)]
-fn naive(general_vs: &nn::VarStore, over_vs: &nn::VarStore, cuboids: &Tensor, stretch: &Tensor, gen_latents: &Tensor, frozen: &Tensor, x: &Tensor, lq: f64, lo: f64) -> f64 {
+fn naive(general_vs: &nn::VarStore, over_vs: &nn::VarStore, mode: NearestWeights, cuboids: &Tensor, stretch: &Tensor, gen_latents: &Tensor, frozen: &Tensor, x: &Tensor, lq: f64, lo: f64) -> f64 {
     let vs = nn::VarStore::new(Device::Cpu);
     let net = NeuFormNet::new(&vs.root(), &tiny());
     let (g, o) = (general_vs.variables(), over_vs.variables());
@@ -64,10 +64,12 @@ fn naive(general_vs: &nn::VarStore, over_vs: &nn::VarStore, cuboids: &Tensor, st
         let frames = CuboidFrames::from_codes(cuboids);
         let local = frames.local(x);
         let sd = frames.signed_distance(&local);
-        // The overfitted side's coordinates are stretched back to its frozen cuboids.
-        let local = &local * stretch.unsqueeze(0) * (1.0 - lq) + &local * lq;
-        let one_hot = sd.argmin(1, false).one_hot(cuboids.size()[0]).to_kind(Kind::Float);
-        let w = one_hot * (1.0 - lq) + triweight(&sd, 0.35) * lq;
+        // The overfitted side's coordinates are stretched back to its frozen
+        // cuboids, and its weights are taken there.
+        let local_hat = &local * stretch.unsqueeze(0);
+        let own_sd = box_signed_distance(&local_hat, &(&frames.half_sizes * stretch));
+        let w = nearest_weights(&sd, &own_sd, 0.35, mode) * (1.0 - lq) + triweight(&sd, 0.35) * lq;
+        let local = local_hat * (1.0 - lq) + &local * lq;
         net.logits_with_weights(&ctx, &local, &w).double_value(&[0])
     })
 }
@@ -88,7 +90,8 @@ fn blended_evaluation_matches_the_interpolated_network() {
     // Frozen latents of another configuration (the original one of an edit).
     let frozen = tch::no_grad(|| general.context(&random_parts(5, 40)).latents);
     let stretch = Tensor::rand([5, 3], (Kind::Float, Device::Cpu)) * 0.7 + 0.7;
-    let blended = Blended::new(&general, vec![over], &parts.cuboids, &gen_latents, &frozen, &[0; 5], &stretch).unwrap();
+    for nearest in [NearestWeights::Kernel, NearestWeights::OneHot] {
+    let blended = Blended::new(&general, vec![over], vec![nearest], &parts.cuboids, &gen_latents, &frozen, &[0; 5], &stretch).unwrap();
     let (x, lambda) = points_and_factors(40);
     let lt = Tensor::from_slice(&lambda).to_kind(Kind::Float);
     for mode in [BlendMode::Parameters, BlendMode::QueryOnly, BlendMode::OccupancyOnly] {
@@ -99,7 +102,7 @@ fn blended_evaluation_matches_the_interpolated_network() {
                 BlendMode::QueryOnly => (l, 1.0),
                 _ => (1.0, l),
             };
-            let reference = naive(&gvs, ovs, &parts.cuboids, &stretch, &gen_latents, &frozen, &x.narrow(0, k as i64, 1), lq, lo);
+            let reference = naive(&gvs, ovs, nearest, &parts.cuboids, &stretch, &gen_latents, &frozen, &x.narrow(0, k as i64, 1), lq, lo);
             let got = fast.double_value(&[k as i64]);
             assert!((got - reference).abs() <= 1e-5 * reference.abs().max(1.0), "{mode:?} point {k}, lambda {l}: {got} vs {reference}");
         }
@@ -108,10 +111,11 @@ fn blended_evaluation_matches_the_interpolated_network() {
     let occ = blended.logits(&x, &lt, BlendMode::Occupancy);
     for (k, &l) in lambda.iter().enumerate() {
         let xk = x.narrow(0, k as i64, 1);
-        let s = |lq: f64| 1.0 / (1.0 + (-naive(&gvs, ovs, &parts.cuboids, &stretch, &gen_latents, &frozen, &xk, lq, lq)).exp());
+        let s = |lq: f64| 1.0 / (1.0 + (-naive(&gvs, ovs, nearest, &parts.cuboids, &stretch, &gen_latents, &frozen, &xk, lq, lq)).exp());
         let p = (1.0 - l) * s(0.0) + l * s(1.0);
         let got = 1.0 / (1.0 + (-occ.double_value(&[k as i64])).exp());
         assert!((got - p).abs() < 1e-5, "occupancy blend at point {k}: {got} vs {p}");
+    }
     }
 }
 
@@ -123,7 +127,8 @@ fn mixing_uses_the_overfitted_network_of_the_nearest_part() {
     let frozen = tch::no_grad(|| general.context(&random_parts(4, 40)).latents);
     let sources = [0, 1, 1, 0];
     let stretch = Tensor::rand([4, 3], (Kind::Float, Device::Cpu)) * 0.7 + 0.7;
-    let blended = Blended::new(&general, overfits.iter().map(|(_, n)| n).collect(), &parts.cuboids, &gen_latents, &frozen, &sources, &stretch).unwrap();
+    let modes = vec![NearestWeights::Kernel, NearestWeights::OneHot];
+    let blended = Blended::new(&general, overfits.iter().map(|(_, n)| n).collect(), modes.clone(), &parts.cuboids, &gen_latents, &frozen, &sources, &stretch).unwrap();
     let (x, lambda) = points_and_factors(30);
     let lt = Tensor::from_slice(&lambda).to_kind(Kind::Float);
     let fast = blended.logits(&x, &lt, BlendMode::Parameters);
@@ -131,9 +136,9 @@ fn mixing_uses_the_overfitted_network_of_the_nearest_part() {
     let nearest = frames.signed_distance(&frames.local(&x)).argmin(1, false);
     for (k, &l) in lambda.iter().enumerate() {
         let src = sources[nearest.int64_value(&[k as i64]) as usize];
-        let reference = naive(&gvs, &overfits[src].0, &parts.cuboids, &stretch, &gen_latents, &frozen, &x.narrow(0, k as i64, 1), l, l);
+        let reference = naive(&gvs, &overfits[src].0, modes[src], &parts.cuboids, &stretch, &gen_latents, &frozen, &x.narrow(0, k as i64, 1), l, l);
         let got = fast.double_value(&[k as i64]);
         assert!((got - reference).abs() <= 1e-5 * reference.abs().max(1.0), "point {k}, lambda {l}, source {src}: {got} vs {reference}");
     }
-    assert!(Blended::new(&general, vec![&overfits[0].1], &parts.cuboids, &gen_latents, &frozen, &sources, &stretch).is_err(), "a source without a network must be refused");
+    assert!(Blended::new(&general, vec![&overfits[0].1], vec![NearestWeights::Kernel], &parts.cuboids, &gen_latents, &frozen, &sources, &stretch).is_err(), "a source without a network must be refused");
 }
