@@ -1,29 +1,42 @@
-//! `neuform eval`: the paper's measurements as commands.
+//! `neuform eval`: the paper's measurements as commands. Each writes
+//! `report.md` (tables), `scores.json` (every number and the settings) and
+//! PNG sheets of the cases into one folder; the same seed gives the same
+//! numbers.
 
 use crate::data::progress;
 use crate::method::{model_for, overfit_with_progress};
 use anyhow::{bail, Context, Result};
 use clap::{Args, Subcommand};
+use neuform_data::prepare::PreparedShape;
+use neuform_data::procedural::ProceduralShape;
 use neuform_geometry::render::write_png;
+use neuform_geometry::TriMesh;
 use neuform_method::compose::Variant;
-use neuform_method::evaluate::{pick_edit, score_edit, truth_mesh, CaseScores, EvalOptions, Regions};
+use neuform_method::evaluate::{edited_target, pick_edit, score_edit, score_reconstruction, score_undo, truth_mesh, CaseScores, EvalOptions, Regions, VariantScores};
 use neuform_method::output;
 use neuform_method::overfit::{OverfitOptions, Overfitted};
 use neuform_method::{BlendMode, Composition, Policy};
+use neuform_model::checkpoint::LoadedModel;
 use serde::Serialize;
 use std::path::{Path, PathBuf};
 
 #[derive(Subcommand)]
 pub enum EvalCommand {
-    /// Edits of procedural shapes scored against their exact edited ground truth:
-    /// IoU and Chamfer distance of NeuForm, the generalizable and the overfitted
-    /// network, in joint and non-joint regions.
+    /// The paper's Table 1 protocol: shapes overfitted and reconstructed as they are;
+    /// generalizable, overfitted and NeuForm against the prepared ground truth.
+    Reconstruct(EvalArgs),
+    /// Edits: `--protocol generator` scores procedural edits against their exact edited
+    /// ground truth; `--protocol inverse` (works on PartNet) overfits the edited
+    /// configuration and undoes the edit (supplement, Table S1).
     Edit(EditEvalArgs),
+    /// Ablations on edits: direct occupancy blending, f^x-only and f^o-only blending,
+    /// the `changed` policy, and the kernel radius.
+    Ablate(EvalArgs),
 }
 
-#[derive(Args)]
-pub struct EditEvalArgs {
-    /// A folder of procedural shapes (`neuform data synth`), all of one category.
+#[derive(Args, Clone)]
+pub struct EvalArgs {
+    /// A folder of shape folders in PartNet's layout (real, or procedural from `neuform data synth`).
     #[arg(long)]
     data: PathBuf,
     /// How many shapes (the first by name).
@@ -32,30 +45,71 @@ pub struct EditEvalArgs {
     /// The generalizable model. Default: the shipped one for the category.
     #[arg(long)]
     model: Option<PathBuf>,
-    /// Output folder: report.md, scores.json, one PNG per case, overfitted files.
+    /// Output folder: report.md, scores.json, a PNG per case, the overfitted files (reused when they match).
     #[arg(long)]
     out: PathBuf,
     /// Overfitting steps per shape.
     #[arg(long, default_value_t = OverfitOptions::default().steps)]
     steps: usize,
-    /// Also score the ablations (occupancy blending, f^x only, f^o only).
-    #[arg(long)]
-    ablations: bool,
     /// Marching-cubes resolution of the scored meshes.
     #[arg(long, default_value_t = 128)]
     resolution: usize,
+    /// Every sample count (the paper's by default) times this: below 1 for quick runs.
+    #[arg(long, default_value_t = 1.0)]
+    sample_fraction: f64,
+    /// Marching-cubes resolution of a procedural truth's surface.
+    #[arg(long, default_value_t = 128)]
+    truth_resolution: usize,
+    /// Seed of every sample drawn.
+    #[arg(long, default_value_t = 0)]
+    seed: u64,
     #[arg(long)]
     cuda: bool,
 }
 
+#[derive(Args)]
+pub struct EditEvalArgs {
+    #[command(flatten)]
+    common: EvalArgs,
+    /// generator (procedural shapes only) or inverse (any shapes).
+    #[arg(long, default_value = "generator")]
+    protocol: String,
+}
+
 pub fn run(c: EvalCommand) -> Result<()> {
     match c {
-        EvalCommand::Edit(a) => run_edit(a),
+        EvalCommand::Reconstruct(a) => run_protocol(&a, Protocol::Reconstruct),
+        EvalCommand::Edit(a) => match a.protocol.as_str() {
+            "generator" => run_protocol(&a.common, Protocol::Generator),
+            "inverse" => run_protocol(&a.common, Protocol::Inverse),
+            other => bail!("unknown --protocol {other:?}: expected generator or inverse"),
+        },
+        EvalCommand::Ablate(a) => run_protocol(&a, Protocol::Ablate),
+    }
+}
+
+#[derive(Clone, Copy, PartialEq, Eq)]
+enum Protocol {
+    Reconstruct,
+    Generator,
+    Inverse,
+    Ablate,
+}
+
+impl Protocol {
+    fn title(self) -> &'static str {
+        match self {
+            Protocol::Reconstruct => "Reconstruction (the paper's Table 1 protocol)",
+            Protocol::Generator => "Edits of procedural shapes against their exact edited ground truth",
+            Protocol::Inverse => "Edits by the inverse protocol (overfit the edited configuration, undo the edit; supplement Table S1)",
+            Protocol::Ablate => "Ablations on procedural edits (exact edited ground truth)",
+        }
     }
 }
 
 #[derive(Serialize)]
-struct EditEvalReport {
+struct Report {
+    protocol: String,
     model: String,
     model_hash: String,
     category: String,
@@ -63,110 +117,245 @@ struct EditEvalReport {
     options: EvalOptions,
     cases: Vec<CaseScores>,
     overfit_seconds: Vec<(String, f64)>,
-    mean: Vec<(String, Regions, Regions)>,
+    /// Per variant: mean IoU, CD, EMD, SDF.
+    mean: Vec<(String, [Regions; 4])>,
 }
 
-/// Loads the cached overfitted file of a shape when it was made with the
-/// same model and options, or overfits again.
-fn cached_overfit(general: &neuform_model::checkpoint::LoadedModel, shape: &neuform_data::prepare::PreparedShape, options: &OverfitOptions, path: &Path) -> Result<Overfitted> {
+/// Loads the overfitted file at `path` when it was made with this model,
+/// these options and this part set; otherwise overfits `target` and saves it.
+fn cached_overfit(general: &LoadedModel, prepared: &PreparedShape, options: &OverfitOptions, path: &Path) -> Result<Overfitted> {
     if let Ok(o) = Overfitted::load(path, general) {
-        if o.record.options == *options && o.check_shape(&shape.id, &shape.cuboids).is_ok() {
+        if o.record.options == *options && o.check_shape(&prepared.id, &prepared.cuboids).is_ok() {
             return Ok(o);
         }
     }
-    let o = overfit_with_progress(general, shape, options)?;
+    let o = overfit_with_progress(general, prepared, options)?;
     o.save(path).map_err(anyhow::Error::msg)?;
     Ok(o)
 }
 
-fn run_edit(a: EditEvalArgs) -> Result<()> {
-    let mut dirs: Vec<PathBuf> = std::fs::read_dir(&a.data)
-        .with_context(|| format!("listing {}", a.data.display()))?
+fn shape_dirs(data: &Path, count: usize) -> Result<Vec<PathBuf>> {
+    let mut dirs: Vec<PathBuf> = std::fs::read_dir(data)
+        .with_context(|| format!("listing {}", data.display()))?
         .filter_map(|e| e.ok().map(|e| e.path()))
-        .filter(|p| p.join("procedural.json").exists())
+        .filter(|p| p.join("meta.json").exists())
         .collect();
     dirs.sort();
-    dirs.truncate(a.count);
+    dirs.truncate(count);
     if dirs.is_empty() {
-        bail!("{} holds no procedural shapes (make some with `neuform data synth`)", a.data.display());
+        bail!("{} holds no shape folders in PartNet's layout (make some with `neuform data synth`)", data.display());
     }
-    std::fs::create_dir_all(a.out.join("overfits"))?;
+    Ok(dirs)
+}
+
+/// The paper's own figures (PartNet chairs), printed as a labelled reference.
+fn paper_rows(p: Protocol) -> &'static [(&'static str, [f64; 9])] {
+    // Joint CD, EMD, SDF; non-joint CD, EMD, SDF; all CD, EMD, SDF.
+    match p {
+        Protocol::Reconstruct => &[
+            ("paper: generalizable", [0.390, 84.27, 2.109, 0.523, 117.81, 5.208, 0.457, 101.04, 3.659]),
+            ("paper: overfitted", [0.318, 78.54, 2.198, 0.157, 80.45, 2.644, 0.238, 79.50, 2.471]),
+            ("paper: NeuForm", [0.253, 78.05, 1.814, 0.334, 88.53, 2.538, 0.293, 83.29, 2.176]),
+        ],
+        _ => &[
+            ("paper: generalizable", [0.052, 48.07, 0.745, 0.042, 72.31, 1.751, 0.047, 60.19, 1.248]),
+            ("paper: overfitted", [0.110, 64.89, 1.159, 0.020, 69.12, 0.687, 0.065, 67.00, 0.923]),
+            ("paper: NeuForm", [0.052, 49.72, 0.642, 0.019, 62.66, 0.684, 0.036, 56.19, 0.663]),
+        ],
+    }
+}
+
+fn run_protocol(a: &EvalArgs, protocol: Protocol) -> Result<()> {
+    let dirs = shape_dirs(&a.data, a.count)?;
     let first = neuform_data::partnet::read_shape(&dirs[0])?;
     let category = first.category.clone();
     let general = model_for(&a.model, &category, a.cuda)?;
     let overfit_options = OverfitOptions { steps: a.steps, ..Default::default() };
-    let options = EvalOptions { resolution: a.resolution, ..Default::default() };
+    if !(a.sample_fraction > 0.0 && a.sample_fraction <= 1.0) {
+        bail!("--sample-fraction {} must lie in (0, 1]", a.sample_fraction);
+    }
+    let options = EvalOptions { resolution: a.resolution, truth_resolution: a.truth_resolution, seed: a.seed, ..Default::default() }.scaled(a.sample_fraction);
     let mut variants = vec![Variant::Generalizable, Variant::Overfitted, Variant::NeuForm(BlendMode::Parameters)];
-    if a.ablations {
+    if protocol == Protocol::Ablate {
         variants.extend([Variant::NeuForm(BlendMode::Occupancy), Variant::NeuForm(BlendMode::QueryOnly), Variant::NeuForm(BlendMode::OccupancyOnly)]);
     }
+    std::fs::create_dir_all(a.out.join("overfits"))?;
     let mut cases = Vec::new();
     let mut overfit_seconds = Vec::new();
-    let bar = progress(dirs.len() as u64, "eval edit");
+    let bar = progress(dirs.len() as u64, "eval");
     for (k, dir) in dirs.iter().enumerate() {
         let shape = neuform_data::partnet::read_shape(dir)?;
         if shape.category != category {
             bail!("{}: a {} among {}s; one category per run", dir.display(), shape.category, category);
         }
-        let procedural = shape.procedural.clone().ok_or_else(|| anyhow::anyhow!("{}: no generator parameters", dir.display()))?;
         let prepared = neuform_data::prepare::prepare_shape(&shape, &Default::default())?;
-        let Some((label, edit)) = pick_edit(&category, &prepared.part_names, k) else {
-            bar.suspend(|| tracing::warn!("{}: none of the {category} edits applies (parts: {})", prepared.id, prepared.part_names.join(", ")));
+        if prepared.cuboids.len() > general.config.model.max_parts {
+            bar.suspend(|| tracing::warn!("{}: {} parts, more than the model's {}; skipped", prepared.id, prepared.cuboids.len(), general.config.model.max_parts));
             continue;
-        };
-        let o = bar.suspend(|| cached_overfit(&general, &prepared, &overfit_options, &a.out.join("overfits").join(format!("{}.safetensors", prepared.id))))?;
-        overfit_seconds.push((prepared.id.clone(), o.record.seconds));
-        let scores = score_edit(&general, &o, &prepared, &procedural, label, &edit, &variants, &options).map_err(anyhow::Error::msg)?;
-        // A picture: truth, generalizable, NeuForm, overfitted.
-        let (comp, edited) = Composition::edit(&general, &o, &edit, Policy::All).map_err(anyhow::Error::msg)?;
-        let mut truth = truth_mesh(&procedural, &prepared, &edited.maps, 128);
-        output::label_by_nearest(&mut truth, &comp.cuboids);
-        let mut meshes = vec![truth];
-        for v in [Variant::Generalizable, Variant::NeuForm(BlendMode::Parameters), Variant::Overfitted] {
-            let (mut m, _) = output::extract(&comp.field(v), 96);
-            output::label_by_nearest(&mut m, &comp.cuboids);
-            meshes.push(m);
         }
-        let refs: Vec<&neuform_geometry::TriMesh> = meshes.iter().collect();
-        write_png(&a.out.join(format!("{}.png", prepared.id)), &output::comparison_sheet(&refs, &comp.cuboids, 256))?;
+        let overfit_path = |suffix: &str| a.out.join("overfits").join(format!("{}{suffix}.safetensors", prepared.id));
+        let mut scored: Vec<CaseScores> = Vec::new();
+        match protocol {
+            Protocol::Reconstruct => {
+                let o = bar.suspend(|| cached_overfit(&general, &prepared, &overfit_options, &overfit_path("")))?;
+                overfit_seconds.push((prepared.id.clone(), o.record.seconds));
+                scored.push(score_reconstruction(&general, &o, &prepared, &variants, &options).map_err(anyhow::Error::msg)?);
+                picture(&general, &o, None, Some(prepared.surface.clone()), a.resolution, &a.out.join(format!("{}.png", prepared.id)))?;
+            }
+            Protocol::Generator | Protocol::Ablate => {
+                let Some(procedural) = shape.procedural.clone() else { bail!("{}: not a procedural shape; use --protocol inverse for other shapes", dir.display()) };
+                let Some((label, edit)) = pick_edit(&category, &prepared.part_names, k) else {
+                    bar.suspend(|| tracing::warn!("{}: none of the {category} edits applies (parts: {})", prepared.id, prepared.part_names.join(", ")));
+                    continue;
+                };
+                let o = bar.suspend(|| cached_overfit(&general, &prepared, &overfit_options, &overfit_path("")))?;
+                overfit_seconds.push((prepared.id.clone(), o.record.seconds));
+                scored.push(score_edit(&general, &o, &prepared, &procedural, label, &edit, &variants, &options).map_err(anyhow::Error::msg)?);
+                if protocol == Protocol::Ablate {
+                    scored.extend(ablations(&general, &o, &prepared, &procedural, label, &edit, &options)?);
+                }
+                let (_, edited) = Composition::edit(&general, &o, &edit, Policy::All).map_err(anyhow::Error::msg)?;
+                picture(&general, &o, Some(&edit), Some(truth_mesh(&procedural, &prepared, &edited.maps, a.truth_resolution)), a.resolution, &a.out.join(format!("{}.png", prepared.id)))?;
+            }
+            Protocol::Inverse => {
+                let Some((label, edit)) = pick_edit(&category, &prepared.part_names, k) else {
+                    bar.suspend(|| tracing::warn!("{}: none of the {category} edits applies (parts: {})", prepared.id, prepared.part_names.join(", ")));
+                    continue;
+                };
+                let edited = edit.apply(&prepared.cuboids, &prepared.part_names)?;
+                let target_shape = edited_target(&prepared, &edited);
+                let path = overfit_path("-edited");
+                let o = match Overfitted::load(&path, &general) {
+                    Ok(o) if o.record.options == overfit_options && o.check_shape(&prepared.id, &edited.cuboids).is_ok() => o,
+                    _ => {
+                        let o = bar.suspend(|| overfit_with_progress(&general, &target_shape, &overfit_options))?;
+                        o.save(&path).map_err(anyhow::Error::msg)?;
+                        o
+                    }
+                };
+                overfit_seconds.push((prepared.id.clone(), o.record.seconds));
+                scored.push(score_undo(&general, &o, &prepared, &edited, &format!("undo {label}"), &variants, &options).map_err(anyhow::Error::msg)?);
+                let n = prepared.cuboids.len();
+                let comp = Composition::new(&general, vec![&o], (0..n).map(|j| (0, j)).collect(), prepared.cuboids.clone(), (0..n).map(Some).collect(), edited.changed.clone(), Policy::All).map_err(anyhow::Error::msg)?;
+                sheet_of(&comp, Some(prepared.surface.clone()), a.resolution, &a.out.join(format!("{}.png", prepared.id)))?;
+            }
+        }
         bar.suspend(|| {
-            for v in &scores.variants {
-                tracing::info!("{} ({label}) {:<24} IoU joint {:.3} non-joint {:.3} | CD x100 joint {:.3} non-joint {:.3}", prepared.id, v.variant, v.iou.joint, v.iou.non_joint, v.chamfer_x100.joint, v.chamfer_x100.non_joint);
+            for c in &scored {
+                for v in &c.variants {
+                    tracing::info!("{} ({}) {:<26} CD x100 {:.3} / {:.3}  EMD {:.1} / {:.1}  SDF x100 {:.3} / {:.3}  IoU {:.3} / {:.3}  (joint / non-joint)", c.shape, c.edit, v.variant, v.chamfer_x100.joint, v.chamfer_x100.non_joint, v.emd.joint, v.emd.non_joint, v.sdf_x100.joint, v.sdf_x100.non_joint, v.iou.joint, v.iou.non_joint);
+                }
             }
         });
-        cases.push(scores);
+        cases.extend(scored);
         bar.inc(1);
     }
     bar.finish_and_clear();
-    let mean: Vec<(String, Regions, Regions)> = variants
+    let mut names: Vec<String> = Vec::new();
+    for c in &cases {
+        for v in &c.variants {
+            if !names.contains(&v.variant) {
+                names.push(v.variant.clone());
+            }
+        }
+    }
+    let mean = names
         .iter()
-        .map(|v| {
-            let pick = |f: &dyn Fn(&neuform_method::evaluate::VariantScores) -> Regions| -> Vec<Regions> { cases.iter().flat_map(|c| c.variants.iter().filter(|s| s.variant == v.name()).map(f)).collect() };
-            (v.name().to_string(), Regions::mean(&pick(&|s| s.iou)), Regions::mean(&pick(&|s| s.chamfer_x100)))
+        .map(|name| {
+            let pick = |f: &dyn Fn(&VariantScores) -> Regions| -> Regions { Regions::mean(&cases.iter().flat_map(|c| c.variants.iter().filter(|s| &s.variant == name).map(f)).collect::<Vec<_>>()) };
+            (name.clone(), [pick(&|s| s.iou), pick(&|s| s.chamfer_x100), pick(&|s| s.emd), pick(&|s| s.sdf_x100)])
         })
         .collect();
-    let report = EditEvalReport { model: general.dir.display().to_string(), model_hash: general.hash.clone(), category: category.clone(), overfit: overfit_options, options, cases, overfit_seconds, mean };
+    let report = Report {
+        protocol: protocol.title().into(),
+        model: general.dir.display().to_string(),
+        model_hash: general.hash.clone(),
+        category,
+        overfit: overfit_options,
+        options,
+        cases,
+        overfit_seconds,
+        mean,
+    };
     neuform_geometry::write_atomic(&a.out.join("scores.json"), &serde_json::to_vec_pretty(&report)?)?;
-    let md = markdown(&report);
+    let md = markdown(&report, protocol);
     neuform_geometry::write_atomic(&a.out.join("report.md"), md.as_bytes())?;
     println!("{md}");
     Ok(())
 }
 
-fn markdown(r: &EditEvalReport) -> String {
+/// The ablations beyond blending modes: the `changed` policy, and the
+/// blending field's kernel radius (the networks keep the rho they were
+/// trained with; only lambda's radius changes).
+#[allow(clippy::too_many_arguments)]
+fn ablations(general: &LoadedModel, o: &Overfitted, prepared: &PreparedShape, procedural: &ProceduralShape, label: &str, edit: &neuform_method::EditFile, options: &EvalOptions) -> Result<Vec<CaseScores>> {
+    let mut out = Vec::new();
+    let (comp, edited) = Composition::edit(general, o, edit, Policy::Changed).map_err(anyhow::Error::msg)?;
+    let truth_shape = neuform_method::evaluate::edited_truth(procedural, prepared, &edited.maps);
+    let mut rng = <rand_chacha::ChaCha8Rng as rand::SeedableRng>::seed_from_u64(options.seed ^ neuform_data::prepare::fnv1a(prepared.id.as_bytes()));
+    let truth = neuform_method::evaluate::Truth::procedural(&truth_shape, options.truth_resolution, options.volume_points, &mut rng);
+    let mut scores = neuform_method::evaluate::score(&comp, &truth, &[Variant::NeuForm(BlendMode::Parameters)], options, &mut rng).map_err(anyhow::Error::msg)?;
+    scores[0].variant = "neuform (policy changed)".into();
+    out.push(CaseScores { shape: prepared.id.clone(), edit: label.into(), changed_parts: Vec::new(), joint_fraction: f64::NAN, variants: scores });
+    for rho in [0.2, 0.5] {
+        let (mut comp, _) = Composition::edit(general, o, edit, Policy::All).map_err(anyhow::Error::msg)?;
+        comp.field.rho = rho;
+        let mut rng = <rand_chacha::ChaCha8Rng as rand::SeedableRng>::seed_from_u64(options.seed ^ neuform_data::prepare::fnv1a(prepared.id.as_bytes()));
+        let truth = neuform_method::evaluate::Truth::procedural(&truth_shape, options.truth_resolution, options.volume_points, &mut rng);
+        let mut scores = neuform_method::evaluate::score(&comp, &truth, &[Variant::NeuForm(BlendMode::Parameters)], options, &mut rng).map_err(anyhow::Error::msg)?;
+        scores[0].variant = format!("neuform (blending rho {rho})");
+        out.push(CaseScores { shape: prepared.id.clone(), edit: label.into(), changed_parts: Vec::new(), joint_fraction: f64::NAN, variants: scores });
+    }
+    Ok(out)
+}
+
+/// A case's picture: truth, generalizable, NeuForm, overfitted (meshes at 96^3).
+fn picture(general: &LoadedModel, o: &Overfitted, edit: Option<&neuform_method::EditFile>, truth: Option<TriMesh>, resolution: usize, path: &Path) -> Result<()> {
+    let comp = match edit {
+        Some(e) => Composition::edit(general, o, e, Policy::All).map_err(anyhow::Error::msg)?.0,
+        None => Composition::unedited(general, o, Policy::All).map_err(anyhow::Error::msg)?,
+    };
+    sheet_of(&comp, truth, resolution, path)
+}
+
+fn sheet_of(comp: &Composition, truth: Option<TriMesh>, resolution: usize, path: &Path) -> Result<()> {
+    let mut meshes: Vec<TriMesh> = Vec::new();
+    if let Some(mut t) = truth {
+        output::label_by_nearest(&mut t, &comp.cuboids);
+        meshes.push(t);
+    }
+    for v in [Variant::Generalizable, Variant::NeuForm(BlendMode::Parameters), Variant::Overfitted] {
+        let (mut m, _) = output::extract(&comp.field(v), resolution.min(96));
+        output::label_by_nearest(&mut m, &comp.cuboids);
+        meshes.push(m);
+    }
+    let refs: Vec<&TriMesh> = meshes.iter().collect();
+    write_png(path, &output::comparison_sheet(&refs, &comp.cuboids, 256))?;
+    Ok(())
+}
+
+fn markdown(r: &Report, protocol: Protocol) -> String {
     use std::fmt::Write;
     let mut s = String::new();
-    let _ = writeln!(s, "# Edits of procedural {}s against the exact edited ground truth\n", r.category);
-    let _ = writeln!(s, "Model `{}` (hash {}); {} shapes; overfitting {} steps; meshes at {}^3. IoU at {} uniform + {} near-surface points; Chamfer distance (mean squared, both ways, x10^2) between up to {} / {} surface samples per mesh in non-joint / joint regions. Joint = lambda >= 0.5 (policy `all`); \"all\" = the unweighted mean of the two regions.\n",
-        r.model, r.model_hash, r.cases.len(), r.overfit.steps, r.options.resolution, r.options.iou_uniform_points, r.options.iou_near_points, r.options.chamfer_non_joint, r.options.chamfer_joint);
-    let _ = writeln!(s, "## Mean over shapes\n\n| variant | IoU joint | IoU non-joint | IoU all | CD joint | CD non-joint | CD all |\n|---|---|---|---|---|---|---|");
-    for (v, i, c) in &r.mean {
-        let _ = writeln!(s, "| {v} | {:.3} | {:.3} | {:.3} | {:.3} | {:.3} | {:.3} |", i.joint, i.non_joint, i.all, c.joint, c.non_joint, c.all);
+    let o = &r.options;
+    let _ = writeln!(s, "# {}: {}s\n", r.protocol, r.category);
+    let _ = writeln!(
+        s,
+        "Model `{}` (hash {}); {} cases; overfitting {} steps; meshes at {}^3. Joint regions: lambda >= 0.5 (policy `all`); \"all\" = the unweighted mean of the two regions. CD: mean squared nearest-neighbour distance both ways, summed, x10^2, on up to {} / {} surface samples (non-joint / joint). EMD: sum of matched distances over {} points per region. SDF: mean absolute error x10^2 at up to {} / {} points drawn like the training queries. IoU at the same points.\n",
+        r.model, r.model_hash, r.cases.len(), r.overfit.steps, o.resolution, o.chamfer_non_joint, o.chamfer_joint, o.emd_points, o.sdf_non_joint, o.sdf_joint
+    );
+    let _ = writeln!(s, "## Mean over cases\n\n| variant | joint CD | joint EMD | joint SDF | non-joint CD | non-joint EMD | non-joint SDF | all CD | all EMD | all SDF | IoU joint | IoU non-joint |\n|---|---|---|---|---|---|---|---|---|---|---|---|");
+    for (v, [iou, cd, emd, sdf]) in &r.mean {
+        let _ = writeln!(s, "| {v} | {:.3} | {:.2} | {:.3} | {:.3} | {:.2} | {:.3} | {:.3} | {:.2} | {:.3} | {:.3} | {:.3} |", cd.joint, emd.joint, sdf.joint, cd.non_joint, emd.non_joint, sdf.non_joint, cd.all, emd.all, sdf.all, iou.joint, iou.non_joint);
     }
-    let _ = writeln!(s, "\n## Cases\n\n| shape | edit | changed parts | joint fraction | variant | IoU joint | IoU non-joint | CD joint | CD non-joint |\n|---|---|---|---|---|---|---|---|---|");
+    let _ = writeln!(s, "\nReference, not ours: the paper's figures on PartNet chairs ({}), trained at width 512 for 33 hours:\n\n| paper's row | joint CD | joint EMD | joint SDF | non-joint CD | non-joint EMD | non-joint SDF | all CD | all EMD | all SDF |\n|---|---|---|---|---|---|---|---|---|---|", if protocol == Protocol::Reconstruct { "Table 1" } else { "Table S1, edits by the inverse protocol" });
+    for (name, v) in paper_rows(protocol) {
+        let _ = writeln!(s, "| {name} | {} |", v.iter().map(|x| format!("{x}")).collect::<Vec<_>>().join(" | "));
+    }
+    let _ = writeln!(s, "\n## Cases\n\n| shape | case | joint fraction | variant | CD joint | CD non-joint | EMD joint | EMD non-joint | SDF joint | SDF non-joint | IoU joint | IoU non-joint |\n|---|---|---|---|---|---|---|---|---|---|---|---|");
     for c in &r.cases {
         for v in &c.variants {
-            let _ = writeln!(s, "| {} | {} | {} | {:.2} | {} | {:.3} | {:.3} | {:.3} | {:.3} |", c.shape, c.edit, c.changed_parts.len(), c.joint_fraction, v.variant, v.iou.joint, v.iou.non_joint, v.chamfer_x100.joint, v.chamfer_x100.non_joint);
+            let _ = writeln!(s, "| {} | {} | {:.2} | {} | {:.3} | {:.3} | {:.1} | {:.1} | {:.3} | {:.3} | {:.3} | {:.3} |", c.shape, c.edit, c.joint_fraction, v.variant, v.chamfer_x100.joint, v.chamfer_x100.non_joint, v.emd.joint, v.emd.non_joint, v.sdf_x100.joint, v.sdf_x100.non_joint, v.iou.joint, v.iou.non_joint);
         }
     }
     let _ = writeln!(s, "\nPictures: `<shape>.png`, columns truth, generalizable, NeuForm, overfitted (meshes at 96^3); rows three-quarter and side view.\n\nOverfitting seconds per shape:");

@@ -196,3 +196,48 @@ fn the_demo_runs_on_a_fresh_clone_with_the_shipped_model() {
     }
     assert!(out.join("edit.toml").exists());
 }
+
+#[test]
+fn eval_commands_run_on_partnet_layout_folders_and_repeat_exactly() {
+    let tmp = tempfile::tempdir().unwrap();
+    let t = |p: &str| tmp.path().join(p).to_str().unwrap().to_string();
+    let (ok, log) = neuform(&["data", "synth", "--category", "chair", "--count", "2", "--seed", "3", "--out", &t("chairs"), "--resolution", "40"]);
+    assert!(ok, "{log}");
+    let (ok, log) = neuform(&["data", "prepare", &t("chairs"), "--out", &t("prepared")]);
+    assert!(ok, "{log}");
+    let config = tiny_config(tmp.path());
+    let (ok, log) = neuform(&["train", "--data", &t("prepared"), "--config", config.to_str().unwrap(), "--out", &t("model")]);
+    assert!(ok, "{log}");
+    let common = |out: &str| vec!["--data".to_string(), t("chairs"), "--count".into(), "1".into(), "--model".into(), t("model"), "--out".into(), t(out), "--steps".into(), "3".into(), "--resolution".into(), "24".into(), "--sample-fraction".into(), "0.03".into(), "--truth-resolution".into(), "48".into()];
+    let run = |args: Vec<String>| {
+        let refs: Vec<&str> = args.iter().map(String::as_str).collect();
+        neuform(&refs)
+    };
+    let scores = |out: &str| -> serde_json::Value {
+        let v: serde_json::Value = serde_json::from_slice(&std::fs::read(tmp.path().join(out).join("scores.json")).unwrap()).unwrap();
+        // Only the metrics: timings differ from run to run.
+        serde_json::Value::Array(v["cases"].as_array().unwrap().iter().flat_map(|c| c["variants"].as_array().unwrap().iter().map(|s| serde_json::json!([s["iou"], s["chamfer_x100"], s["emd"], s["sdf_x100"]]))).collect())
+    };
+    for (cmd, out, extra) in [("reconstruct", "rec", vec![]), ("edit", "gen", vec![]), ("edit", "inv", vec!["--protocol", "inverse"]), ("ablate", "abl", vec![])] {
+        let mut args = vec!["eval".to_string(), cmd.to_string()];
+        args.extend(common(out));
+        args.extend(extra.iter().map(|s| s.to_string()));
+        let (ok, log) = run(args);
+        assert!(ok, "eval {cmd} {extra:?}: {log}");
+        let report = std::fs::read_to_string(tmp.path().join(out).join("report.md")).unwrap();
+        assert!(report.contains("paper: NeuForm") && report.contains("| neuform |"), "{report}");
+        assert!(tmp.path().join(out).join("chair-000003.png").exists());
+    }
+    let report = std::fs::read_to_string(tmp.path().join("abl/report.md")).unwrap();
+    for row in ["neuform-occupancy-blend", "neuform-query-only", "neuform-occupancy-only", "policy changed", "blending rho 0.2"] {
+        assert!(report.contains(row), "{row}: {report}");
+    }
+    // The same seed gives the same numbers, overfitting included.
+    let mut args = vec!["eval".to_string(), "reconstruct".to_string()];
+    args.extend(common("rec2"));
+    let (ok, log) = run(args);
+    assert!(ok, "{log}");
+    assert_eq!(scores("rec"), scores("rec2"));
+    let (ok, log) = neuform(&["eval", "edit", "--data", &t("chairs"), "--out", &t("x"), "--protocol", "sideways", "--model", &t("model")]);
+    assert!(!ok && log.contains("sideways"), "{log}");
+}

@@ -347,6 +347,23 @@ mod tests {
     }
 
     #[test]
+    fn toml_and_json_edit_files_read_alike() {
+        let tmp = tempfile::tempdir().unwrap();
+        let toml_path = tmp.path().join("e.toml");
+        let json_path = tmp.path().join("e.json");
+        std::fs::write(&toml_path, "[[edit]]\nparts = [\"leg\", 0]\nscale = [1.0, 1.2, 1.0]\npivot = \"top\"\nsymmetric = true\n").unwrap();
+        std::fs::write(&json_path, r#"{"edit": [{"parts": ["leg", 0], "scale": [1.0, 1.2, 1.0], "pivot": "top", "symmetric": true}]}"#).unwrap();
+        let (a, b) = (EditFile::read(&toml_path).unwrap(), EditFile::read(&json_path).unwrap());
+        assert_eq!(a, b);
+        assert_eq!(a.edits[0].parts, vec![PartRef::Name("leg".into()), PartRef::Index(0)]);
+        // What is written reads back the same.
+        std::fs::write(&toml_path, a.to_toml()).unwrap();
+        assert_eq!(EditFile::read(&toml_path).unwrap(), a);
+        std::fs::write(&json_path, "{ not json").unwrap();
+        assert!(EditFile::read(&json_path).unwrap_err().to_string().contains("e.json"));
+    }
+
+    #[test]
     fn bad_edits_are_errors_before_any_work() {
         let (c, names) = chair();
         for (text, needle) in [

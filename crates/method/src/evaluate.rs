@@ -1,23 +1,31 @@
-//! Scoring edits of procedural shapes against their exact edited ground
-//! truth: the generator re-forms the shape with each part moved by its
-//! edit (detail moves with the part, joints re-form), so the true edited
-//! surface exists, which PartNet cannot give.
+//! The paper's measurements (Section "Results", "Metrics"; supplement,
+//! "Quantitative Evaluation of Shape Edits") on compositions:
 //!
-//! Per variant (generalizable, overfitted, NeuForm and the ablations):
-//! IoU of occupancy at uniform and near-surface points, and the Chamfer
-//! distance between surface samples, each split into joint regions
-//! (`lambda >= 0.5` of the edit's blending field, policy `all`) and the
-//! rest; "all" is the unweighted mean of the two (paper, "Metrics").
+//! - reconstruction: a shape overfitted and evaluated as it is, against its
+//!   prepared watertight surface and signed distances;
+//! - procedural edits: the generator re-forms the shape with each part
+//!   moved by its edit (detail moves with the part, joints re-form), so the
+//!   true edited surface exists, which PartNet cannot give;
+//! - the inverse protocol (works on PartNet): overfit to the edited
+//!   configuration, with ground truth made by moving each part's samples,
+//!   then undo the edit and compare with the original shape.
+//!
+//! Per variant (generalizable, overfitted, NeuForm and the ablations): IoU,
+//! Chamfer distance (x10^2), EMD (sum over 1024 matched points) and SDF
+//! absolute error (x10^2), each split into joint regions (`lambda >= 0.5`
+//! of the composition's blending field, policy `all`) and the rest; "all" is
+//! the unweighted mean of the two.
 
 use crate::compose::{Composition, Variant};
-use crate::edit::{EditFile, Edit, PartRef, Pivot};
+use crate::edit::{Edit, EditFile, EditedParts, PartRef, Pivot};
 use crate::output;
 use crate::overfit::Overfitted;
 use crate::Policy;
 use glam::{DAffine3, DVec3};
 use neuform_data::prepare::PreparedShape;
 use neuform_data::procedural::ProceduralShape;
-use neuform_geometry::metrics::{chamfer, iou};
+use neuform_geometry::distance::SurfaceDistance;
+use neuform_geometry::metrics::{chamfer, earth_movers, iou};
 use neuform_geometry::sampling::{sample_surface, standard_normal, uniform_in_box};
 use neuform_geometry::TriMesh;
 use neuform_model::checkpoint::LoadedModel;
@@ -55,6 +63,10 @@ pub struct VariantScores {
     pub iou: Regions,
     /// Chamfer distance (mean squared, both ways, summed), x10^2 as the paper reports it.
     pub chamfer_x100: Regions,
+    /// Earth Mover's distance: the sum of matched distances over 1024 points.
+    pub emd: Regions,
+    /// Mean absolute signed-distance error, x10^2.
+    pub sdf_x100: Regions,
     pub triangles: usize,
     pub seconds: f64,
 }
@@ -69,23 +81,48 @@ pub struct CaseScores {
     pub variants: Vec<VariantScores>,
 }
 
-/// How many samples and how fine the meshes are.
-#[derive(Clone, Debug, Serialize, Deserialize)]
+/// How many samples and how fine the meshes are (the paper's counts by default).
+#[derive(Clone, Debug, Serialize, Deserialize, PartialEq)]
 pub struct EvalOptions {
     pub resolution: usize,
-    pub iou_uniform_points: usize,
-    pub iou_near_points: usize,
+    /// Marching-cubes resolution of a procedural truth's surface.
+    pub truth_resolution: usize,
+    /// Volume points with true signed distances, drawn like the training
+    /// queries (12.5% uniform, 87.5% near the surface), before the split.
+    pub volume_points: usize,
+    /// At most this many per region for the SDF error (paper: 25k / 5k).
+    pub sdf_non_joint: usize,
+    pub sdf_joint: usize,
     /// Surface samples per mesh, before the split into regions.
     pub surface_points: usize,
-    /// At most this many per region and surface (the paper: 30k away from joints, 10k near).
+    /// At most this many per region and surface (paper: 30k away from joints, 10k near).
     pub chamfer_non_joint: usize,
     pub chamfer_joint: usize,
+    /// Points per region and surface for the EMD (paper: 1024).
+    pub emd_points: usize,
     pub seed: u64,
+}
+
+impl EvalOptions {
+    /// Every sample count times `f` (at least 16 each): for quick runs.
+    pub fn scaled(self, f: f64) -> Self {
+        let s = |n: usize| ((n as f64 * f).round() as usize).max(16);
+        Self {
+            volume_points: s(self.volume_points),
+            sdf_non_joint: s(self.sdf_non_joint),
+            sdf_joint: s(self.sdf_joint),
+            surface_points: s(self.surface_points),
+            chamfer_non_joint: s(self.chamfer_non_joint),
+            chamfer_joint: s(self.chamfer_joint),
+            emd_points: s(self.emd_points),
+            ..self
+        }
+    }
 }
 
 impl Default for EvalOptions {
     fn default() -> Self {
-        Self { resolution: 128, iou_uniform_points: 50_000, iou_near_points: 50_000, surface_points: 120_000, chamfer_non_joint: 30_000, chamfer_joint: 10_000, seed: 0 }
+        Self { resolution: 128, truth_resolution: 128, volume_points: 100_000, sdf_non_joint: 25_000, sdf_joint: 5_000, surface_points: 120_000, chamfer_non_joint: 30_000, chamfer_joint: 10_000, emd_points: 1024, seed: 0 }
     }
 }
 
@@ -152,26 +189,56 @@ fn split<T: Copy>(items: &[T], joint: &[bool], want_joint: bool, cap: usize) -> 
     items.iter().zip(joint).filter(|(_, &j)| j == want_joint).map(|(p, _)| *p).take(cap).collect()
 }
 
-/// Scores one edit of one procedural shape. `variants` are evaluated in order.
-pub fn score_edit(general: &LoadedModel, overfit: &Overfitted, prepared: &PreparedShape, procedural: &ProceduralShape, label: &str, edit: &EditFile, variants: &[Variant], options: &EvalOptions) -> Result<CaseScores, String> {
-    overfit.check_shape(&prepared.id, &prepared.cuboids)?;
-    if procedural.parts.len() != prepared.cuboids.len() {
-        return Err(format!("{}: {} generator parts but {} prepared parts", prepared.id, procedural.parts.len(), prepared.cuboids.len()));
+/// What a composition is scored against: a watertight surface and points
+/// with their true signed distances (negative inside).
+pub struct Truth {
+    pub surface: TriMesh,
+    pub volume: Vec<(DVec3, f64)>,
+}
+
+impl Truth {
+    /// A procedural shape's exact truth: its surface by marching cubes of
+    /// the exact SDF, and volume points drawn like the training queries.
+    pub fn procedural(shape: &ProceduralShape, resolution: usize, points: usize, rng: &mut ChaCha8Rng) -> Self {
+        let surface = neuform_data::synth::labelled_surface(shape, resolution);
+        let eval = shape.evaluator();
+        let uniform = points / 8;
+        let mut pts: Vec<DVec3> = (0..uniform).map(|_| uniform_in_box(DVec3::splat(-1.0), DVec3::splat(1.0), rng)).collect();
+        for s in sample_surface(&surface, points - uniform, rng) {
+            pts.push(s.point + DVec3::new(standard_normal(rng), standard_normal(rng), standard_normal(rng)) * 0.05);
+        }
+        let volume = pts.into_iter().map(|p| (p, eval.sdf(p))).collect();
+        Self { surface, volume }
     }
-    let (comp, edited) = Composition::edit(general, overfit, edit, Policy::All)?;
-    let truth = edited_truth(procedural, prepared, &edited.maps);
-    let eval = truth.evaluator();
-    let truth_mesh = neuform_data::synth::labelled_surface(&truth, options.resolution.max(128));
-    let mut rng = ChaCha8Rng::seed_from_u64(options.seed ^ neuform_data::prepare::fnv1a(prepared.id.as_bytes()));
-    // IoU points: uniform in the cube and near the true surface.
-    let mut points: Vec<DVec3> = (0..options.iou_uniform_points).map(|_| uniform_in_box(DVec3::splat(-1.0), DVec3::splat(1.0), &mut rng)).collect();
-    for s in sample_surface(&truth_mesh, options.iou_near_points, &mut rng) {
-        let offset = DVec3::new(standard_normal(&mut rng), standard_normal(&mut rng), standard_normal(&mut rng)) * 0.05;
-        points.push(s.point + offset);
+
+    /// A prepared shape's truth: its watertight surface, and its own query
+    /// points (uniform and near-surface, mixed 1:7 as training draws them).
+    pub fn prepared(p: &PreparedShape, points: usize, rng: &mut ChaCha8Rng) -> Self {
+        use rand::RngExt;
+        let pick = |q: &neuform_data::prepare::Queries, k: usize, rng: &mut ChaCha8Rng| -> Vec<(DVec3, f64)> {
+            (0..k.min(q.points.len()))
+                .map(|_| {
+                    let i = rng.random_range(0..q.points.len());
+                    let x = q.points[i];
+                    (DVec3::new(x[0] as f64, x[1] as f64, x[2] as f64), q.sdf[i] as f64)
+                })
+                .collect()
+        };
+        let mut volume = pick(&p.uniform, points / 8, rng);
+        volume.extend(pick(&p.near, points - points / 8, rng));
+        Self { surface: p.surface.clone(), volume }
     }
-    let truth_inside: Vec<bool> = points.iter().map(|&p| eval.sdf(p) < 0.0).collect();
+}
+
+/// Scores `variants` of a composition against `truth`.
+pub fn score(comp: &Composition, truth: &Truth, variants: &[Variant], options: &EvalOptions, rng: &mut ChaCha8Rng) -> Result<Vec<VariantScores>, String> {
+    use rand::seq::SliceRandom;
+    let points: Vec<DVec3> = truth.volume.iter().map(|v| v.0).collect();
+    let truth_sdf: Vec<f64> = truth.volume.iter().map(|v| v.1).collect();
+    let truth_inside: Vec<bool> = truth_sdf.iter().map(|&d| d < 0.0).collect();
     let joint: Vec<bool> = points.iter().map(|&p| comp.field.is_joint(p)).collect();
-    let truth_surface: Vec<DVec3> = sample_surface(&truth_mesh, options.surface_points, &mut rng).into_iter().map(|s| s.point).collect();
+    let mut truth_surface: Vec<DVec3> = sample_surface(&truth.surface, options.surface_points, rng).into_iter().map(|s| s.point).collect();
+    truth_surface.shuffle(rng);
     let truth_joint: Vec<bool> = truth_surface.iter().map(|&p| comp.field.is_joint(p)).collect();
     let mut out = Vec::new();
     for &v in variants {
@@ -180,24 +247,136 @@ pub fn score_edit(general: &LoadedModel, overfit: &Overfitted, prepared: &Prepar
         let inside: Vec<bool> = logits.iter().map(|&l| l > 0.0).collect();
         let region_iou = |want: bool| iou(&split(&inside, &joint, want, usize::MAX), &split(&truth_inside, &joint, want, usize::MAX));
         let (mesh, _) = output::extract(&comp.field(v), options.resolution);
-        let surface: Vec<DVec3> = sample_surface(&mesh, options.surface_points, &mut rng).into_iter().map(|s| s.point).collect();
+        let mut surface: Vec<DVec3> = sample_surface(&mesh, options.surface_points, rng).into_iter().map(|s| s.point).collect();
+        surface.shuffle(rng);
         let surface_joint: Vec<bool> = surface.iter().map(|&p| comp.field.is_joint(p)).collect();
         let region_cd = |want: bool, cap: usize| 100.0 * chamfer(&split(&surface, &surface_joint, want, cap), &split(&truth_surface, &truth_joint, want, cap));
+        // EMD between equally many points of each surface in the region,
+        // scaled to the paper's 1024 when a region holds fewer.
+        let region_emd = |want: bool| {
+            let a = split(&surface, &surface_joint, want, options.emd_points);
+            let b = split(&truth_surface, &truth_joint, want, options.emd_points);
+            let m = a.len().min(b.len());
+            if m == 0 { f64::NAN } else { earth_movers(&a[..m], &b[..m]).0 * options.emd_points as f64 / m as f64 }
+        };
+        // Predicted signed distance: distance to the predicted surface, signed by the field.
+        let distance = if mesh.faces.is_empty() { None } else { SurfaceDistance::new(&mesh).ok() };
+        let region_sdf = |want: bool, cap: usize| {
+            let idx: Vec<usize> = (0..points.len()).filter(|&i| joint[i] == want).take(cap).collect();
+            if idx.is_empty() {
+                return f64::NAN;
+            }
+            let err: f64 = idx
+                .iter()
+                .map(|&i| {
+                    let d = distance.as_ref().map_or(f64::NAN, |s| s.unsigned_distance(points[i]));
+                    let predicted = if inside[i] { -d } else { d };
+                    (predicted - truth_sdf[i]).abs()
+                })
+                .sum();
+            100.0 * err / idx.len() as f64
+        };
         out.push(VariantScores {
             variant: v.name().into(),
             iou: Regions::new(region_iou(true), region_iou(false)),
             chamfer_x100: Regions::new(region_cd(true, options.chamfer_joint), region_cd(false, options.chamfer_non_joint)),
+            emd: Regions::new(region_emd(true), region_emd(false)),
+            sdf_x100: Regions::new(region_sdf(true, options.sdf_joint), region_sdf(false, options.sdf_non_joint)),
             triangles: mesh.faces.len(),
             seconds: start.elapsed().as_secs_f64(),
         });
     }
-    Ok(CaseScores {
-        shape: prepared.id.clone(),
+    Ok(out)
+}
+
+fn case_rng(options: &EvalOptions, id: &str) -> ChaCha8Rng {
+    ChaCha8Rng::seed_from_u64(options.seed ^ neuform_data::prepare::fnv1a(id.as_bytes()))
+}
+
+fn case(comp: &Composition, truth: &Truth, id: &str, label: &str, variants: Vec<VariantScores>) -> CaseScores {
+    CaseScores {
+        shape: id.into(),
         edit: label.into(),
         changed_parts: comp.changed().iter().map(|&i| format!("{i} {}", comp.names[i])).collect(),
-        joint_fraction: joint.iter().filter(|&&j| j).count() as f64 / joint.len().max(1) as f64,
-        variants: out,
-    })
+        joint_fraction: truth.volume.iter().filter(|v| comp.field.is_joint(v.0)).count() as f64 / truth.volume.len().max(1) as f64,
+        variants,
+    }
+}
+
+/// Scores the reconstruction of a prepared shape (the paper's Table 1 protocol).
+pub fn score_reconstruction(general: &LoadedModel, overfit: &Overfitted, prepared: &PreparedShape, variants: &[Variant], options: &EvalOptions) -> Result<CaseScores, String> {
+    overfit.check_shape(&prepared.id, &prepared.cuboids)?;
+    let comp = Composition::unedited(general, overfit, Policy::All)?;
+    let mut rng = case_rng(options, &prepared.id);
+    let truth = Truth::prepared(prepared, options.volume_points, &mut rng);
+    let scores = score(&comp, &truth, variants, options, &mut rng)?;
+    Ok(case(&comp, &truth, &prepared.id, "reconstruction", scores))
+}
+
+/// Scores one edit of one procedural shape against its exact edited truth.
+#[allow(clippy::too_many_arguments)]
+pub fn score_edit(general: &LoadedModel, overfit: &Overfitted, prepared: &PreparedShape, procedural: &ProceduralShape, label: &str, edit: &EditFile, variants: &[Variant], options: &EvalOptions) -> Result<CaseScores, String> {
+    overfit.check_shape(&prepared.id, &prepared.cuboids)?;
+    if procedural.parts.len() != prepared.cuboids.len() {
+        return Err(format!("{}: {} generator parts but {} prepared parts", prepared.id, procedural.parts.len(), prepared.cuboids.len()));
+    }
+    let (comp, edited) = Composition::edit(general, overfit, edit, Policy::All)?;
+    let mut rng = case_rng(options, &prepared.id);
+    let truth = Truth::procedural(&edited_truth(procedural, prepared, &edited.maps), options.truth_resolution, options.volume_points, &mut rng);
+    let scores = score(&comp, &truth, variants, options, &mut rng)?;
+    Ok(case(&comp, &truth, &prepared.id, label, scores))
+}
+
+/// The inverse protocol's overfitting target (supplement, "Quantitative
+/// Evaluation of Shape Edits"): the shape in its edited configuration, with
+/// ground truth made by moving each part's samples with its part's map.
+/// Part points are mapped into the edited cuboids' frames (stretched with
+/// the part); query points are mapped with the part whose cuboid is nearest
+/// to them and kept only outside the edited configuration's joint regions,
+/// where moved labels are right.
+pub fn edited_target(p: &PreparedShape, edited: &EditedParts) -> PreparedShape {
+    let mut out = p.clone();
+    out.cuboids = edited.cuboids.clone();
+    for (i, pts) in out.part_points.iter_mut().enumerate() {
+        let s = edited.cuboids[i].size / p.cuboids[i].size.max(DVec3::splat(1e-12));
+        for q in pts.iter_mut() {
+            let g = DVec3::new(q[3] as f64, q[4] as f64, q[5] as f64) / s;
+            let g = g.normalize_or_zero();
+            *q = [(q[0] as f64 * s.x) as f32, (q[1] as f64 * s.y) as f32, (q[2] as f64 * s.z) as f32, g.x as f32, g.y as f32, g.z as f32];
+        }
+    }
+    let field = crate::BlendingField::unedited(&edited.cuboids, Policy::All, neuform_geometry::kernel::RHO);
+    let move_queries = |q: &neuform_data::prepare::Queries| {
+        let mut moved = neuform_data::prepare::Queries::default();
+        for ((x, &d), &o) in q.points.iter().zip(&q.sdf).zip(&q.occupancy) {
+            let x = DVec3::new(x[0] as f64, x[1] as f64, x[2] as f64);
+            let nearest = (0..p.cuboids.len()).min_by(|&a, &b| p.cuboids[a].signed_distance(x).total_cmp(&p.cuboids[b].signed_distance(x))).unwrap_or(0);
+            let y = edited.maps[nearest].transform_point3(x);
+            if field.is_joint(y) {
+                continue;
+            }
+            moved.points.push([y.x as f32, y.y as f32, y.z as f32]);
+            moved.sdf.push(d);
+            moved.occupancy.push(o);
+        }
+        moved
+    };
+    out.uniform = move_queries(&p.uniform);
+    out.near = move_queries(&p.near);
+    out
+}
+
+/// Scores the inverse protocol: `overfit` was made on [`edited_target`];
+/// the edit is undone (every part back to its original cuboid) and the
+/// result compared with the original prepared shape.
+pub fn score_undo(general: &LoadedModel, overfit: &Overfitted, original: &PreparedShape, edited: &EditedParts, label: &str, variants: &[Variant], options: &EvalOptions) -> Result<CaseScores, String> {
+    overfit.check_shape(&original.id, &edited.cuboids)?;
+    let n = original.cuboids.len();
+    let comp = Composition::new(general, vec![overfit], (0..n).map(|j| (0, j)).collect(), original.cuboids.clone(), (0..n).map(Some).collect(), edited.changed.clone(), Policy::All)?;
+    let mut rng = case_rng(options, &original.id);
+    let truth = Truth::prepared(original, options.volume_points, &mut rng);
+    let scores = score(&comp, &truth, variants, options, &mut rng)?;
+    Ok(case(&comp, &truth, &original.id, label, scores))
 }
 
 /// A mesh's surface for pictures of a case: the true edited shape.
