@@ -290,20 +290,19 @@ fn run_protocol(a: &EvalArgs, protocol: Protocol) -> Result<()> {
 #[allow(clippy::too_many_arguments)]
 fn ablations(general: &LoadedModel, o: &Overfitted, prepared: &PreparedShape, procedural: &ProceduralShape, label: &str, edit: &neuform_method::EditFile, options: &EvalOptions) -> Result<Vec<CaseScores>> {
     let mut out = Vec::new();
-    let (comp, edited) = Composition::edit(general, o, edit, Policy::Changed).map_err(anyhow::Error::msg)?;
+    // Regions are split by the standard field (policy all, the model's rho) for every row.
+    let (standard, edited) = Composition::edit(general, o, edit, Policy::All).map_err(anyhow::Error::msg)?;
     let truth_shape = neuform_method::evaluate::edited_truth(procedural, prepared, &edited.maps);
-    let mut rng = <rand_chacha::ChaCha8Rng as rand::SeedableRng>::seed_from_u64(options.seed ^ neuform_data::prepare::fnv1a(prepared.id.as_bytes()));
-    let truth = neuform_method::evaluate::Truth::procedural(&truth_shape, options.truth_resolution, options.volume_points, &mut rng);
-    let mut scores = neuform_method::evaluate::score(&comp, &truth, &[Variant::NeuForm(BlendMode::Parameters)], options, &mut rng).map_err(anyhow::Error::msg)?;
-    scores[0].variant = "neuform (policy changed)".into();
-    out.push(CaseScores { shape: prepared.id.clone(), edit: label.into(), changed_parts: Vec::new(), joint_fraction: f64::NAN, variants: scores });
-    for rho in [0.2, 0.5] {
-        let (mut comp, _) = Composition::edit(general, o, edit, Policy::All).map_err(anyhow::Error::msg)?;
-        comp.field.rho = rho;
+    let rows: [(&str, Policy, Option<f64>); 3] = [("neuform (policy changed)", Policy::Changed, None), ("neuform (blending rho 0.2)", Policy::All, Some(0.2)), ("neuform (blending rho 0.5)", Policy::All, Some(0.5))];
+    for (name, policy, rho) in rows {
+        let (mut comp, _) = Composition::edit(general, o, edit, policy).map_err(anyhow::Error::msg)?;
+        if let Some(r) = rho {
+            comp.field.rho = r;
+        }
         let mut rng = <rand_chacha::ChaCha8Rng as rand::SeedableRng>::seed_from_u64(options.seed ^ neuform_data::prepare::fnv1a(prepared.id.as_bytes()));
         let truth = neuform_method::evaluate::Truth::procedural(&truth_shape, options.truth_resolution, options.volume_points, &mut rng);
-        let mut scores = neuform_method::evaluate::score(&comp, &truth, &[Variant::NeuForm(BlendMode::Parameters)], options, &mut rng).map_err(anyhow::Error::msg)?;
-        scores[0].variant = format!("neuform (blending rho {rho})");
+        let mut scores = neuform_method::evaluate::score(&comp, &standard.field, &truth, &[Variant::NeuForm(BlendMode::Parameters)], options, &mut rng).map_err(anyhow::Error::msg)?;
+        scores[0].variant = name.into();
         out.push(CaseScores { shape: prepared.id.clone(), edit: label.into(), changed_parts: Vec::new(), joint_fraction: f64::NAN, variants: scores });
     }
     Ok(out)
@@ -341,7 +340,7 @@ fn markdown(r: &Report, protocol: Protocol) -> String {
     let _ = writeln!(s, "# {}: {}s\n", r.protocol, r.category);
     let _ = writeln!(
         s,
-        "Model `{}` (hash {}); {} cases; overfitting {} steps; meshes at {}^3. Joint regions: lambda >= 0.5 (policy `all`); \"all\" = the unweighted mean of the two regions. CD: mean squared nearest-neighbour distance both ways, summed, x10^2, on up to {} / {} surface samples (non-joint / joint). EMD: sum of matched distances over {} points per region. SDF: mean absolute error x10^2 at up to {} / {} points drawn like the training queries. IoU at the same points.\n",
+        "Model `{}` (hash {}); {} cases; overfitting {} steps; meshes at {}^3. Joint regions: lambda >= 0.5 (policy `all`); \"all\" = the unweighted mean of the two regions. CD: mean squared nearest-neighbour distance both ways, summed, x10^2, on up to {} / {} surface samples (non-joint / joint). EMD: sum of matched distances over {} points per region. SDF: mean absolute error x10^2 at up to {} / {} points drawn like the training queries, both sides measured as the distance to their surface signed by inside/outside. IoU at the same points. Ablation rows are split into regions by the same (policy `all`) field.\n",
         r.model, r.model_hash, r.cases.len(), r.overfit.steps, o.resolution, o.chamfer_non_joint, o.chamfer_joint, o.emd_points, o.sdf_non_joint, o.sdf_joint
     );
     let _ = writeln!(s, "## Mean over cases\n\n| variant | joint CD | joint EMD | joint SDF | non-joint CD | non-joint EMD | non-joint SDF | all CD | all EMD | all SDF | IoU joint | IoU non-joint |\n|---|---|---|---|---|---|---|---|---|---|---|---|");

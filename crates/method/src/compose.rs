@@ -230,7 +230,9 @@ impl<'a> Composition<'a> {
             Variant::NeuForm(mode) => (points.iter().map(|&p| self.lambda(p) as f32).collect(), mode),
         };
         let lambda = Tensor::from_slice(&lambda).to(device);
+        let t = std::time::Instant::now();
         let logits = self.blended.logits(&x, &lambda, mode).to_kind(Kind::Double).to(tch::Device::Cpu);
+        tracing::trace!("{} points {}: {:.3} s", points.len(), variant.name(), t.elapsed().as_secs_f64());
         Vec::<f64>::try_from(&logits).expect("a 1-d tensor")
     }
 

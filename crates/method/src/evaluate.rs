@@ -196,6 +196,21 @@ pub struct Truth {
     pub volume: Vec<(DVec3, f64)>,
 }
 
+/// Signed distances as the metric compares them: the distance to `surface`,
+/// with the given inside/outside. Procedural SDFs are Lipschitz bounds (below
+/// the true distance once detail or the smooth union enter), and predicted
+/// ones are distances to a mesh: truth and prediction are measured alike.
+fn mesh_signed(surface: &TriMesh, points: &[(DVec3, bool)]) -> Vec<(DVec3, f64)> {
+    let distance = SurfaceDistance::new(surface).ok();
+    points
+        .iter()
+        .map(|&(p, inside)| {
+            let d = distance.as_ref().map_or(f64::NAN, |s| s.unsigned_distance(p));
+            (p, if inside { -d } else { d })
+        })
+        .collect()
+}
+
 impl Truth {
     /// A procedural shape's exact truth: its surface by marching cubes of
     /// the exact SDF, and volume points drawn like the training queries.
@@ -207,7 +222,8 @@ impl Truth {
         for s in sample_surface(&surface, points - uniform, rng) {
             pts.push(s.point + DVec3::new(standard_normal(rng), standard_normal(rng), standard_normal(rng)) * 0.05);
         }
-        let volume = pts.into_iter().map(|p| (p, eval.sdf(p))).collect();
+        let signs: Vec<(DVec3, bool)> = pts.into_iter().map(|p| (p, eval.sdf(p) < 0.0)).collect();
+        let volume = mesh_signed(&surface, &signs);
         Self { surface, volume }
     }
 
@@ -226,30 +242,35 @@ impl Truth {
         };
         let mut volume = pick(&p.uniform, points / 8, rng);
         volume.extend(pick(&p.near, points - points / 8, rng));
-        Self { surface: p.surface.clone(), volume }
+        let signs: Vec<(DVec3, bool)> = volume.into_iter().map(|(x, d)| (x, d < 0.0)).collect();
+        Self { surface: p.surface.clone(), volume: mesh_signed(&p.surface, &signs) }
     }
 }
 
-/// Scores `variants` of a composition against `truth`.
-pub fn score(comp: &Composition, truth: &Truth, variants: &[Variant], options: &EvalOptions, rng: &mut ChaCha8Rng) -> Result<Vec<VariantScores>, String> {
+/// Scores `variants` of a composition against `truth`, split into regions
+/// by `mask` (the composition's own field, except in ablations of the field,
+/// which must be split as the others are).
+pub fn score(comp: &Composition, mask: &crate::BlendingField, truth: &Truth, variants: &[Variant], options: &EvalOptions, rng: &mut ChaCha8Rng) -> Result<Vec<VariantScores>, String> {
     use rand::seq::SliceRandom;
     let points: Vec<DVec3> = truth.volume.iter().map(|v| v.0).collect();
     let truth_sdf: Vec<f64> = truth.volume.iter().map(|v| v.1).collect();
     let truth_inside: Vec<bool> = truth_sdf.iter().map(|&d| d < 0.0).collect();
-    let joint: Vec<bool> = points.iter().map(|&p| comp.field.is_joint(p)).collect();
+    let joint: Vec<bool> = points.iter().map(|&p| mask.is_joint(p)).collect();
     let mut truth_surface: Vec<DVec3> = sample_surface(&truth.surface, options.surface_points, rng).into_iter().map(|s| s.point).collect();
     truth_surface.shuffle(rng);
-    let truth_joint: Vec<bool> = truth_surface.iter().map(|&p| comp.field.is_joint(p)).collect();
+    let truth_joint: Vec<bool> = truth_surface.iter().map(|&p| mask.is_joint(p)).collect();
     let mut out = Vec::new();
     for &v in variants {
         let start = std::time::Instant::now();
         let logits: Vec<f64> = points.chunks(16384).flat_map(|c| comp.logits(c, v)).collect();
         let inside: Vec<bool> = logits.iter().map(|&l| l > 0.0).collect();
         let region_iou = |want: bool| iou(&split(&inside, &joint, want, usize::MAX), &split(&truth_inside, &joint, want, usize::MAX));
+        tracing::debug!("{}: logits {:.1} s", v.name(), start.elapsed().as_secs_f64());
         let (mesh, _) = output::extract(&comp.field(v), options.resolution);
+        tracing::debug!("{}: mesh {:.1} s", v.name(), start.elapsed().as_secs_f64());
         let mut surface: Vec<DVec3> = sample_surface(&mesh, options.surface_points, rng).into_iter().map(|s| s.point).collect();
         surface.shuffle(rng);
-        let surface_joint: Vec<bool> = surface.iter().map(|&p| comp.field.is_joint(p)).collect();
+        let surface_joint: Vec<bool> = surface.iter().map(|&p| mask.is_joint(p)).collect();
         let region_cd = |want: bool, cap: usize| 100.0 * chamfer(&split(&surface, &surface_joint, want, cap), &split(&truth_surface, &truth_joint, want, cap));
         // EMD between equally many points of each surface in the region,
         // scaled to the paper's 1024 when a region holds fewer.
@@ -276,12 +297,19 @@ pub fn score(comp: &Composition, truth: &Truth, variants: &[Variant], options: &
                 .sum();
             100.0 * err / idx.len() as f64
         };
+        let iou = Regions::new(region_iou(true), region_iou(false));
+        let chamfer_x100 = Regions::new(region_cd(true, options.chamfer_joint), region_cd(false, options.chamfer_non_joint));
+        tracing::debug!("{}: chamfer {:.1} s", v.name(), start.elapsed().as_secs_f64());
+        let emd = Regions::new(region_emd(true), region_emd(false));
+        tracing::debug!("{}: emd {:.1} s", v.name(), start.elapsed().as_secs_f64());
+        let sdf_x100 = Regions::new(region_sdf(true, options.sdf_joint), region_sdf(false, options.sdf_non_joint));
+        tracing::debug!("{}: sdf {:.1} s", v.name(), start.elapsed().as_secs_f64());
         out.push(VariantScores {
             variant: v.name().into(),
-            iou: Regions::new(region_iou(true), region_iou(false)),
-            chamfer_x100: Regions::new(region_cd(true, options.chamfer_joint), region_cd(false, options.chamfer_non_joint)),
-            emd: Regions::new(region_emd(true), region_emd(false)),
-            sdf_x100: Regions::new(region_sdf(true, options.sdf_joint), region_sdf(false, options.sdf_non_joint)),
+            iou,
+            chamfer_x100,
+            emd,
+            sdf_x100,
             triangles: mesh.faces.len(),
             seconds: start.elapsed().as_secs_f64(),
         });
@@ -309,7 +337,7 @@ pub fn score_reconstruction(general: &LoadedModel, overfit: &Overfitted, prepare
     let comp = Composition::unedited(general, overfit, Policy::All)?;
     let mut rng = case_rng(options, &prepared.id);
     let truth = Truth::prepared(prepared, options.volume_points, &mut rng);
-    let scores = score(&comp, &truth, variants, options, &mut rng)?;
+    let scores = score(&comp, &comp.field, &truth, variants, options, &mut rng)?;
     Ok(case(&comp, &truth, &prepared.id, "reconstruction", scores))
 }
 
@@ -322,8 +350,10 @@ pub fn score_edit(general: &LoadedModel, overfit: &Overfitted, prepared: &Prepar
     }
     let (comp, edited) = Composition::edit(general, overfit, edit, Policy::All)?;
     let mut rng = case_rng(options, &prepared.id);
+    let start = std::time::Instant::now();
     let truth = Truth::procedural(&edited_truth(procedural, prepared, &edited.maps), options.truth_resolution, options.volume_points, &mut rng);
-    let scores = score(&comp, &truth, variants, options, &mut rng)?;
+    tracing::debug!("{}: truth {:.1} s", prepared.id, start.elapsed().as_secs_f64());
+    let scores = score(&comp, &comp.field, &truth, variants, options, &mut rng)?;
     Ok(case(&comp, &truth, &prepared.id, label, scores))
 }
 
@@ -375,7 +405,7 @@ pub fn score_undo(general: &LoadedModel, overfit: &Overfitted, original: &Prepar
     let comp = Composition::new(general, vec![overfit], (0..n).map(|j| (0, j)).collect(), original.cuboids.clone(), (0..n).map(Some).collect(), edited.changed.clone(), Policy::All)?;
     let mut rng = case_rng(options, &original.id);
     let truth = Truth::prepared(original, options.volume_points, &mut rng);
-    let scores = score(&comp, &truth, variants, options, &mut rng)?;
+    let scores = score(&comp, &comp.field, &truth, variants, options, &mut rng)?;
     Ok(case(&comp, &truth, &original.id, label, scores))
 }
 
