@@ -67,14 +67,7 @@ fn train_resume_and_reconstruct_a_tiny_model() {
     assert!(ok, "{log}");
     let (ok, log) = neuform(&["data", "prepare", data.to_str().unwrap(), "--out", prepared.to_str().unwrap()]);
     assert!(ok, "{log}");
-    let config = tmp.path().join("tiny.toml");
-    std::fs::write(
-        &config,
-        "[model]\nwidth = 32\nencoder_layers = [16, 32]\nmixing_blocks = 1\nquery_blocks = 1\nheads = 4\nffn_ratio = 2\n\
-         occupancy_hidden = 32\npositional_w0 = 10.0\nrho = 0.35\nmax_parts = 16\n\n\
-         [train]\nepochs = 1\nquery_points = 256\nencoder_points = 64\nvalidation_shapes = 1\nvalidation_points = 500\n",
-    )
-    .unwrap();
+    let config = tiny_config(tmp.path());
     let model = tmp.path().join("model");
     let args = ["train", "--data", prepared.to_str().unwrap(), "--config", config.to_str().unwrap(), "--out", model.to_str().unwrap()];
     let (ok, log) = neuform(&args);

@@ -1,21 +1,14 @@
 //! The blended evaluation (Eqs. 7-10) against a naive reference that builds
 //! the interpolated network for each point, on tiny random networks.
 
+mod common;
+
+use common::{random_parts, tiny};
+
 use neuform_model::blend::{BlendMode, Blended};
-use neuform_model::network::{box_signed_distance, nearest_weights, triweight, CuboidFrames, NearestWeights, NeuFormNet, PartSet};
-use neuform_model::ModelConfig;
+use neuform_model::network::{box_signed_distance, nearest_weights, triweight, CuboidFrames, NearestWeights, NeuFormNet};
 use tch::{nn, Device, Kind, Tensor};
 
-fn tiny() -> ModelConfig {
-    ModelConfig { width: 32, encoder_layers: vec![16, 32], mixing_blocks: 2, query_blocks: 2, heads: 4, ffn_ratio: 2, occupancy_hidden: 32, positional_w0: 10.0, rho: 0.35, max_parts: 16 }
-}
-
-fn random_parts(n: i64, m: i64) -> PartSet {
-    let centers = Tensor::rand([n, 3], (Kind::Float, Device::Cpu)) * 1.2 - 0.6;
-    let sizes = Tensor::rand([n, 3], (Kind::Float, Device::Cpu)) * 0.4 + 0.1;
-    let rot = Tensor::randn([n, 6], (Kind::Float, Device::Cpu));
-    PartSet { cuboids: Tensor::cat(&[centers, sizes, rot], 1), points: Tensor::randn([n, m, 6], (Kind::Float, Device::Cpu)) }
-}
 
 /// A network whose every parameter is perturbed (zero-initialised residual
 /// outputs and unit LayerNorms would hide mistakes), and copies of it whose

@@ -1,5 +1,8 @@
 //! The network's contract, on tiny models and tiny data made here.
 
+mod common;
+use common::{random_parts, serial, tiny};
+
 use neuform_data::prepare::{prepare_shape, PrepareOptions};
 use neuform_data::partnet::read_shape;
 use neuform_data::synth::synth_shape;
@@ -10,16 +13,6 @@ use neuform_model::train::{self, batch_loss, Adam};
 use neuform_model::{Config, ModelConfig, TrainConfig};
 use tch::{nn, Device, Kind, Tensor};
 
-fn tiny() -> ModelConfig {
-    ModelConfig { width: 32, encoder_layers: vec![16, 32], mixing_blocks: 2, query_blocks: 2, heads: 4, ffn_ratio: 2, occupancy_hidden: 32, positional_w0: 10.0, rho: 0.35, max_parts: 16 }
-}
-
-fn random_parts(n: i64, m: i64) -> PartSet {
-    let centers = Tensor::rand([n, 3], (Kind::Float, Device::Cpu)) * 1.2 - 0.6;
-    let sizes = Tensor::rand([n, 3], (Kind::Float, Device::Cpu)) * 0.4 + 0.1;
-    let rot = Tensor::randn([n, 6], (Kind::Float, Device::Cpu));
-    PartSet { cuboids: Tensor::cat(&[centers, sizes, rot], 1), points: Tensor::randn([n, m, 6], (Kind::Float, Device::Cpu)) }
-}
 
 fn net(seed: i64) -> (nn::VarStore, NeuFormNet) {
     tch::manual_seed(seed);
@@ -30,6 +23,7 @@ fn net(seed: i64) -> (nn::VarStore, NeuFormNet) {
 
 #[test]
 fn tensor_shapes_for_1_to_12_parts() {
+    let _serial = serial();
     let (_vs, net) = net(0);
     for n in 1..=12 {
         let parts = random_parts(n, 50);
@@ -46,6 +40,7 @@ fn tensor_shapes_for_1_to_12_parts() {
 
 #[test]
 fn sparse_aggregation_equals_the_dense_sum() {
+    let _serial = serial();
     let (_vs, net) = net(1);
     let parts = random_parts(7, 64);
     let ctx = net.context(&parts);
@@ -62,6 +57,7 @@ fn sparse_aggregation_equals_the_dense_sum() {
 
 #[test]
 fn permuting_parts_changes_nothing() {
+    let _serial = serial();
     let (_vs, net) = net(2);
     let parts = random_parts(6, 40);
     let perm = Tensor::from_slice(&[3i64, 0, 5, 1, 4, 2]);
@@ -94,6 +90,7 @@ fn tiny_train_config() -> Config {
 
 #[test]
 fn one_training_step_lowers_the_loss() {
+    let _serial = serial();
     let data = tiny_dataset(2);
     let config = tiny_train_config();
     let (vs, net) = net(3);
@@ -110,6 +107,7 @@ fn one_training_step_lowers_the_loss() {
 
 #[test]
 fn save_load_round_trip_and_bad_checkpoints() {
+    let _serial = serial();
     let tmp = tempfile::tempdir().unwrap();
     let config = tiny_train_config();
     let (vs, net) = net(4);
@@ -146,6 +144,7 @@ fn save_load_round_trip_and_bad_checkpoints() {
 
 #[test]
 fn resume_equals_uninterrupted_training() {
+    let _serial = serial();
     let data = tiny_dataset(3);
     let clone = |d: &[TrainShape]| d.iter().map(|s| TrainShape { id: s.id.clone(), cuboids: s.cuboids.copy(), part_points: s.part_points.copy(), uniform: s.uniform.copy(), uniform_occupancy: s.uniform_occupancy.copy(), near: s.near.copy(), near_occupancy: s.near_occupancy.copy() }).collect::<Vec<_>>();
     let mut config = tiny_train_config();
