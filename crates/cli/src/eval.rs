@@ -224,15 +224,7 @@ fn run_protocol(a: &EvalArgs, protocol: Protocol) -> Result<()> {
                 };
                 let edited = edit.apply(&prepared.cuboids, &prepared.part_names)?;
                 let target_shape = edited_target(&prepared, &edited);
-                let path = overfit_path("-edited");
-                let o = match Overfitted::load(&path, &general) {
-                    Ok(o) if o.record.options == overfit_options && o.check_shape(&prepared.id, &edited.cuboids).is_ok() => o,
-                    _ => {
-                        let o = bar.suspend(|| overfit_with_progress(&general, &target_shape, &overfit_options))?;
-                        o.save(&path).map_err(anyhow::Error::msg)?;
-                        o
-                    }
-                };
+                let o = bar.suspend(|| cached_overfit(&general, &target_shape, &overfit_options, &overfit_path("-edited")))?;
                 overfit_seconds.push((prepared.id.clone(), o.record.seconds));
                 scored.push(score_undo(&general, &o, &prepared, &edited, &format!("undo {label}"), &variants, &options).map_err(anyhow::Error::msg)?);
                 let n = prepared.cuboids.len();

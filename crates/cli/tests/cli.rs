@@ -117,17 +117,25 @@ fn tiny_config(dir: &Path) -> std::path::PathBuf {
     config
 }
 
-#[test]
-fn overfit_edit_and_mix_with_a_tiny_model_and_refuse_bad_input() {
-    let tmp = tempfile::tempdir().unwrap();
-    let t = |p: &str| tmp.path().join(p).to_str().unwrap().to_string();
+/// Chairs 3 and 4 in `dir/chairs`, prepared in `dir/prepared`, and a tiny
+/// model trained on them in `dir/model`; returns the model's config file.
+fn two_chairs_and_a_tiny_model(dir: &Path) -> std::path::PathBuf {
+    let t = |p: &str| dir.join(p).to_str().unwrap().to_string();
     let (ok, log) = neuform(&["data", "synth", "--category", "chair", "--count", "2", "--seed", "3", "--out", &t("chairs"), "--resolution", "40"]);
     assert!(ok, "{log}");
     let (ok, log) = neuform(&["data", "prepare", &t("chairs"), "--out", &t("prepared")]);
     assert!(ok, "{log}");
-    let config = tiny_config(tmp.path());
+    let config = tiny_config(dir);
     let (ok, log) = neuform(&["train", "--data", &t("prepared"), "--config", config.to_str().unwrap(), "--out", &t("model")]);
     assert!(ok, "{log}");
+    config
+}
+
+#[test]
+fn overfit_edit_and_mix_with_a_tiny_model_and_refuse_bad_input() {
+    let tmp = tempfile::tempdir().unwrap();
+    let t = |p: &str| tmp.path().join(p).to_str().unwrap().to_string();
+    let config = two_chairs_and_a_tiny_model(tmp.path());
     // A second model of the same config (another seed), to test the hash check.
     let other = config.to_str().unwrap().replace("tiny.toml", "other.toml");
     std::fs::write(&other, std::fs::read_to_string(&config).unwrap() + "seed = 9\n").unwrap();
@@ -194,13 +202,7 @@ fn the_demo_runs_on_a_fresh_clone_with_the_shipped_model() {
 fn eval_commands_run_on_partnet_layout_folders_and_repeat_exactly() {
     let tmp = tempfile::tempdir().unwrap();
     let t = |p: &str| tmp.path().join(p).to_str().unwrap().to_string();
-    let (ok, log) = neuform(&["data", "synth", "--category", "chair", "--count", "2", "--seed", "3", "--out", &t("chairs"), "--resolution", "40"]);
-    assert!(ok, "{log}");
-    let (ok, log) = neuform(&["data", "prepare", &t("chairs"), "--out", &t("prepared")]);
-    assert!(ok, "{log}");
-    let config = tiny_config(tmp.path());
-    let (ok, log) = neuform(&["train", "--data", &t("prepared"), "--config", config.to_str().unwrap(), "--out", &t("model")]);
-    assert!(ok, "{log}");
+    two_chairs_and_a_tiny_model(tmp.path());
     let common = |out: &str| vec!["--data".to_string(), t("chairs"), "--count".into(), "1".into(), "--model".into(), t("model"), "--out".into(), t(out), "--steps".into(), "3".into(), "--resolution".into(), "24".into(), "--sample-fraction".into(), "0.03".into(), "--truth-resolution".into(), "48".into()];
     let run = |args: Vec<String>| {
         let refs: Vec<&str> = args.iter().map(String::as_str).collect();
