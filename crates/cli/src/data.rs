@@ -2,7 +2,7 @@
 
 use anyhow::{bail, Context, Result};
 use clap::{Args, Subcommand};
-use indicatif::{ParallelProgressIterator, ProgressBar, ProgressStyle};
+use indicatif::{MultiProgress, ParallelProgressIterator, ProgressBar, ProgressStyle};
 use neuform_data::partnet::{list_shapes, read_shape};
 use neuform_data::procedural::CATEGORIES;
 use neuform_data::synth::synth_shape;
@@ -84,8 +84,16 @@ pub fn run(c: DataCommand) -> Result<()> {
     }
 }
 
+/// Every progress bar of the process draws through this one set, so that bars
+/// of work running side by side (evaluation's shapes in parallel) stack
+/// instead of overwriting each other; log lines go through its `suspend`.
+pub fn bars() -> &'static MultiProgress {
+    static BARS: std::sync::OnceLock<MultiProgress> = std::sync::OnceLock::new();
+    BARS.get_or_init(MultiProgress::new)
+}
+
 pub fn progress(len: u64, what: &str) -> ProgressBar {
-    let bar = ProgressBar::new(len);
+    let bar = bars().add(ProgressBar::new(len));
     bar.set_style(
         ProgressStyle::with_template("{msg} [{bar:30}] {pos}/{len} {elapsed_precise} eta {eta}")
             .unwrap()

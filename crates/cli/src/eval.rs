@@ -3,7 +3,7 @@
 //! PNG sheets of the cases into one folder; the same seed gives the same
 //! numbers.
 
-use crate::data::progress;
+use crate::data::{bars, progress};
 use crate::method::{model_for, overfit_with_progress};
 use anyhow::{bail, Context, Result};
 use clap::{Args, Subcommand};
@@ -63,6 +63,11 @@ pub struct EvalArgs {
     /// Seed of every sample drawn.
     #[arg(long, default_value_t = 0)]
     seed: u64,
+    /// Shapes evaluated at once, each on one libtorch thread (1: one shape at
+    /// a time on all of libtorch's threads). At equal libtorch thread counts
+    /// (OMP_NUM_THREADS=1) the numbers do not depend on it.
+    #[arg(long, default_value_t = 1)]
+    jobs: usize,
     #[arg(long)]
     cuda: bool,
 }
@@ -180,69 +185,54 @@ fn run_protocol(a: &EvalArgs, protocol: Protocol) -> Result<()> {
         variants.extend([Variant::NeuForm(BlendMode::Occupancy), Variant::NeuForm(BlendMode::QueryOnly), Variant::NeuForm(BlendMode::OccupancyOnly)]);
     }
     std::fs::create_dir_all(a.out.join("overfits"))?;
+    if a.jobs == 0 {
+        bail!("--jobs must be at least 1");
+    }
+    if a.jobs > 1 {
+        // One libtorch thread per worker: workers with libtorch's default
+        // pool each spin a thread per core and slow each other many times over.
+        tch::set_num_threads(1);
+    }
+    let bar = progress(dirs.len() as u64, "eval");
+    let ctx = ShapeContext { a, protocol, category: &category, overfit_options: &overfit_options, options: &options, variants: &variants };
+    // libtorch tensors cannot be shared between threads, so each worker
+    // loads its own copy of the model (megabytes) and takes the next shape.
+    // Each shape's numbers depend only on its own seeds, so which worker
+    // runs it changes nothing; results are put back in folder order.
+    let next = std::sync::atomic::AtomicUsize::new(0);
+    let results: Vec<std::sync::Mutex<Option<Result<Option<ShapeResult>>>>> = dirs.iter().map(|_| Default::default()).collect();
+    let (model_dir, device) = (general.dir.clone(), general.vs.device());
+    std::thread::scope(|scope| -> Result<()> {
+        let workers: Vec<_> = (0..a.jobs.min(dirs.len()))
+            .map(|_| {
+                let (ctx, next, results, bar, dirs, model_dir) = (&ctx, &next, &results, &bar, &dirs, &model_dir);
+                scope.spawn(move || -> Result<()> {
+                    let general = neuform_model::checkpoint::load_model(model_dir, device).map_err(anyhow::Error::msg)?;
+                    loop {
+                        let k = next.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
+                        if k >= dirs.len() {
+                            return Ok(());
+                        }
+                        *results[k].lock().unwrap() = Some(eval_shape(ctx, &general, k, &dirs[k]));
+                        bar.inc(1);
+                    }
+                })
+            })
+            .collect();
+        for w in workers {
+            w.join().map_err(|_| anyhow::anyhow!("an evaluation worker panicked"))??;
+        }
+        Ok(())
+    })?;
+    bar.finish_and_clear();
     let mut cases = Vec::new();
     let mut overfit_seconds = Vec::new();
-    let bar = progress(dirs.len() as u64, "eval");
-    for (k, dir) in dirs.iter().enumerate() {
-        let shape = neuform_data::partnet::read_shape(dir)?;
-        if shape.category != category {
-            bail!("{}: a {} among {}s; one category per run", dir.display(), shape.category, category);
+    for r in results {
+        if let Some(r) = r.into_inner().unwrap().expect("every shape was taken by a worker")? {
+            cases.extend(r.cases);
+            overfit_seconds.push(r.overfit_seconds);
         }
-        let prepared = neuform_data::prepare::prepare_shape(&shape, &Default::default())?;
-        if prepared.cuboids.len() > general.config.model.max_parts {
-            bar.suspend(|| tracing::warn!("{}: {} parts, more than the model's {}; skipped", prepared.id, prepared.cuboids.len(), general.config.model.max_parts));
-            continue;
-        }
-        let overfit_path = |suffix: &str| a.out.join("overfits").join(format!("{}{suffix}.safetensors", prepared.id));
-        let mut scored: Vec<CaseScores> = Vec::new();
-        match protocol {
-            Protocol::Reconstruct => {
-                let o = bar.suspend(|| cached_overfit(&general, &prepared, &overfit_options, &overfit_path("")))?;
-                overfit_seconds.push((prepared.id.clone(), o.record.seconds));
-                scored.push(score_reconstruction(&general, &o, &prepared, &variants, &options).map_err(anyhow::Error::msg)?);
-                picture(&general, &o, None, Some(prepared.surface.clone()), a.resolution, &a.out.join(format!("{}.png", prepared.id)))?;
-            }
-            Protocol::Generator | Protocol::Ablate => {
-                let Some(procedural) = shape.procedural.clone() else { bail!("{}: not a procedural shape; use --protocol inverse for other shapes", dir.display()) };
-                let Some((label, edit)) = pick_edit(&category, &prepared.part_names, k) else {
-                    bar.suspend(|| tracing::warn!("{}: none of the {category} edits applies (parts: {})", prepared.id, prepared.part_names.join(", ")));
-                    continue;
-                };
-                let o = bar.suspend(|| cached_overfit(&general, &prepared, &overfit_options, &overfit_path("")))?;
-                overfit_seconds.push((prepared.id.clone(), o.record.seconds));
-                scored.push(score_edit(&general, &o, &prepared, &procedural, label, &edit, &variants, &options).map_err(anyhow::Error::msg)?);
-                if protocol == Protocol::Ablate {
-                    scored.extend(ablations(&general, &o, &prepared, &procedural, label, &edit, &options)?);
-                }
-                let (_, edited) = Composition::edit(&general, &o, &edit, Policy::All).map_err(anyhow::Error::msg)?;
-                picture(&general, &o, Some(&edit), Some(truth_mesh(&procedural, &prepared, &edited.maps, a.truth_resolution)), a.resolution, &a.out.join(format!("{}.png", prepared.id)))?;
-            }
-            Protocol::Inverse => {
-                let Some((label, edit)) = pick_edit(&category, &prepared.part_names, k) else {
-                    bar.suspend(|| tracing::warn!("{}: none of the {category} edits applies (parts: {})", prepared.id, prepared.part_names.join(", ")));
-                    continue;
-                };
-                let edited = edit.apply(&prepared.cuboids, &prepared.part_names)?;
-                let target_shape = edited_target(&prepared, &edited);
-                let o = bar.suspend(|| cached_overfit(&general, &target_shape, &overfit_options, &overfit_path("-edited")))?;
-                overfit_seconds.push((prepared.id.clone(), o.record.seconds));
-                scored.push(score_undo(&general, &o, &prepared, &edited, &format!("undo {label}"), &variants, &options).map_err(anyhow::Error::msg)?);
-                let n = prepared.cuboids.len();
-                let comp = Composition::new(&general, vec![&o], (0..n).map(|j| (0, j)).collect(), prepared.cuboids.clone(), (0..n).map(Some).collect(), edited.changed.clone(), Policy::All).map_err(anyhow::Error::msg)?;
-                sheet_of(&comp, Some(prepared.surface.clone()), a.resolution, &a.out.join(format!("{}.png", prepared.id)))?;
-            }
-        }
-        bar.suspend(|| {
-            for c in &scored {
-                for v in &c.variants {
-                    tracing::info!("{} ({}) {:<26} CD x100 {:.3} / {:.3}  EMD {:.1} / {:.1}  SDF x100 {:.3} / {:.3}  IoU {:.3} / {:.3}  (joint / non-joint)", c.shape, c.edit, v.variant, v.chamfer_x100.joint, v.chamfer_x100.non_joint, v.emd.joint, v.emd.non_joint, v.sdf_x100.joint, v.sdf_x100.non_joint, v.iou.joint, v.iou.non_joint);
-                }
-            }
-        });
-        cases.extend(scored);
-        bar.inc(1);
     }
-    bar.finish_and_clear();
     let mut names: Vec<String> = Vec::new();
     for c in &cases {
         for v in &c.variants {
@@ -274,6 +264,83 @@ fn run_protocol(a: &EvalArgs, protocol: Protocol) -> Result<()> {
     neuform_geometry::write_atomic(&a.out.join("report.md"), md.as_bytes())?;
     println!("{md}");
     Ok(())
+}
+
+/// What every shape's evaluation shares.
+struct ShapeContext<'a> {
+    a: &'a EvalArgs,
+    protocol: Protocol,
+    category: &'a str,
+    overfit_options: &'a OverfitOptions,
+    options: &'a EvalOptions,
+    variants: &'a [Variant],
+}
+
+struct ShapeResult {
+    cases: Vec<CaseScores>,
+    overfit_seconds: (String, f64),
+}
+
+/// Overfits (or loads) and scores the `k`-th shape; `None` when it is skipped.
+fn eval_shape(ctx: &ShapeContext, general: &LoadedModel, k: usize, dir: &Path) -> Result<Option<ShapeResult>> {
+    let ShapeContext { a, protocol, category, overfit_options, options, variants } = *ctx;
+    let seconds;
+    let shape = neuform_data::partnet::read_shape(dir)?;
+    if shape.category != category {
+        bail!("{}: a {} among {}s; one category per run", dir.display(), shape.category, category);
+    }
+    let prepared = neuform_data::prepare::prepare_shape(&shape, &Default::default())?;
+    if prepared.cuboids.len() > general.config.model.max_parts {
+        bars().suspend(|| tracing::warn!("{}: {} parts, more than the model's {}; skipped", prepared.id, prepared.cuboids.len(), general.config.model.max_parts));
+        return Ok(None);
+    }
+    let overfit_path = |suffix: &str| a.out.join("overfits").join(format!("{}{suffix}.safetensors", prepared.id));
+    let mut scored: Vec<CaseScores> = Vec::new();
+    match protocol {
+        Protocol::Reconstruct => {
+            let o = cached_overfit(general, &prepared, overfit_options, &overfit_path(""))?;
+            seconds = o.record.seconds;
+            scored.push(score_reconstruction(general, &o, &prepared, variants, options).map_err(anyhow::Error::msg)?);
+            picture(general, &o, None, Some(prepared.surface.clone()), a.resolution, &a.out.join(format!("{}.png", prepared.id)))?;
+        }
+        Protocol::Generator | Protocol::Ablate => {
+            let Some(procedural) = shape.procedural.clone() else { bail!("{}: not a procedural shape; use --protocol inverse for other shapes", dir.display()) };
+            let Some((label, edit)) = pick_edit(&category, &prepared.part_names, k) else {
+                bars().suspend(|| tracing::warn!("{}: none of the {category} edits applies (parts: {})", prepared.id, prepared.part_names.join(", ")));
+                return Ok(None);
+            };
+            let o = cached_overfit(general, &prepared, overfit_options, &overfit_path(""))?;
+            seconds = o.record.seconds;
+            scored.push(score_edit(general, &o, &prepared, &procedural, label, &edit, variants, options).map_err(anyhow::Error::msg)?);
+            if protocol == Protocol::Ablate {
+                scored.extend(ablations(general, &o, &prepared, &procedural, label, &edit, options)?);
+            }
+            let (_, edited) = Composition::edit(general, &o, &edit, Policy::All).map_err(anyhow::Error::msg)?;
+            picture(general, &o, Some(&edit), Some(truth_mesh(&procedural, &prepared, &edited.maps, a.truth_resolution)), a.resolution, &a.out.join(format!("{}.png", prepared.id)))?;
+        }
+        Protocol::Inverse => {
+            let Some((label, edit)) = pick_edit(&category, &prepared.part_names, k) else {
+                bars().suspend(|| tracing::warn!("{}: none of the {category} edits applies (parts: {})", prepared.id, prepared.part_names.join(", ")));
+                return Ok(None);
+            };
+            let edited = edit.apply(&prepared.cuboids, &prepared.part_names)?;
+            let target_shape = edited_target(&prepared, &edited);
+            let o = cached_overfit(general, &target_shape, overfit_options, &overfit_path("-edited"))?;
+            seconds = o.record.seconds;
+            scored.push(score_undo(general, &o, &prepared, &edited, &format!("undo {label}"), variants, options).map_err(anyhow::Error::msg)?);
+            let n = prepared.cuboids.len();
+            let comp = Composition::new(general, vec![&o], (0..n).map(|j| (0, j)).collect(), prepared.cuboids.clone(), (0..n).map(Some).collect(), edited.changed.clone(), Policy::All).map_err(anyhow::Error::msg)?;
+            sheet_of(&comp, Some(prepared.surface.clone()), a.resolution, &a.out.join(format!("{}.png", prepared.id)))?;
+        }
+    }
+    bars().suspend(|| {
+        for c in &scored {
+            for v in &c.variants {
+                tracing::info!("{} ({}) {:<26} CD x100 {:.3} / {:.3}  EMD {:.1} / {:.1}  SDF x100 {:.3} / {:.3}  IoU {:.3} / {:.3}  (joint / non-joint)", c.shape, c.edit, v.variant, v.chamfer_x100.joint, v.chamfer_x100.non_joint, v.emd.joint, v.emd.non_joint, v.sdf_x100.joint, v.sdf_x100.non_joint, v.iou.joint, v.iou.non_joint);
+            }
+        }
+    });
+    Ok(Some(ShapeResult { cases: scored, overfit_seconds: (prepared.id.clone(), seconds) }))
 }
 
 /// The ablations beyond blending modes: the `changed` policy, and the

@@ -56,7 +56,7 @@ pub fn overfit_with_progress(general: &LoadedModel, shape: &PreparedShape, optio
     .map_err(anyhow::Error::msg)?;
     bar.finish_and_clear();
     let r = &result.record;
-    tracing::info!(
+    crate::data::bars().suspend(|| tracing::info!(
         "{}: {} steps in {:.1} s, IoU on non-joint training points {:.3} -> {:.3} ({} points, {} joint points left out)",
         r.shape_id,
         r.options.steps,
@@ -65,7 +65,7 @@ pub fn overfit_with_progress(general: &LoadedModel, shape: &PreparedShape, optio
         r.iou_after,
         r.training_points,
         r.joint_points_left_out
-    );
+    ));
     Ok(result)
 }
 

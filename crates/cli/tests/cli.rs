@@ -227,12 +227,18 @@ fn eval_commands_run_on_partnet_layout_folders_and_repeat_exactly() {
     for row in ["neuform-occupancy-blend", "neuform-query-only", "neuform-occupancy-only", "policy changed", "blending rho 0.2"] {
         assert!(report.contains(row), "{row}: {report}");
     }
-    // The same seed gives the same numbers, overfitting included.
+    // The same seed gives the same numbers, overfitting included, and so
+    // does evaluating two shapes at once: the first shape's rows of a
+    // two-worker run over both chairs equal the one-shape run's.
     let mut args = vec!["eval".to_string(), "reconstruct".to_string()];
     args.extend(common("rec2"));
+    args[5] = "2".into(); // --count
+    args.extend(["--jobs", "2"].map(String::from));
     let (ok, log) = run(args);
     assert!(ok, "{log}");
-    assert_eq!(scores("rec"), scores("rec2"));
+    let (one, two) = (scores("rec"), scores("rec2"));
+    assert_eq!(two.as_array().unwrap().len(), 2 * one.as_array().unwrap().len());
+    assert_eq!(one.as_array().unwrap()[..], two.as_array().unwrap()[..one.as_array().unwrap().len()]);
     let (ok, log) = neuform(&["eval", "edit", "--data", &t("chairs"), "--out", &t("x"), "--protocol", "sideways", "--model", &t("model")]);
     assert!(!ok && log.contains("sideways"), "{log}");
 }
