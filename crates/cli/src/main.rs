@@ -6,6 +6,7 @@ mod data;
 mod eval;
 mod method;
 mod model;
+mod studio;
 
 use clap::{Parser, Subcommand};
 
@@ -46,6 +47,9 @@ enum Command {
     /// Measure quality: edits scored against exact ground truth.
     #[command(subcommand)]
     Eval(eval::EvalCommand),
+    /// NeuForm Studio, the editor in your browser: pick a shape, drag its parts, mix parts of
+    /// two shapes, save edits and meshes. Prints the address to open.
+    Studio(studio::StudioArgs),
     /// Measure speed: winding numbers, hierarchical marching cubes, synthesis and preparation.
     Bench(bench::BenchArgs),
 }
@@ -67,6 +71,7 @@ fn main() {
         Command::Mix(a) => method::run_mix(a),
         Command::Demo(a) => method::run_demo(a),
         Command::Eval(c) => eval::run(c),
+        Command::Studio(a) => studio::run(a),
     };
     if let Err(e) = result {
         eprintln!("error: {e:#}");

@@ -141,10 +141,22 @@ impl<'a> Composition<'a> {
 
     /// The shape of `overfit` with `edits` applied.
     pub fn edit(general: &'a LoadedModel, overfit: &'a Overfitted, edits: &EditFile, policy: Policy) -> Result<(Self, EditedParts), String> {
-        let edited = edits.apply(&overfit.cuboids(), &overfit.record.part_names).map_err(|e| e.to_string())?;
-        let n = edited.cuboids.len();
-        let changed = edited.changed.clone();
-        let c = Self::new(general, vec![overfit], (0..n).map(|j| (0, j)).collect(), edited.cuboids.clone(), (0..n).map(Some).collect(), changed, policy)?;
+        let n = overfit.record.part_names.len();
+        Self::with_edits(general, vec![overfit], (0..n).map(|j| (0, j)).collect(), &overfit.cuboids(), (0..n).map(Some).collect(), &vec![false; n], edits, policy)
+    }
+
+    /// This composition (an edit or a mix) with `edits` applied on top: part
+    /// indices and names are this composition's.
+    pub fn edited(&self, edits: &EditFile, policy: Policy) -> Result<(Self, EditedParts), String> {
+        Self::with_edits(self.general, self.overfits.clone(), self.sources.clone(), &self.cuboids, self.origin.clone(), &self.changed, edits, policy)
+    }
+
+    #[allow(clippy::too_many_arguments)]
+    fn with_edits(general: &'a LoadedModel, overfits: Vec<&'a Overfitted>, sources: Vec<(usize, usize)>, cuboids: &[Cuboid], origin: Vec<Option<usize>>, changed: &[bool], edits: &EditFile, policy: Policy) -> Result<(Self, EditedParts), String> {
+        let names: Vec<String> = sources.iter().map(|&(k, j)| overfits[k].record.part_names[j].clone()).collect();
+        let edited = edits.apply(cuboids, &names).map_err(|e| e.to_string())?;
+        let changed = edited.changed.iter().zip(changed).map(|(a, b)| *a || *b).collect();
+        let c = Self::new(general, overfits, sources, edited.cuboids.clone(), origin, changed, policy)?;
         Ok((c, edited))
     }
 

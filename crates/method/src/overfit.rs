@@ -133,6 +133,44 @@ pub fn annealed_weights(signed_distance: &Tensor, rho: f64, t: f64, mode: Neares
     triweight(signed_distance, rho) * (1.0 - t) + nearest_weights(signed_distance, signed_distance, rho, mode) * t
 }
 
+/// The state overfitting starts from: `target`'s part latents frozen and
+/// an unchanged copy of `general` as its networks, so that every variant
+/// shows the generalizable network. What an interactive editor shows while
+/// the shape is being overfitted. Its record says 0 steps.
+pub fn untrained(general: &LoadedModel, target: &OverfitTarget, options: &OverfitOptions) -> Result<Overfitted, String> {
+    if target.cuboids.len() > general.config.model.max_parts {
+        return Err(format!("shape {} has {} parts; the model supports {}", target.id, target.cuboids.len(), general.config.model.max_parts));
+    }
+    let (features, latents) = frozen_latents(general, target);
+    let (vs, net) = copy_of(general)?;
+    let record = OverfitRecord {
+        format_version: FORMAT_VERSION,
+        model_hash: general.hash.clone(),
+        shape_id: target.id.to_string(),
+        category: target.category.to_string(),
+        part_names: target.names.to_vec(),
+        frozen_cuboids: target.cuboids.iter().map(Cuboid::code).collect(),
+        options: OverfitOptions { steps: 0, ..options.clone() },
+        seconds: 0.0,
+        final_loss: f64::NAN,
+        iou_before: f64::NAN,
+        iou_after: f64::NAN,
+        training_points: 0,
+        joint_points_left_out: 0,
+    };
+    Ok(Overfitted { vs, net, features, latents, record })
+}
+
+/// The encoder's per-part features and the mixed part latents of `target`, frozen for overfitting.
+fn frozen_latents(general: &LoadedModel, target: &OverfitTarget) -> (Tensor, Tensor) {
+    let s = &target.shape;
+    tch::no_grad(|| {
+        let g = general.net.encode_parts(&s.part_points);
+        let p = general.net.mix_parts(&g, &s.cuboids);
+        (g, p)
+    })
+}
+
 /// Overfits copies of `general`'s f^x and f^o to `target`. `on_step` sees
 /// (step, loss) after each step.
 pub fn overfit(general: &LoadedModel, target: &OverfitTarget, options: &OverfitOptions, mut on_step: impl FnMut(usize, f64)) -> Result<Overfitted, String> {
@@ -144,11 +182,7 @@ pub fn overfit(general: &LoadedModel, target: &OverfitTarget, options: &OverfitO
     }
     let start = std::time::Instant::now();
     let s = &target.shape;
-    let (features, latents) = tch::no_grad(|| {
-        let g = general.net.encode_parts(&s.part_points);
-        let p = general.net.mix_parts(&g, &s.cuboids);
-        (g, p)
-    });
+    let (features, latents) = frozen_latents(general, target);
     let field = BlendingField::unedited(target.cuboids, Policy::All, general.config.model.rho);
     let (uniform, uniform_occ, du) = non_joint(&s.uniform, &s.uniform_occupancy, &field, options.joint_threshold);
     let (near, near_occ, dn) = non_joint(&s.near, &s.near_occupancy, &field, options.joint_threshold);

@@ -1,0 +1,45 @@
+//! `neuform studio`: the local web editor.
+
+use anyhow::Result;
+use clap::Args;
+use std::path::PathBuf;
+
+#[derive(Args)]
+pub struct StudioArgs {
+    /// The data folder: shape folders in PartNet's layout (real or procedural), up to four levels deep.
+    /// Procedural shapes made in the page, the cache (prepared shapes, overfitted networks,
+    /// thumbnails, in `.neuform-studio/`) and saved edits go here; nothing outside it is read or written.
+    #[arg(long, default_value = "studio-data")]
+    data: PathBuf,
+    /// The generalizable model. Default: the shipped chair model.
+    #[arg(long)]
+    model: Option<PathBuf>,
+    /// Address to listen on. Loopback by default; anything else lets other machines edit your files.
+    #[arg(long, default_value = "127.0.0.1")]
+    host: std::net::IpAddr,
+    /// Port (0: any free one; the address is printed).
+    #[arg(long, default_value_t = 8080)]
+    port: u16,
+    /// Overfitting steps per shape (the background job).
+    #[arg(long, default_value_t = neuform_method::OverfitOptions::default().steps)]
+    steps: usize,
+    /// Marching-cubes resolution of the preview while a gizmo is dragged.
+    #[arg(long, default_value_t = 48)]
+    preview_resolution: usize,
+    /// Resolution of the mesh after the gizmo is released, and of saved meshes.
+    #[arg(long, default_value_t = 128)]
+    refined_resolution: usize,
+}
+
+pub fn run(a: StudioArgs) -> Result<()> {
+    let model_dir = a.model.unwrap_or_else(|| crate::model::shipped_model("chair"));
+    neuform_studio::serve(neuform_studio::StudioOptions {
+        data: a.data,
+        model_dir,
+        host: a.host,
+        port: a.port,
+        overfit_steps: a.steps,
+        preview_resolution: a.preview_resolution,
+        refined_resolution: a.refined_resolution,
+    })
+}

@@ -1,0 +1,351 @@
+//! The HTTP API (JSON in, JSON or a binary mesh out) and the page's files.
+//! Every error is a 4xx or 5xx with `{"error": message, "code": ...}`,
+//! which the page shows as it is.
+
+use crate::engine::{Cancel, Engine};
+use crate::paths::DataRoot;
+use axum::body::Bytes;
+use axum::extract::{DefaultBodyLimit, Query, State};
+use axum::http::{header, HeaderValue, StatusCode};
+use axum::response::{IntoResponse, Response};
+use axum::routing::{get, post};
+use axum::{Json, Router};
+use neuform_method::compose::Placement;
+use neuform_method::edit::{Edit, PartRef};
+use serde::{Deserialize, Serialize};
+use std::collections::HashMap;
+use std::sync::{Arc, Mutex};
+
+/// Request bodies above this are refused (413): the largest real one, an
+/// edit list of a few hundred edits, is a few tens of kilobytes.
+pub const BODY_LIMIT: usize = 256 * 1024;
+
+#[derive(Debug)]
+pub struct ApiError {
+    pub status: StatusCode,
+    pub code: &'static str,
+    pub message: String,
+}
+
+impl ApiError {
+    pub fn bad_request(message: String) -> Self {
+        Self { status: StatusCode::BAD_REQUEST, code: "bad_request", message }
+    }
+    pub fn unprocessable(message: String) -> Self {
+        Self { status: StatusCode::UNPROCESSABLE_ENTITY, code: "invalid", message }
+    }
+    pub fn forbidden(message: String) -> Self {
+        Self { status: StatusCode::FORBIDDEN, code: "forbidden", message }
+    }
+    pub fn not_found(message: String) -> Self {
+        Self { status: StatusCode::NOT_FOUND, code: "not_found", message }
+    }
+    pub fn conflict(code: &'static str, message: String) -> Self {
+        Self { status: StatusCode::CONFLICT, code, message }
+    }
+    pub fn internal(message: String) -> Self {
+        Self { status: StatusCode::INTERNAL_SERVER_ERROR, code: "internal", message }
+    }
+}
+
+impl IntoResponse for ApiError {
+    fn into_response(self) -> Response {
+        (self.status, Json(serde_json::json!({ "error": self.message, "code": self.code }))).into_response()
+    }
+}
+
+/// A JSON body parsed by serde with its message kept (axum's own extractor
+/// answers with plain text the page could not show as well).
+fn parse<T: serde::de::DeserializeOwned>(body: &Bytes) -> Result<T, ApiError> {
+    serde_json::from_slice(body).map_err(|e| ApiError::bad_request(format!("invalid request: {e}")))
+}
+
+/// The shape, its edits (the `[[edit]]` entries of an edit file) and its swaps.
+#[derive(Clone, Debug, Deserialize, Serialize)]
+#[serde(deny_unknown_fields)]
+pub struct CompositionSpec {
+    /// The shape folder, relative to the data folder.
+    pub shape: String,
+    #[serde(default)]
+    pub edits: Vec<Edit>,
+    #[serde(default)]
+    pub swaps: Vec<SwapSpec>,
+}
+
+#[derive(Clone, Debug, Deserialize, Serialize)]
+#[serde(deny_unknown_fields)]
+pub struct SwapSpec {
+    /// The donor shape folder.
+    pub donor: String,
+    pub parts: Vec<PartRef>,
+    pub replace: Vec<PartRef>,
+    #[serde(default)]
+    pub placement: Placement,
+}
+
+#[derive(Clone, Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ExtractSpec {
+    pub composition: CompositionSpec,
+    /// neuform, generalizable or overfitted.
+    pub variant: String,
+    pub resolution: usize,
+    /// Requests of one channel replace each other: a newer one cancels an older one.
+    #[serde(default)]
+    pub channel: Option<String>,
+}
+
+#[derive(Clone, Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct SaveSpec {
+    pub composition: CompositionSpec,
+    pub variant: String,
+    /// The folder name under `<shape>/studio/`.
+    pub name: String,
+}
+
+#[derive(Clone, Debug, Serialize)]
+pub struct PartInfo {
+    pub name: String,
+    pub center: [f64; 3],
+    pub size: [f64; 3],
+    /// Column-major 3x3: the cuboid's local axes.
+    pub rotation: [f64; 9],
+    /// (shape folder, part index) it comes from.
+    pub source: (String, usize),
+    pub changed: bool,
+    /// Its mirror-image partner across x = 0, if any.
+    pub partner: Option<usize>,
+}
+
+#[derive(Clone, Debug, Serialize)]
+pub struct ShapeInfo {
+    pub shape: String,
+    pub id: String,
+    pub category: String,
+    pub parts: Vec<PartInfo>,
+}
+
+/// What the page needs to know about the server.
+#[derive(Clone, Debug, Serialize)]
+pub struct PageConfig {
+    pub preview_resolution: usize,
+    pub refined_resolution: usize,
+    pub max_resolution: usize,
+    pub overfit_steps: usize,
+    pub model: String,
+    pub categories: Vec<String>,
+}
+
+pub struct AppState {
+    pub root: DataRoot,
+    pub engine: Engine,
+    pub config: PageConfig,
+    /// The newest request of each channel, to cancel when a newer one arrives.
+    channels: Mutex<HashMap<String, Cancel>>,
+}
+
+impl AppState {
+    pub fn new(root: DataRoot, engine: Engine, config: PageConfig) -> Self {
+        Self { root, engine, config, channels: Default::default() }
+    }
+}
+
+type Shared = State<Arc<AppState>>;
+
+pub fn router(state: Arc<AppState>) -> Router {
+    Router::new()
+        .route("/api/config", get(config))
+        .route("/api/shapes", get(shapes))
+        .route("/api/thumbnail", get(thumbnail))
+        .route("/api/procedural", post(procedural))
+        .route("/api/open", post(open))
+        .route("/api/jobs", get(jobs))
+        .route("/api/extract", post(extract))
+        .route("/api/save", post(save))
+        .route("/api/file", get(file))
+        .fallback(crate::assets::serve)
+        .layer(DefaultBodyLimit::max(BODY_LIMIT))
+        .with_state(state)
+}
+
+async fn config(State(s): Shared) -> Json<PageConfig> {
+    Json(s.config.clone())
+}
+
+#[derive(Serialize)]
+struct GalleryEntry {
+    shape: String,
+    category: String,
+}
+
+async fn shapes(State(s): Shared) -> Result<Json<Vec<GalleryEntry>>, ApiError> {
+    let root = s.root.clone();
+    let list = blocking(move || {
+        Ok(root
+            .shapes()
+            .into_iter()
+            .map(|shape| {
+                let meta: Option<serde_json::Value> = std::fs::read(root.path().join(&shape).join("meta.json")).ok().and_then(|b| serde_json::from_slice(&b).ok());
+                let category = meta.and_then(|m| m["model_cat"].as_str().map(str::to_lowercase)).unwrap_or_default();
+                GalleryEntry { shape, category }
+            })
+            .collect())
+    })
+    .await?;
+    Ok(Json(list))
+}
+
+#[derive(Deserialize)]
+struct ShapeQuery {
+    shape: String,
+}
+
+/// A picture of the shape's parts, rendered once and cached.
+async fn thumbnail(State(s): Shared, Query(q): Query<ShapeQuery>) -> Result<Response, ApiError> {
+    let root = s.root.clone();
+    let png = blocking(move || {
+        let dir = root.shape_dir(&q.shape)?;
+        let bad = |e: String| ApiError::unprocessable(format!("{}: {e}", q.shape));
+        let hash = neuform_data::prepare::source_hash(&dir, &Default::default()).map_err(|e| bad(e.to_string()))?;
+        let path = root.cache_dir().join("thumbs").join(format!("{}-{hash:016x}.png", crate::paths::file_stem(&q.shape)));
+        if let Ok(bytes) = std::fs::read(&path) {
+            return Ok(bytes);
+        }
+        let shape = neuform_data::partnet::read_shape(&dir).map_err(|e| bad(e.to_string()))?;
+        let mut scene = neuform_geometry::render::Scene::default();
+        scene.add_mesh_by_part(&shape.mesh());
+        let view = neuform_geometry::render::View::SHEET[0];
+        let img = neuform_geometry::render::render_view(&scene, view, 160);
+        std::fs::create_dir_all(path.parent().unwrap()).map_err(|e| ApiError::internal(e.to_string()))?;
+        neuform_geometry::render::write_png(&path, &img).map_err(|e| ApiError::internal(e.to_string()))?;
+        std::fs::read(&path).map_err(|e| ApiError::internal(e.to_string()))
+    })
+    .await?;
+    Ok(([(header::CONTENT_TYPE, "image/png")], png).into_response())
+}
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct ProceduralSpec {
+    category: String,
+    seed: u64,
+}
+
+/// Makes (or finds) the procedural shape `<category>-<seed>` in the data folder.
+async fn procedural(State(s): Shared, body: Bytes) -> Result<Json<serde_json::Value>, ApiError> {
+    let spec: ProceduralSpec = parse(&body)?;
+    if !s.config.categories.contains(&spec.category) {
+        return Err(ApiError::unprocessable(format!("unknown category {:?}: expected one of {}", spec.category, s.config.categories.join(", "))));
+    }
+    if spec.seed > 1_000_000_000 {
+        return Err(ApiError::unprocessable(format!("seed {} is too large (at most 1000000000)", spec.seed)));
+    }
+    let root = s.root.clone();
+    let shape = blocking(move || {
+        let name = neuform_data::synth::shape_name(&spec.category, spec.seed);
+        if !root.path().join(&name).join("meta.json").is_file() {
+            neuform_data::synth::synth_shape(&spec.category, spec.seed, root.path(), 160).map_err(|e| ApiError::unprocessable(e.to_string()))?;
+        }
+        Ok(name)
+    })
+    .await?;
+    Ok(Json(serde_json::json!({ "shape": shape })))
+}
+
+async fn open(State(s): Shared, body: Bytes) -> Result<Json<ShapeInfo>, ApiError> {
+    let q: ShapeQuery = parse(&body)?;
+    s.root.shape_dir(&q.shape)?;
+    Ok(Json(s.engine.open(q.shape).await?))
+}
+
+async fn jobs(State(s): Shared) -> Json<serde_json::Value> {
+    let jobs = s.engine.jobs.lock().unwrap().clone();
+    Json(serde_json::json!({ "jobs": jobs, "pending": s.engine.pending.load(std::sync::atomic::Ordering::Relaxed) }))
+}
+
+/// Cancels its request when dropped before `done`: the client went away
+/// (axum drops the handler's future), so nobody waits for the mesh.
+struct CancelOnDrop {
+    cancel: Cancel,
+    done: bool,
+}
+
+impl Drop for CancelOnDrop {
+    fn drop(&mut self) {
+        if !self.done {
+            self.cancel.cancel();
+        }
+    }
+}
+
+async fn extract(State(s): Shared, body: Bytes) -> Result<Response, ApiError> {
+    let spec: ExtractSpec = parse(&body)?;
+    check_composition(&s, &spec.composition)?;
+    let cancel = Cancel::default();
+    if let Some(channel) = &spec.channel {
+        if channel.len() > 64 {
+            return Err(ApiError::unprocessable("channel names are at most 64 characters".into()));
+        }
+        let mut channels = s.channels.lock().unwrap();
+        if let Some(old) = channels.insert(channel.clone(), cancel.clone()) {
+            old.cancel();
+        }
+    }
+    let mut guard = CancelOnDrop { cancel: cancel.clone(), done: false };
+    let result = s.engine.extract(spec.clone(), cancel.clone()).await;
+    guard.done = true;
+    if let Some(channel) = &spec.channel {
+        let mut channels = s.channels.lock().unwrap();
+        if channels.get(channel).is_some_and(|c| Arc::ptr_eq(&c.0, &cancel.0)) {
+            channels.remove(channel);
+        }
+    }
+    let payload = result?;
+    let mut response = payload.to_bytes().into_response();
+    response.headers_mut().insert(header::CONTENT_TYPE, HeaderValue::from_static("application/octet-stream"));
+    Ok(response)
+}
+
+async fn save(State(s): Shared, body: Bytes) -> Result<Json<serde_json::Value>, ApiError> {
+    let spec: SaveSpec = parse(&body)?;
+    check_composition(&s, &spec.composition)?;
+    crate::paths::check_name(&spec.name)?;
+    let files = s.engine.save(spec).await?;
+    Ok(Json(serde_json::json!({ "files": files })))
+}
+
+/// Shapes inside the data folder, and bounds on the lists' lengths (each
+/// edit is checked for NaN, zero or absurd scales by the edit module).
+fn check_composition(s: &AppState, c: &CompositionSpec) -> Result<(), ApiError> {
+    s.root.shape_dir(&c.shape)?;
+    for w in &c.swaps {
+        s.root.shape_dir(&w.donor)?;
+    }
+    if c.edits.len() > 1000 || c.swaps.len() > 16 {
+        return Err(ApiError::unprocessable(format!("{} edits and {} swaps: at most 1000 and 16", c.edits.len(), c.swaps.len())));
+    }
+    Ok(())
+}
+
+#[derive(Deserialize)]
+struct FileQuery {
+    path: String,
+}
+
+/// A file of the data folder, as a download.
+async fn file(State(s): Shared, Query(q): Query<FileQuery>) -> Result<Response, ApiError> {
+    let path = s.root.resolve(&q.path)?;
+    if !path.is_file() {
+        return Err(ApiError::not_found(format!("{:?} is not a file", q.path)));
+    }
+    let bytes = tokio::fs::read(&path).await.map_err(|e| ApiError::internal(e.to_string()))?;
+    let name = path.file_name().map(|n| n.to_string_lossy().into_owned()).unwrap_or_default();
+    let safe: String = name.chars().map(|c| if c.is_ascii_alphanumeric() || "-_.".contains(c) { c } else { '_' }).collect();
+    let disposition = HeaderValue::from_str(&format!("attachment; filename=\"{safe}\"")).expect("a header-safe name");
+    Ok(([(header::CONTENT_TYPE, HeaderValue::from_static(crate::assets::mime(&name))), (header::CONTENT_DISPOSITION, disposition)], bytes).into_response())
+}
+
+async fn blocking<T: Send + 'static>(f: impl FnOnce() -> Result<T, ApiError> + Send + 'static) -> Result<T, ApiError> {
+    tokio::task::spawn_blocking(f).await.map_err(|e| ApiError::internal(format!("the task failed: {e}")))?
+}
