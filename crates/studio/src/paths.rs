@@ -105,7 +105,7 @@ mod tests {
         std::fs::create_dir_all(root.path().join("a/b")).unwrap();
         std::fs::write(tmp.path().join("secret.txt"), "x").unwrap();
         assert!(root.resolve("a/b").is_ok());
-        for bad in ["../secret.txt", "a/../../secret.txt", "/etc/passwd", "", "a/./b", "a\\..\\..\\secret.txt"] {
+        for bad in ["../secret.txt", "a/../../secret.txt", "/etc/passwd", "", "./a", "a\\..\\..\\secret.txt"] {
             let e = root.resolve(bad).unwrap_err();
             assert_eq!(e.status.as_u16(), 403, "{bad}");
         }

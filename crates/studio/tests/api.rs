@@ -1,0 +1,306 @@
+//! Every endpoint of the Studio's API, in process (tower's `oneshot` on the
+//! router), with the shipped chair model, procedural chairs made through the
+//! API and a few overfitting steps.
+
+use axum::body::Body;
+use axum::http::{Request, StatusCode};
+use axum::Router;
+use http_body_util::BodyExt;
+use neuform_studio::{app, StudioOptions};
+use serde_json::{json, Value};
+use std::path::Path;
+use std::time::{Duration, Instant};
+use tower::ServiceExt;
+
+fn options(data: &Path) -> StudioOptions {
+    StudioOptions {
+        data: data.to_path_buf(),
+        model_dir: Path::new(env!("CARGO_MANIFEST_DIR")).join("../../models/chair"),
+        host: "127.0.0.1".parse().unwrap(),
+        port: 0,
+        overfit_steps: 6,
+        preview_resolution: 24,
+        refined_resolution: 32,
+    }
+}
+
+async fn call(app: &Router, method: &str, uri: &str, body: Option<Vec<u8>>) -> (StatusCode, Vec<u8>) {
+    let request = Request::builder().method(method).uri(uri).header("content-type", "application/json").body(body.map(Body::from).unwrap_or_else(Body::empty)).unwrap();
+    let response = app.clone().oneshot(request).await.unwrap();
+    let status = response.status();
+    (status, response.into_body().collect().await.unwrap().to_bytes().to_vec())
+}
+
+async fn get(app: &Router, uri: &str) -> (StatusCode, Vec<u8>) {
+    call(app, "GET", uri, None).await
+}
+
+async fn post(app: &Router, uri: &str, body: Value) -> (StatusCode, Vec<u8>) {
+    call(app, "POST", uri, Some(serde_json::to_vec(&body).unwrap())).await
+}
+
+fn json_of(bytes: &[u8]) -> Value {
+    serde_json::from_slice(bytes).unwrap_or_else(|e| panic!("{e}: {}", String::from_utf8_lossy(bytes)))
+}
+
+/// The error message of a 4xx, checked to be the API's JSON form.
+fn error_of(status: StatusCode, bytes: &[u8], want: u16) -> String {
+    assert_eq!(status.as_u16(), want, "{}", String::from_utf8_lossy(bytes));
+    json_of(bytes)["error"].as_str().expect("an error message").to_string()
+}
+
+/// The header of a mesh answer (`NFM1`, length, JSON, arrays), checked against the arrays' sizes.
+fn mesh_header(bytes: &[u8]) -> Value {
+    assert_eq!(&bytes[..4], b"NFM1", "{}", String::from_utf8_lossy(&bytes[..bytes.len().min(300)]));
+    let n = u32::from_le_bytes(bytes[4..8].try_into().unwrap()) as usize;
+    let h = json_of(&bytes[8..8 + n]);
+    let (nv, nf) = (h["vertices"].as_u64().unwrap() as usize, h["faces"].as_u64().unwrap() as usize);
+    assert!(nf > 100, "{h}");
+    assert_eq!(bytes.len(), 8 + n + nv * 20 + nf * 12);
+    // Every face index names a vertex.
+    let faces = &bytes[8 + n + nv * 20..];
+    assert!(faces.chunks_exact(4).all(|c| (u32::from_le_bytes(c.try_into().unwrap()) as usize) < nv));
+    h
+}
+
+fn extract(shape: &str, edits: Value, variant: &str, resolution: usize) -> Value {
+    json!({ "composition": { "shape": shape, "edits": edits }, "variant": variant, "resolution": resolution })
+}
+
+async fn wait_overfitted(app: &Router, shape: &str) {
+    let start = Instant::now();
+    loop {
+        let (_, b) = get(app, "/api/jobs").await;
+        let jobs = json_of(&b);
+        match jobs["jobs"][shape]["state"].as_str() {
+            Some("done") => return,
+            Some("failed") => panic!("{jobs}"),
+            _ => {}
+        }
+        assert!(start.elapsed() < Duration::from_secs(300), "{jobs}");
+        tokio::time::sleep(Duration::from_millis(200)).await;
+    }
+}
+
+fn rss_kib() -> u64 {
+    let s = std::fs::read_to_string("/proc/self/status").unwrap();
+    s.lines().find(|l| l.starts_with("VmRSS:")).and_then(|l| l.split_whitespace().nth(1)).unwrap().parse().unwrap()
+}
+
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn every_endpoint_answers_and_bad_input_gets_a_4xx_with_a_message() {
+    let tmp = tempfile::tempdir().unwrap();
+    let data = tmp.path().join("data");
+    std::fs::create_dir_all(&data).unwrap();
+    std::fs::write(tmp.path().join("secret.txt"), "not yours").unwrap();
+    let app = app(&options(&data)).unwrap();
+
+    // The page and its libraries.
+    let (s, page) = get(&app, "/").await;
+    assert_eq!(s, StatusCode::OK);
+    assert!(String::from_utf8_lossy(&page).contains("importmap"));
+    assert_eq!(get(&app, "/vendor/three/build/three.module.js").await.0, StatusCode::OK);
+    assert_eq!(get(&app, "/vendor/three/examples/jsm/controls/TransformControls.js").await.0, StatusCode::OK);
+    assert_eq!(get(&app, "/../../secret.txt").await.0, StatusCode::NOT_FOUND);
+
+    let (s, b) = get(&app, "/api/config").await;
+    assert_eq!(s, StatusCode::OK);
+    assert_eq!(json_of(&b)["refined_resolution"], 32);
+    assert_eq!(json_of(&get(&app, "/api/shapes").await.1), json!([]));
+
+    // Procedural shapes, and what is refused.
+    let (s, b) = post(&app, "/api/procedural", json!({ "category": "chair", "seed": 3 })).await;
+    assert_eq!(s, StatusCode::OK, "{}", String::from_utf8_lossy(&b));
+    assert_eq!(json_of(&b)["shape"], "chair-000003");
+    let (s, b) = post(&app, "/api/procedural", json!({ "category": "chair", "seed": 23 })).await;
+    assert_eq!(s, StatusCode::OK, "{}", String::from_utf8_lossy(&b));
+    let (s, b) = post(&app, "/api/procedural", json!({ "category": "spaceship", "seed": 1 })).await;
+    assert!(error_of(s, &b, 422).contains("spaceship"));
+    let (s, b) = post(&app, "/api/procedural", json!({ "category": "chair", "seed": 1u64 << 40 })).await;
+    assert!(error_of(s, &b, 422).contains("too large"));
+    let (s, b) = call(&app, "POST", "/api/procedural", Some(b"{not json".to_vec())).await;
+    assert!(error_of(s, &b, 400).contains("invalid request"));
+    let (s, b) = post(&app, "/api/procedural", json!({ "category": "chair", "seed": 1, "colour": "red" })).await;
+    assert!(error_of(s, &b, 400).contains("colour"));
+    let (s, _) = call(&app, "POST", "/api/procedural", Some(vec![b' '; neuform_studio::api::BODY_LIMIT + 1])).await;
+    assert_eq!(s, StatusCode::PAYLOAD_TOO_LARGE);
+    let shapes = json_of(&get(&app, "/api/shapes").await.1);
+    assert_eq!(shapes.as_array().unwrap().len(), 2, "{shapes}");
+    assert_eq!(shapes[0]["category"], "chair");
+
+    // Thumbnails.
+    let (s, png) = get(&app, "/api/thumbnail?shape=chair-000003").await;
+    assert_eq!(s, StatusCode::OK);
+    assert_eq!(&png[1..4], b"PNG");
+    assert_eq!(get(&app, "/api/thumbnail?shape=..%2Fsecret.txt").await.0, StatusCode::FORBIDDEN);
+
+    // Opening: path traversal, a missing shape, a folder that is not a shape.
+    for (shape, code) in [("../secret.txt", 403), ("/etc", 403), ("chair-000003/../../secret.txt", 403), ("nothing-here", 404), (".neuform-studio", 404)] {
+        let (s, b) = post(&app, "/api/open", json!({ "shape": shape })).await;
+        error_of(s, &b, code);
+    }
+    let (s, b) = post(&app, "/api/open", json!({ "shape": "chair-000003" })).await;
+    assert_eq!(s, StatusCode::OK, "{}", String::from_utf8_lossy(&b));
+    let info = json_of(&b);
+    let names: Vec<&str> = info["parts"].as_array().unwrap().iter().map(|p| p["name"].as_str().unwrap()).collect();
+    assert!(names.contains(&"leg") && names.contains(&"chair_back"), "{names:?}");
+    let leg = names.iter().position(|n| *n == "leg").unwrap();
+    assert!(info["parts"][leg]["partner"].is_u64(), "a leg has a mirror partner: {info}");
+
+    // While overfitting runs, the generalizable view works.
+    let (s, b) = post(&app, "/api/extract", extract("chair-000003", json!([]), "generalizable", 24)).await;
+    assert_eq!(s, StatusCode::OK);
+    let h = mesh_header(&b);
+    assert_eq!(h["variant"], "generalizable");
+    wait_overfitted(&app, "chair-000003").await;
+    let mut before = None;
+    for variant in ["neuform", "overfitted", "generalizable"] {
+        let (s, b) = post(&app, "/api/extract", extract("chair-000003", json!([]), variant, 24)).await;
+        assert_eq!(s, StatusCode::OK, "{variant}: {}", String::from_utf8_lossy(&b));
+        let h = mesh_header(&b);
+        assert_eq!(h["fitted"], true);
+        if variant == "neuform" {
+            before = Some(b);
+        }
+    }
+    // An edit changes the mesh and the parts it reports.
+    let longer_legs = json!([{ "parts": ["leg"], "scale": [1.0, 1.4, 1.0], "pivot": "top" }]);
+    let (s, b) = post(&app, "/api/extract", extract("chair-000003", longer_legs.clone(), "neuform", 24)).await;
+    assert_eq!(s, StatusCode::OK);
+    let h = mesh_header(&b);
+    assert_ne!(Some(&b), before.as_ref());
+    assert_eq!(h["parts"][leg]["changed"], true);
+    let leg_height = |h: &Value| h["parts"][leg]["size"][1].as_f64().unwrap();
+    assert!((leg_height(&h) - 1.4 * info["parts"][leg]["size"][1].as_f64().unwrap()).abs() < 1e-6);
+
+    // Bad edits and requests.
+    for (edits, want) in [
+        (json!([{ "parts": ["wing"], "translate": [0.1, 0, 0] }]), "wing"),
+        (json!([{ "parts": [99], "translate": [0.1, 0, 0] }]), "99"),
+        (json!([{ "parts": [1], "scale": [0, 1, 1] }]), "greater than 0"),
+        (json!([{ "parts": [1], "scale": [1e9, 1, 1] }]), "absurd"),
+        (json!([{ "parts": [1], "rotate": { "axis": [0, 0, 0], "degrees": 10 } }]), "axis"),
+        (json!([{ "parts": [1] }]), "nothing to do"),
+    ] {
+        let (s, b) = post(&app, "/api/extract", extract("chair-000003", edits, "neuform", 24)).await;
+        assert!(error_of(s, &b, 422).contains(want), "{want}: {}", String::from_utf8_lossy(&b));
+    }
+    let (s, b) = call(&app, "POST", "/api/extract", Some(br#"{"composition":{"shape":"chair-000003","edits":[{"parts":[1],"translate":[NaN,0,0]}]},"variant":"neuform","resolution":24}"#.to_vec())).await;
+    error_of(s, &b, 400);
+    let (s, b) = post(&app, "/api/extract", extract("chair-000003", json!([]), "sideways", 24)).await;
+    assert!(error_of(s, &b, 422).contains("sideways"));
+    let (s, b) = post(&app, "/api/extract", extract("chair-000003", json!([]), "neuform", 2)).await;
+    assert!(error_of(s, &b, 422).contains("resolution"));
+    let (s, b) = post(&app, "/api/extract", extract("../secret.txt", json!([]), "neuform", 24)).await;
+    error_of(s, &b, 403);
+
+    // Mixing: the donor must be overfitted for NeuForm's view; its parts come marked with their source.
+    post(&app, "/api/open", json!({ "shape": "chair-000023" })).await;
+    let mix = |parts: Value| json!({ "composition": { "shape": "chair-000003", "swaps": [{ "donor": "chair-000023", "parts": parts, "replace": ["chair_back"] }], "edits": longer_legs }, "variant": "neuform", "resolution": 24 });
+    wait_overfitted(&app, "chair-000023").await;
+    let (s, b) = post(&app, "/api/extract", mix(json!(["chair_back"]))).await;
+    assert_eq!(s, StatusCode::OK, "{}", String::from_utf8_lossy(&b));
+    let h = mesh_header(&b);
+    let donor_parts: Vec<&Value> = h["parts"].as_array().unwrap().iter().filter(|p| p["source"][0] == "chair-000023").collect();
+    assert_eq!(donor_parts.len(), 1);
+    assert_eq!(donor_parts[0]["name"], "chair_back");
+    let (s, b) = post(&app, "/api/extract", mix(json!(["propeller"]))).await;
+    assert!(error_of(s, &b, 422).contains("propeller"));
+
+    // Saving: the edit file `neuform edit` reads, a mix recipe, the meshes; downloads; bad names.
+    let save = |name: &str| json!({ "composition": { "shape": "chair-000003", "edits": longer_legs, "swaps": [{ "donor": "chair-000023", "parts": ["chair_back"], "replace": ["chair_back"] }] }, "variant": "neuform", "name": name });
+    let (s, b) = post(&app, "/api/save", save("longer-legs")).await;
+    assert_eq!(s, StatusCode::OK, "{}", String::from_utf8_lossy(&b));
+    let files: Vec<String> = json_of(&b)["files"].as_array().unwrap().iter().map(|f| f.as_str().unwrap().to_string()).collect();
+    assert_eq!(files, ["edit.toml", "mix.toml", "neuform.glb", "neuform.obj"].map(|f| format!("chair-000003/studio/longer-legs/{f}")));
+    let edit = neuform_method::EditFile::read(&data.join(&files[0])).unwrap();
+    assert_eq!(serde_json::to_value(&edit.edits).unwrap()[0]["scale"], json!([1.0, 1.4, 1.0]));
+    let recipe = std::fs::read_to_string(data.join(&files[1])).unwrap();
+    assert!(recipe.contains("[[swap]]") && recipe.contains(".safetensors"), "{recipe}");
+    let glb = std::fs::read(data.join(&files[2])).unwrap();
+    assert_eq!(&glb[..4], b"glTF");
+    let (s, b) = get(&app, &format!("/api/file?path={}", files[3])).await;
+    assert_eq!(s, StatusCode::OK);
+    assert!(String::from_utf8_lossy(&b).starts_with("# ") || String::from_utf8_lossy(&b).contains("\nv "));
+    for bad in ["..%2Fsecret.txt", "%2Fetc%2Fpasswd", "chair-000003%2F..%2F..%2Fsecret.txt", "chair-000003"] {
+        let (s, b) = get(&app, &format!("/api/file?path={bad}")).await;
+        assert!(s.is_client_error(), "{bad}: {s} {}", String::from_utf8_lossy(&b));
+        assert!(!String::from_utf8_lossy(&b).contains("not yours"));
+    }
+    for bad in ["../evil", "a/b", "", "x y"] {
+        let (s, b) = post(&app, "/api/save", save(bad)).await;
+        assert!(error_of(s, &b, 422).contains("name"), "{bad}");
+    }
+    assert!(!tmp.path().join("evil").exists());
+
+    // A shape that breaks after it was listed: a clear 4xx, and the server goes on.
+    post(&app, "/api/procedural", json!({ "category": "chair", "seed": 5 })).await;
+    std::fs::remove_dir_all(data.join("chair-000005/objs")).unwrap();
+    let (s, b) = post(&app, "/api/open", json!({ "shape": "chair-000005" })).await;
+    assert!(s.is_client_error(), "{s}");
+    assert!(!error_of(s, &b, s.as_u16()).is_empty());
+    let (s, _) = post(&app, "/api/extract", extract("chair-000003", json!([]), "neuform", 24)).await;
+    assert_eq!(s, StatusCode::OK);
+}
+
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn a_newer_request_cancels_a_stale_one_and_a_burst_leaves_the_server_responsive() {
+    let tmp = tempfile::tempdir().unwrap();
+    let app = app(&options(tmp.path())).unwrap();
+    post(&app, "/api/procedural", json!({ "category": "chair", "seed": 3 })).await;
+    post(&app, "/api/open", json!({ "shape": "chair-000003" })).await;
+    wait_overfitted(&app, "chair-000003").await;
+    let on_channel = |resolution: usize, dx: f64| {
+        let mut r = extract("chair-000003", json!([{ "parts": [0], "translate": [dx, 0.0, 0.0] }]), "neuform", resolution);
+        r["channel"] = json!("view");
+        r
+    };
+
+    // A slow request, then a newer one on its channel: the first is dropped.
+    let slow = tokio::spawn({
+        let app = app.clone();
+        let body = on_channel(160, 0.01);
+        async move { post(&app, "/api/extract", body).await }
+    });
+    tokio::time::sleep(Duration::from_millis(300)).await;
+    let (s, b) = post(&app, "/api/extract", on_channel(24, 0.02)).await;
+    assert_eq!(s, StatusCode::OK, "{}", String::from_utf8_lossy(&b));
+    let (s, b) = slow.await.unwrap();
+    assert_eq!(error_of(s, &b, 409), "a newer request of this channel replaced this one");
+
+    // A burst of 100 edits on one channel, as fast as they come: the last
+    // one is answered with a mesh, the server answers other requests in the
+    // meantime, nothing is left queued, and memory stays flat from one burst to the next.
+    let mut rss = Vec::new();
+    for round in 0..2 {
+        let mut tasks = Vec::new();
+        for k in 0..100 {
+            let app = app.clone();
+            let body = on_channel(24, 0.001 * k as f64);
+            tasks.push(tokio::spawn(async move { post(&app, "/api/extract", body).await }));
+            tokio::task::yield_now().await;
+        }
+        let t = Instant::now();
+        let (s, _) = get(&app, "/api/jobs").await;
+        assert_eq!(s, StatusCode::OK);
+        assert!(t.elapsed() < Duration::from_secs(1), "the server stalled during a burst: {:?}", t.elapsed());
+        let mut ok = 0;
+        for task in tasks {
+            let (s, b) = task.await.unwrap();
+            match s.as_u16() {
+                200 => ok += 1,
+                409 => {}
+                other => panic!("{other}: {}", String::from_utf8_lossy(&b)),
+            }
+        }
+        assert!(ok >= 1, "round {round}: no request was answered with a mesh");
+        // The engine counts a request done just after answering it.
+        let t = Instant::now();
+        while json_of(&get(&app, "/api/jobs").await.1)["pending"] != 0 {
+            assert!(t.elapsed() < Duration::from_secs(2), "requests left queued after the burst");
+            tokio::time::sleep(Duration::from_millis(20)).await;
+        }
+        rss.push(rss_kib());
+    }
+    assert!(rss[1] < rss[0] + 64 * 1024, "resident memory grew from {} KiB to {} KiB over a burst", rss[0], rss[1]);
+}
