@@ -383,7 +383,7 @@ fn sheet_of(comp: &Composition, truth: Option<TriMesh>, resolution: usize, path:
         meshes.push(t);
     }
     for v in [Variant::Generalizable, Variant::NeuForm(BlendMode::Parameters), Variant::Overfitted] {
-        let (mut m, _) = output::extract(&comp.field(v), resolution.min(96));
+        let (mut m, _) = output::extract(&comp.field(v), comp.extent(), resolution.min(96));
         output::label_by_nearest(&mut m, &comp.cuboids);
         meshes.push(m);
     }

@@ -169,7 +169,7 @@ fn write_result(c: &Composition, mode: BlendMode, resolution: usize, out: &Path)
     for v in variants {
         bar.set_message(format!("extract {}", v.name()));
         let start = Instant::now();
-        let (mut mesh, stats) = output::extract(&c.field(v), resolution);
+        let (mut mesh, stats) = output::extract(&c.field(v), c.extent(), resolution);
         let secs = start.elapsed().as_secs_f64();
         if mesh.faces.is_empty() {
             bar.suspend(|| tracing::warn!("{}: the field has no inside", v.name()));

@@ -133,7 +133,7 @@ pub fn run_reconstruct(a: ReconstructArgs) -> Result<()> {
     let shape = TrainShape::new(&prepared, m.net.query_device());
     let ctx = tch::no_grad(|| m.net.context(&shape.full_part_set()));
     let field = NetworkField { net: &m.net, ctx: &ctx };
-    let (mut mesh, stats) = output::extract(&field, a.resolution);
+    let (mut mesh, stats) = output::extract(&field, output::NORMALISED_EXTENT, a.resolution);
     let secs = start.elapsed().as_secs_f64();
     if mesh.faces.is_empty() {
         bail!("the network predicts no inside for {}", prepared.id);

@@ -29,6 +29,9 @@ pub struct StudioArgs {
     /// Resolution of the mesh after the gizmo is released, and of saved meshes.
     #[arg(long, default_value_t = 128)]
     refined_resolution: usize,
+    /// libtorch threads for extraction while nothing is being overfitted. Default: the machine's cores.
+    #[arg(long)]
+    threads: Option<usize>,
 }
 
 pub fn run(a: StudioArgs) -> Result<()> {
@@ -41,5 +44,6 @@ pub fn run(a: StudioArgs) -> Result<()> {
         overfit_steps: a.steps,
         preview_resolution: a.preview_resolution,
         refined_resolution: a.refined_resolution,
+        threads: a.threads.unwrap_or_else(|| std::thread::available_parallelism().map_or(1, |n| n.get())),
     })
 }

@@ -227,6 +227,13 @@ impl<'a> Composition<'a> {
         pick.iter().map(|c| c.center).sum::<DVec3>() / pick.len().max(1) as f64
     }
 
+    /// Half the side of the origin-centred cube meshes are extracted in: the
+    /// normalised cube's 1.05, grown to hold every cuboid with a margin when
+    /// an edit takes parts out of it (longer legs would be cut off at its floor).
+    pub fn extent(&self) -> f64 {
+        self.cuboids.iter().flat_map(|c| c.corners()).map(|p| p.abs().max_element() + 0.05).fold(1.05, f64::max)
+    }
+
     pub fn lambda(&self, x: DVec3) -> f64 {
         self.field.lambda(x)
     }

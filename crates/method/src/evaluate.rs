@@ -266,7 +266,7 @@ pub fn score(comp: &Composition, mask: &crate::BlendingField, truth: &Truth, var
         let inside: Vec<bool> = logits.iter().map(|&l| l > 0.0).collect();
         let region_iou = |want: bool| iou(&split(&inside, &joint, want, usize::MAX), &split(&truth_inside, &joint, want, usize::MAX));
         tracing::debug!("{}: logits {:.1} s", v.name(), start.elapsed().as_secs_f64());
-        let (mesh, _) = output::extract(&comp.field(v), options.resolution);
+        let (mesh, _) = output::extract(&comp.field(v), comp.extent(), options.resolution);
         tracing::debug!("{}: mesh {:.1} s", v.name(), start.elapsed().as_secs_f64());
         let mut surface: Vec<DVec3> = sample_surface(&mesh, options.surface_points, rng).into_iter().map(|s| s.point).collect();
         surface.shuffle(rng);

@@ -11,11 +11,22 @@ use neuform_geometry::render::{heat_color, render_view_in, sheet, Scene, View};
 use neuform_geometry::{Cuboid, TriMesh};
 use std::path::Path;
 
-/// The surface of a field (negative inside) in the normalised cube, at
-/// `resolution` cells per axis, evaluated coarse-to-fine.
-pub fn extract(field: &dyn BatchField, resolution: usize) -> (TriMesh, ExtractionStats) {
-    let grid = Grid::cube(1.05, resolution);
-    extract_hierarchical(field, grid, 0.0, Hierarchy { coarse_resolution: (resolution / 4).max(8), dilation: 1, lipschitz: None })
+/// The normalised cube's half side, with a margin: where a shape's meshes are extracted.
+pub const NORMALISED_EXTENT: f64 = 1.05;
+
+/// The surface of a field (negative inside) in the origin-centred cube of
+/// half side `extent` ([`NORMALISED_EXTENT`], or [`Composition::extent`]),
+/// evaluated coarse-to-fine from a grid of a quarter of the cells.
+/// `resolution` is cells across the normalised cube: a larger extent gets
+/// more cells (rounded up to a multiple of 4), so that stretching a part out
+/// of the cube keeps the cell size, the detail of the rest of the shape,
+/// and the coarse level's ability to see thin legs and rails (with the cube
+/// grown and the cells kept, a 64^3 preview of legs stretched 1.7x lost
+/// every face: its coarse cells stepped over all of the thin parts).
+pub fn extract(field: &dyn BatchField, extent: f64, resolution: usize) -> (TriMesh, ExtractionStats) {
+    let cells = ((resolution as f64) * extent / NORMALISED_EXTENT / 4.0 - 1e-9).ceil().max(2.0) as usize * 4;
+    let grid = Grid::cube(extent, cells);
+    extract_hierarchical(field, grid, 0.0, Hierarchy { coarse_resolution: cells / 4, dilation: 1, lipschitz: None })
 }
 
 /// Labels each face with its nearest cuboid (how parts are defined).

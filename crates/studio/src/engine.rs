@@ -124,6 +124,8 @@ pub struct EngineOptions {
     pub overfit: OverfitOptions,
     pub max_resolution: usize,
     pub save_resolution: usize,
+    /// libtorch threads for extraction while nothing is being overfitted.
+    pub threads: usize,
 }
 
 struct OpenShape {
@@ -247,6 +249,18 @@ impl EngineState {
         }
     }
 
+    /// Both cores for the engine while nothing is being overfitted, one
+    /// while something is (the overfitter has the other). libtorch's OpenMP
+    /// pool size is the calling thread's setting, so this leaves the
+    /// overfitting thread at its one.
+    fn use_idle_cores(&self) {
+        let busy = self.jobs.lock().unwrap().values().any(|j| matches!(j, JobStatus::Queued | JobStatus::Running { .. }));
+        let threads = if busy { 1 } else { self.options.threads };
+        if tch::get_num_threads() != threads as i32 {
+            tch::set_num_threads(threads as i32);
+        }
+    }
+
     /// Prepares (or loads the prepared) shape and queues its overfitting
     /// unless the cache already holds it.
     fn open(&mut self, shape: &str) -> Result<&OpenShape, ApiError> {
@@ -357,9 +371,10 @@ impl EngineState {
         }
         let fitted = self.prepare_request(&spec.composition, variant)?;
         let comp = self.composition(&spec.composition, fitted)?;
+        self.use_idle_cores();
         let start = std::time::Instant::now();
         let field = comp.field(variant);
-        let (mesh, stats) = output::extract(&CancellableField { inner: &field, cancel }, spec.resolution);
+        let (mesh, stats) = output::extract(&CancellableField { inner: &field, cancel }, comp.extent(), spec.resolution);
         if cancel.is_cancelled() {
             return Err(superseded());
         }
@@ -407,7 +422,7 @@ impl EngineState {
         if !spec.composition.swaps.is_empty() {
             written.push(self.write_recipe(spec, &dir, &dir_rel)?);
         }
-        let (mut mesh, _) = output::extract(&comp.field(variant), self.options.save_resolution);
+        let (mut mesh, _) = output::extract(&comp.field(variant), comp.extent(), self.options.save_resolution);
         output::label_by_nearest(&mut mesh, &comp.cuboids);
         let stem = variant.name();
         for ext in ["glb", "obj"] {

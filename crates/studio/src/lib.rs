@@ -25,6 +25,9 @@ pub struct StudioOptions {
     pub overfit_steps: usize,
     pub preview_resolution: usize,
     pub refined_resolution: usize,
+    /// libtorch threads for extraction while nothing is being overfitted
+    /// (overfitting and extraction side by side get one each).
+    pub threads: usize,
 }
 
 /// The application (model loaded, overfitter started) for `options`.
@@ -45,7 +48,7 @@ pub fn app(options: &StudioOptions) -> Result<axum::Router> {
     let overfit = neuform_method::OverfitOptions { steps: options.overfit_steps, ..Default::default() };
     let engine = engine::Engine::start(
         root.clone(),
-        engine::EngineOptions { model_dir: options.model_dir.clone(), overfit, max_resolution: 256, save_resolution: options.refined_resolution },
+        engine::EngineOptions { model_dir: options.model_dir.clone(), overfit, max_resolution: 256, save_resolution: options.refined_resolution, threads: options.threads.max(1) },
     )?;
     let config = api::PageConfig {
         preview_resolution: options.preview_resolution,

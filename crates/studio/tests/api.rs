@@ -21,6 +21,8 @@ fn options(data: &Path) -> StudioOptions {
         overfit_steps: 6,
         preview_resolution: 24,
         refined_resolution: 32,
+        // Two servers run side by side in this binary's tests.
+        threads: 1,
     }
 }
 

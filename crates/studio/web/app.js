@@ -45,7 +45,6 @@ const sun = new THREE.DirectionalLight(0xffffff, 1.6);
 sun.position.set(2, 3, 2.5);
 scene.add(sun);
 const orbit = new OrbitControls(camera, canvas);
-orbit.enableDamping = true;
 const meshMaterial = new THREE.MeshStandardMaterial({ vertexColors: true, roughness: 0.75, metalness: 0.0, side: THREE.DoubleSide });
 let meshObject = null;
 const cuboidGroup = new THREE.Group();
@@ -56,6 +55,7 @@ const gizmo = new TransformControls(camera, canvas);
 gizmo.setSize(0.8);
 scene.add(gizmo.getHelper());
 let dragBase = null;
+S.three = { camera, gizmo, proxy, renderer };
 
 function resize() {
   const r = canvas.parentElement.getBoundingClientRect();
@@ -63,13 +63,20 @@ function resize() {
   camera.aspect = r.width / Math.max(r.height, 1);
   camera.updateProjectionMatrix();
 }
-window.addEventListener('resize', resize);
+
+// Frames are drawn on demand, not in a loop: an idle page then leaves the
+// cores to the server (a page redrawing 60 times a second in software
+// rendering slowed extraction beside it many times over).
+let frameWanted = false;
+function requestRender() {
+  if (frameWanted) return;
+  frameWanted = true;
+  requestAnimationFrame(() => { frameWanted = false; renderer.render(scene, camera); });
+}
+orbit.addEventListener('change', requestRender);
+gizmo.addEventListener('change', requestRender);
+window.addEventListener('resize', () => { resize(); requestRender(); });
 resize();
-(function loop() {
-  orbit.update();
-  renderer.render(scene, camera);
-  requestAnimationFrame(loop);
-})();
 
 // ---------- helpers ----------
 function banner(text, error = false) {
@@ -134,6 +141,7 @@ function colourMesh() {
     colours.set(c, i * 3);
   }
   meshObject.geometry.setAttribute('color', new THREE.BufferAttribute(colours, 3));
+  requestRender();
 }
 
 function showMesh(m) {
@@ -163,6 +171,7 @@ function drawCuboids(parts) {
       cuboidGroup.add(o);
     }
   });
+  requestRender();
 }
 
 function pairOn() { return $('pair').checked; }
@@ -216,7 +225,8 @@ const WORLD = [new THREE.Vector3(1, 0, 0), new THREE.Vector3(0, 1, 0), new THREE
 /// The edit that takes the selected cuboid from `base` to where the proxy is now.
 function gizmoEdit() {
   const i = S.selected;
-  const e = { parts: [i], pivot: 'center', symmetric: pairOn() };
+  // Moves and rotations keep the pivot of the panel too (top: legs grow downwards).
+  const e = { parts: [i], pivot: $('pivot').value, symmetric: pairOn() };
   const mode = gizmo.getMode();
   if (mode === 'translate') {
     const d = proxy.position.clone().sub(dragBase.position);
