@@ -104,9 +104,9 @@ try {
   await page.mouse.down();
   // Drag away from the centre: the leg grows. Previews arrive while dragging.
   const dx = handle.x - handle.ux, dy = handle.y - handle.uy;
-  for (let k = 1; k <= 12; k++) {
-    await page.mouse.move(handle.x + dx * 0.03 * k, handle.y + dy * 0.03 * k);
-    await page.waitForTimeout(150);
+  for (let k = 1; k <= 20; k++) {
+    await page.mouse.move(handle.x + dx * 0.018 * k, handle.y + dy * 0.018 * k);
+    await page.waitForTimeout(200);
   }
   await page.waitForFunction(() => window.studio.timings.some((t) => t.kind === 'preview'), null, { timeout: 120000 });
   await shot('2-dragging');
@@ -202,6 +202,7 @@ try {
     return ms.length ? `${kind}: ${ms.length} meshes, median ${(ms.sort((a, b) => a - b)[ms.length >> 1] / 1000).toFixed(2)} s, max ${(Math.max(...ms) / 1000).toFixed(2)} s` : `${kind}: none`;
   };
   console.log(`NeuForm latency from request to mesh on screen (preview ${process.env.PREVIEW || 48}^3, refined ${process.env.REFINED || 96}^3):\n  ${stat('preview')}\n  ${stat('refined')}`);
+  for (const t of timings) console.log(`  ${t.kind.padEnd(8)} ${String(t.resolution).padStart(3)}^3 ${t.variant.padEnd(14)} ${(t.ms / 1000).toFixed(2)} s on screen, ${t.server_s.toFixed(2)} s in the server, ${t.faces} faces`);
   console.log(`screenshots in ${out}`);
   console.log('studio end-to-end test: ok');
 } catch (e) {
