@@ -251,6 +251,11 @@ pub struct MixArgs {
     /// fit (into the replaced parts' box) or donor (where they were in the donor).
     #[arg(long, default_value = "fit")]
     placement: String,
+    /// An edit file applied to the mixed shape; its part indices are the mixed
+    /// shape's (the recipient's kept parts in order, then the donors' parts).
+    /// NeuForm Studio saves such a file beside its mix recipe.
+    #[arg(long)]
+    edit: Option<PathBuf>,
     #[command(flatten)]
     result: ResultArgs,
 }
@@ -283,7 +288,13 @@ pub fn run_mix(a: MixArgs) -> Result<()> {
     let (general, recipient) = load_overfitted(&recipe.recipient, &a.result.model, a.result.cuda)?;
     let donors: Vec<Overfitted> = recipe.swaps.iter().map(|s| Overfitted::load(&s.donor, &general).map_err(anyhow::Error::msg)).collect::<Result<_>>()?;
     let swaps: Vec<Swap> = recipe.swaps.iter().zip(&donors).map(|(s, d)| Swap { donor: d, parts: s.parts.clone(), replace: s.replace.clone(), placement: s.placement }).collect();
-    let c = Composition::mix(&general, &recipient, &swaps, policy).map_err(anyhow::Error::msg)?;
+    let mut c = Composition::mix(&general, &recipient, &swaps, policy).map_err(anyhow::Error::msg)?;
+    if let Some(path) = &a.edit {
+        let edits = EditFile::read(path)?;
+        c = c.edited(&edits, policy).map_err(anyhow::Error::msg)?.0;
+        std::fs::create_dir_all(&a.result.out)?;
+        neuform_geometry::write_atomic(&a.result.out.join("edit.toml"), edits.to_toml().as_bytes())?;
+    }
     write_result(&c, mode, a.result.resolution, &a.result.out)?;
     neuform_geometry::write_atomic(&a.result.out.join("recipe.toml"), toml::to_string_pretty(&recipe)?.as_bytes())?;
     tracing::info!("mixed into {} -> {}", recipient.record.shape_id, a.result.out.display());

@@ -156,6 +156,15 @@ fn overfit_edit_and_mix_with_a_tiny_model_and_refuse_bad_input() {
     let (ok, log) = neuform(&["mix", "--recipient", &t("a.safetensors"), "--donor", &t("b.safetensors"), "--parts", "chair_back", "--model", &t("model"), "--out", &t("mix"), "--resolution", "32"]);
     assert!(ok, "{log}");
     assert!(tmp.path().join("mix/neuform.glb").exists() && tmp.path().join("mix/recipe.toml").exists(), "{log}");
+    // A mix with edits on top (what the Studio saves): the legs change as well as the back.
+    let (ok, log) = neuform(&["mix", "--recipe", &t("mix/recipe.toml"), "--edit", &t("edit.toml"), "--model", &t("model"), "--out", &t("mix-edit"), "--resolution", "32"]);
+    assert!(ok, "{log}");
+    let changed = |dir: &str| -> Vec<String> {
+        let r: serde_json::Value = serde_json::from_slice(&std::fs::read(tmp.path().join(dir).join("result.json")).unwrap()).unwrap();
+        r["changed_parts"].as_array().unwrap().iter().map(|v| v.as_str().unwrap().to_string()).collect()
+    };
+    let (plain, edited) = (changed("mix"), changed("mix-edit"));
+    assert!(plain.iter().all(|p| edited.contains(p)) && edited.iter().filter(|p| p.ends_with(" leg")).count() >= 2 && !plain.iter().any(|p| p.ends_with(" leg")), "{plain:?} -> {edited:?}");
 
     // Bad input: a clear error before any work, and nothing written.
     for (edit, needle) in [

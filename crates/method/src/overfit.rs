@@ -174,22 +174,18 @@ fn frozen_latents(general: &LoadedModel, target: &OverfitTarget) -> (Tensor, Ten
 /// Overfits copies of `general`'s f^x and f^o to `target`. `on_step` sees
 /// (step, loss) after each step.
 pub fn overfit(general: &LoadedModel, target: &OverfitTarget, options: &OverfitOptions, mut on_step: impl FnMut(usize, f64)) -> Result<Overfitted, String> {
-    if target.cuboids.len() > general.config.model.max_parts {
-        return Err(format!("shape {} has {} parts; the model supports {}", target.id, target.cuboids.len(), general.config.model.max_parts));
-    }
     if options.steps == 0 || options.query_points == 0 || !(options.learning_rate > 0.0) {
         return Err("overfitting needs steps > 0, query points > 0 and a positive learning rate".into());
     }
     let start = std::time::Instant::now();
     let s = &target.shape;
-    let (features, latents) = frozen_latents(general, target);
+    let Overfitted { vs, net, features, latents, mut record } = untrained(general, target, options)?;
     let field = BlendingField::unedited(target.cuboids, Policy::All, general.config.model.rho);
     let (uniform, uniform_occ, du) = non_joint(&s.uniform, &s.uniform_occupancy, &field, options.joint_threshold);
     let (near, near_occ, dn) = non_joint(&s.near, &s.near_occupancy, &field, options.joint_threshold);
     if uniform.size()[0] == 0 || near.size()[0] == 0 {
         return Err(format!("shape {}: every training point lies in a joint region", target.id));
     }
-    let (vs, net) = copy_of(general)?;
     let mut adam = Adam::new(&vs, &["query.", "occupancy."]);
     let mut rng = ChaCha8Rng::seed_from_u64(options.seed);
     let nu = ((options.query_points as f64) * options.uniform_fraction).round() as usize;
@@ -237,21 +233,13 @@ pub fn overfit(general: &LoadedModel, target: &OverfitTarget, options: &OverfitO
         on_step(step, value);
     }
     let iou_after = evaluate_iou(&net, 1.0);
-    let record = OverfitRecord {
-        format_version: FORMAT_VERSION,
-        model_hash: general.hash.clone(),
-        shape_id: target.id.to_string(),
-        category: target.category.to_string(),
-        part_names: target.names.to_vec(),
-        frozen_cuboids: target.cuboids.iter().map(Cuboid::code).collect(),
-        options: options.clone(),
-        seconds: start.elapsed().as_secs_f64(),
-        final_loss: tail.iter().sum::<f64>() / tail.len().max(1) as f64,
-        iou_before,
-        iou_after,
-        training_points: all_points.size()[0] as usize,
-        joint_points_left_out: du + dn,
-    };
+    record.options = options.clone();
+    record.seconds = start.elapsed().as_secs_f64();
+    record.final_loss = tail.iter().sum::<f64>() / tail.len().max(1) as f64;
+    record.iou_before = iou_before;
+    record.iou_after = iou_after;
+    record.training_points = all_points.size()[0] as usize;
+    record.joint_points_left_out = du + dn;
     Ok(Overfitted { vs, net, features, latents, record })
 }
 

@@ -435,7 +435,7 @@ impl EngineState {
 
     /// A recipe `neuform mix --recipe` reads, naming the cached overfitted files.
     fn write_recipe(&self, spec: &SaveSpec, dir: &Path, dir_rel: &str) -> Result<String, ApiError> {
-        let mut text = format!("# Made by NeuForm Studio; `neuform mix --recipe {dir_rel}/mix.toml` (run in the data folder) redoes the mix.\n");
+        let mut text = format!("# Made by NeuForm Studio. In the data folder, `neuform mix --recipe {dir_rel}/mix.toml --edit {dir_rel}/edit.toml --out DIR`\n# redoes the mix and the edits (whose part indices are the mixed shape's).\n");
         text += &format!("recipient = {:?}\n", self.shapes[&spec.composition.shape].overfit_path.display().to_string());
         for s in &spec.composition.swaps {
             let refs = |r: &[neuform_method::edit::PartRef]| serde_json::to_string(r).expect("part refs serialise");
