@@ -11,6 +11,10 @@ pub struct StudioArgs {
     /// thumbnails, in `.neuform-studio/`) and saved edits go here; nothing outside it is read or written.
     #[arg(long, default_value = "studio-data")]
     data: PathBuf,
+    /// The cache folder (default: DATA/.neuform-studio). Give one for a read-only data folder
+    /// (saving edits then fails with a message; the rest works).
+    #[arg(long)]
+    cache: Option<PathBuf>,
     /// The generalizable model. Default: the shipped chair model.
     #[arg(long)]
     model: Option<PathBuf>,
@@ -38,6 +42,7 @@ pub fn run(a: StudioArgs) -> Result<()> {
     let model_dir = a.model.unwrap_or_else(|| crate::model::shipped_model("chair"));
     neuform_studio::serve(neuform_studio::StudioOptions {
         data: a.data,
+        cache: a.cache,
         model_dir,
         host: a.host,
         port: a.port,

@@ -85,6 +85,19 @@ try {
   const original = await fingerprint();
   const originalMinY = await minY();
 
+  // Clicking a cuboid in the view selects its part (here the back, high above the others), and again deselects it.
+  const back = await page.evaluate(() => {
+    const S = window.studio, { camera, renderer } = S.three;
+    const i = S.parts.findIndex((p) => p.name === 'chair_back');
+    const c = S.parts[i].center, r = renderer.domElement.getBoundingClientRect();
+    const p = new camera.position.constructor(c[0], c[1] + 0.25 * S.parts[i].size[1], c[2]).project(camera);
+    return { i, x: r.left + (p.x + 1) / 2 * r.width, y: r.top + (1 - p.y) / 2 * r.height };
+  });
+  await page.mouse.click(back.x, back.y);
+  assert.equal(await page.evaluate(() => window.studio.selected), back.i, 'a click on the back cuboid selects the back');
+  await page.click(`#parts button[data-part="${back.i}"]`);
+  assert.equal(await page.evaluate(() => window.studio.selected), null);
+
   // Select a leg (with its mirror partner) in the part list, and scale it with the gizmo's y handle.
   await selectPart('leg');
   await page.selectOption('#pivot', 'top');

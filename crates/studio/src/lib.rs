@@ -19,6 +19,8 @@ use std::sync::Arc;
 #[derive(Clone, Debug)]
 pub struct StudioOptions {
     pub data: PathBuf,
+    /// Where prepared shapes, overfitted networks and thumbnails are kept (default: `data/.neuform-studio`).
+    pub cache: Option<PathBuf>,
     pub model_dir: PathBuf,
     pub host: std::net::IpAddr,
     pub port: u16,
@@ -32,7 +34,7 @@ pub struct StudioOptions {
 
 /// The application (model loaded, overfitter started) for `options`.
 pub fn app(options: &StudioOptions) -> Result<axum::Router> {
-    let root = paths::DataRoot::new(&options.data)?;
+    let root = paths::DataRoot::with_cache(&options.data, options.cache.as_deref())?;
     if !options.model_dir.join("model.safetensors").is_file() {
         anyhow::bail!("no model at {} (train one with `neuform train`, or pass --model)", options.model_dir.display());
     }

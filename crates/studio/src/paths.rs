@@ -4,16 +4,26 @@
 use crate::api::ApiError;
 use std::path::{Component, Path, PathBuf};
 
-/// The canonical data folder; the cache lives in its `.neuform-studio`.
+/// The canonical data folder, and the server's cache (prepared shapes,
+/// overfitted networks, thumbnails): `.neuform-studio` inside it unless
+/// given (a read-only data folder needs the cache elsewhere). The API names
+/// paths of the data folder only; the cache is the server's own.
 #[derive(Clone, Debug)]
-pub struct DataRoot(PathBuf);
+pub struct DataRoot(PathBuf, PathBuf);
 
 pub const CACHE: &str = ".neuform-studio";
 
 impl DataRoot {
     pub fn new(dir: &Path) -> anyhow::Result<Self> {
+        Self::with_cache(dir, None)
+    }
+
+    pub fn with_cache(dir: &Path, cache: Option<&Path>) -> anyhow::Result<Self> {
         std::fs::create_dir_all(dir)?;
-        Ok(Self(dir.canonicalize()?))
+        let root = dir.canonicalize()?;
+        let cache = cache.map(Path::to_path_buf).unwrap_or_else(|| root.join(CACHE));
+        std::fs::create_dir_all(&cache).map_err(|e| anyhow::anyhow!("cannot make the cache folder {}: {e} (a read-only data folder needs --cache DIR)", cache.display()))?;
+        Ok(Self(root, cache))
     }
 
     pub fn path(&self) -> &Path {
@@ -21,7 +31,7 @@ impl DataRoot {
     }
 
     pub fn cache_dir(&self) -> PathBuf {
-        self.0.join(CACHE)
+        self.1.clone()
     }
 
     /// `rel` inside the folder: an existing path whose canonical form lies

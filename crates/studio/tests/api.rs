@@ -15,6 +15,7 @@ use tower::ServiceExt;
 fn options(data: &Path) -> StudioOptions {
     StudioOptions {
         data: data.to_path_buf(),
+        cache: None,
         model_dir: Path::new(env!("CARGO_MANIFEST_DIR")).join("../../models/chair"),
         host: "127.0.0.1".parse().unwrap(),
         port: 0,
