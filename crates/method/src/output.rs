@@ -14,19 +14,28 @@ use std::path::Path;
 /// The normalised cube's half side, with a margin: where a shape's meshes are extracted.
 pub const NORMALISED_EXTENT: f64 = 1.05;
 
+/// How steep the networks' logits are taken to be near a surface, per unit
+/// of length: a cell is refined when a corner's logit lies within this
+/// times the cell's diagonal of 0, as if the logit were a distance with
+/// that Lipschitz bound (it has none, so this is measured, not proven). On
+/// chair 2's overfitted network after a widening edit at 128^3, the coarse
+/// level alone missed its thin leg tips (57,310 triangles, lowest point
+/// y = -0.899, and which tips depended on the grid's alignment); with 60 it
+/// gave the dense extraction's 59,108 triangles with 12% of its evaluations
+/// (283k of 2.35M). NeuForm there: 324k evaluations instead of 253k.
+pub const LOGIT_SLOPE: f64 = 60.0;
+
 /// The surface of a field (negative inside) in the origin-centred cube of
 /// half side `extent` ([`NORMALISED_EXTENT`], or [`Composition::extent`]),
-/// evaluated coarse-to-fine from a grid of a quarter of the cells.
-/// `resolution` is cells across the normalised cube: a larger extent gets
-/// more cells (rounded up to a multiple of 4), so that stretching a part out
-/// of the cube keeps the cell size, the detail of the rest of the shape,
-/// and the coarse level's ability to see thin legs and rails (with the cube
-/// grown and the cells kept, a 64^3 preview of legs stretched 1.7x lost
-/// every face: its coarse cells stepped over all of the thin parts).
+/// evaluated coarse-to-fine from a grid of a quarter of the cells (see
+/// [`LOGIT_SLOPE`]). `resolution` is cells across the normalised cube: a
+/// larger extent gets more cells (rounded up to a multiple of 4), so that
+/// stretching a part out of the cube keeps the cell size and the detail of
+/// the rest of the shape.
 pub fn extract(field: &dyn BatchField, extent: f64, resolution: usize) -> (TriMesh, ExtractionStats) {
     let cells = ((resolution as f64) * extent / NORMALISED_EXTENT / 4.0 - 1e-9).ceil().max(2.0) as usize * 4;
     let grid = Grid::cube(extent, cells);
-    extract_hierarchical(field, grid, 0.0, Hierarchy { coarse_resolution: cells / 4, dilation: 1, lipschitz: None })
+    extract_hierarchical(field, grid, 0.0, Hierarchy { coarse_resolution: cells / 4, dilation: 1, lipschitz: Some(LOGIT_SLOPE) })
 }
 
 /// Labels each face with its nearest cuboid (how parts are defined).
