@@ -33,9 +33,22 @@ pub const LOGIT_SLOPE: f64 = 60.0;
 /// stretching a part out of the cube keeps the cell size and the detail of
 /// the rest of the shape.
 pub fn extract(field: &dyn BatchField, extent: f64, resolution: usize) -> (TriMesh, ExtractionStats) {
+    extract_with(field, extent, resolution, Some(LOGIT_SLOPE))
+}
+
+/// [`extract`] without the logit test: only cells whose corners change
+/// sign (and their neighbours) are refined, so parts thinner than the
+/// coarse cells can be missed. For interactive previews, where it is 2-3x
+/// faster at 48^3 (the slope test refines nearly every cell near the shape
+/// when the coarse cells are large).
+pub fn extract_preview(field: &dyn BatchField, extent: f64, resolution: usize) -> (TriMesh, ExtractionStats) {
+    extract_with(field, extent, resolution, None)
+}
+
+fn extract_with(field: &dyn BatchField, extent: f64, resolution: usize, slope: Option<f64>) -> (TriMesh, ExtractionStats) {
     let cells = ((resolution as f64) * extent / NORMALISED_EXTENT / 4.0 - 1e-9).ceil().max(2.0) as usize * 4;
     let grid = Grid::cube(extent, cells);
-    extract_hierarchical(field, grid, 0.0, Hierarchy { coarse_resolution: cells / 4, dilation: 1, lipschitz: Some(LOGIT_SLOPE) })
+    extract_hierarchical(field, grid, 0.0, Hierarchy { coarse_resolution: cells / 4, dilation: 1, lipschitz: slope })
 }
 
 /// Labels each face with its nearest cuboid (how parts are defined).

@@ -90,6 +90,10 @@ pub struct ExtractSpec {
     /// neuform, generalizable or overfitted.
     pub variant: String,
     pub resolution: usize,
+    /// A preview (true) is extracted without the refinement that finds parts
+    /// thinner than the coarse cells (`output::extract_preview`): faster, for dragging.
+    #[serde(default)]
+    pub preview: bool,
     /// Requests of one channel replace each other: a newer one cancels an older one.
     #[serde(default)]
     pub channel: Option<String>,

@@ -374,7 +374,8 @@ impl EngineState {
         self.use_idle_cores();
         let start = std::time::Instant::now();
         let field = comp.field(variant);
-        let (mesh, stats) = output::extract(&CancellableField { inner: &field, cancel }, comp.extent(), spec.resolution);
+        let extract = if spec.preview { output::extract_preview } else { output::extract };
+        let (mesh, stats) = extract(&CancellableField { inner: &field, cancel }, comp.extent(), spec.resolution);
         if cancel.is_cancelled() {
             return Err(superseded());
         }

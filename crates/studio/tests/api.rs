@@ -166,6 +166,11 @@ async fn every_endpoint_answers_and_bad_input_gets_a_4xx_with_a_message() {
             before = Some(b);
         }
     }
+    let mut preview = extract("chair-000003", json!([]), "neuform", 24);
+    preview["preview"] = json!(true);
+    let (s, b) = post(&app, "/api/extract", preview).await;
+    assert_eq!(s, StatusCode::OK);
+    mesh_header(&b);
     // An edit changes the mesh and the parts it reports.
     let longer_legs = json!([{ "parts": ["leg"], "scale": [1.0, 1.4, 1.0], "pivot": "top" }]);
     let (s, b) = post(&app, "/api/extract", extract("chair-000003", longer_legs.clone(), "neuform", 24)).await;

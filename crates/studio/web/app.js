@@ -328,7 +328,7 @@ async function requestMesh(kind, extra) {
   const t0 = performance.now();
   status(`${kind} ${resolution}\u00b3 ...`);
   try {
-    const r = await api('/api/extract', { composition: composition(extra), variant: S.shown === 'fallback' ? 'generalizable' : variant, resolution, channel: 'view' });
+    const r = await api('/api/extract', { composition: composition(extra), variant: S.shown === 'fallback' ? 'generalizable' : variant, resolution, preview: kind === 'preview', channel: 'view' });
     const m = decode(await r.arrayBuffer());
     if (seq < S.appliedSeq) return;
     S.appliedSeq = seq;
