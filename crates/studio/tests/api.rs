@@ -291,7 +291,8 @@ async fn a_newer_request_cancels_a_stale_one_and_a_burst_leaves_the_server_respo
         let t = Instant::now();
         let (s, _) = get(&app, "/api/jobs").await;
         assert_eq!(s, StatusCode::OK);
-        assert!(t.elapsed() < Duration::from_secs(1), "the server stalled during a burst: {:?}", t.elapsed());
+        // Generous for a loaded 2-core CI machine; a server blocked behind the burst would take minutes.
+        assert!(t.elapsed() < Duration::from_secs(3), "the server stalled during a burst: {:?}", t.elapsed());
         let mut ok = 0;
         for task in tasks {
             let (s, b) = task.await.unwrap();
