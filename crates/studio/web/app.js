@@ -342,7 +342,8 @@ async function requestMesh(kind, extra) {
     status(`${m.header.variant}: ${kind} ${resolution}\u00b3, ${m.header.faces} faces, ${(ms / 1000).toFixed(2)} s (server ${m.header.seconds.toFixed(2)} s)`);
     document.body.dataset.meshSeq = seq;
     document.body.dataset.meshKind = kind;
-    if (kind === 'refined') banner(S.shown === 'fallback' ? `${S.shape} is being overfitted: showing the generalizable network until it is done` : '');
+    if (kind === 'refined') banner(S.shown === 'fallback' ? 'overfitting is not finished: showing the generalizable network until it is' : '');
+    else if ($('banner').className === 'error') banner('');
   } catch (e) {
     if (e.code === 'superseded') return;
     if (e.code === 'not_ready' && S.shown !== 'fallback') {
@@ -512,17 +513,21 @@ async function pollJobs() {
   try {
     const { jobs } = await (await api('/api/jobs')).json();
     S.jobs = jobs;
-    const j = S.shape && jobs[S.shape];
+    // The shapes the view needs (the recipient, its donors, a donor being picked).
+    const needed = S.shape ? [S.shape, ...S.doc.swaps.map((w) => w.donor), ...(S.donor ? [S.donor.shape] : [])] : [];
+    const pending = needed.find((n) => jobs[n] && jobs[n].state !== 'done');
+    const j = pending && jobs[pending];
     const bar = $('progress');
-    if (j && j.state !== 'done') {
+    if (j) {
       bar.hidden = false;
       const frac = j.state === 'running' ? j.step / j.steps : 0;
       $('progress-bar').style.width = `${(frac * 100).toFixed(1)}%`;
-      $('progress-text').textContent = j.state === 'failed' ? `overfitting failed: ${j.error}` : j.state === 'queued' ? 'overfitting: queued' : `overfitting ${j.step}/${j.steps}`;
+      $('progress-text').textContent = j.state === 'failed' ? `${pending}: overfitting failed: ${j.error}` : j.state === 'queued' ? `${pending}: overfitting queued` : `${pending}: overfitting ${j.step}/${j.steps}`;
     } else {
       bar.hidden = true;
     }
-    if (j && j.state === 'done' && S.shown === 'fallback') {
+    const inView = [S.shape, ...S.doc.swaps.map((w) => w.donor)];
+    if (S.shape && S.shown === 'fallback' && inView.every((n) => jobs[n]?.state === 'done')) {
       S.shown = null;
       refine();
     }
