@@ -154,6 +154,7 @@ fn shape_dirs(data: &Path, count: usize) -> Result<Vec<PathBuf>> {
 }
 
 /// The paper's own figures (PartNet chairs), printed as a labelled reference.
+#[allow(clippy::approx_constant)] // 0.318 is the paper's number, not 1/pi
 fn paper_rows(p: Protocol) -> &'static [(&'static str, [f64; 9])] {
     // Joint CD, EMD, SDF; non-joint CD, EMD, SDF; all CD, EMD, SDF.
     match p {
@@ -305,7 +306,7 @@ fn eval_shape(ctx: &ShapeContext, general: &LoadedModel, k: usize, dir: &Path) -
         }
         Protocol::Generator | Protocol::Ablate => {
             let Some(procedural) = shape.procedural.clone() else { bail!("{}: not a procedural shape; use --protocol inverse for other shapes", dir.display()) };
-            let Some((label, edit)) = pick_edit(&category, &prepared.part_names, k) else {
+            let Some((label, edit)) = pick_edit(category, &prepared.part_names, k) else {
                 bars().suspend(|| tracing::warn!("{}: none of the {category} edits applies (parts: {})", prepared.id, prepared.part_names.join(", ")));
                 return Ok(None);
             };
@@ -319,7 +320,7 @@ fn eval_shape(ctx: &ShapeContext, general: &LoadedModel, k: usize, dir: &Path) -
             picture(general, &o, Some(&edit), Some(truth_mesh(&procedural, &prepared, &edited.maps, a.truth_resolution)), a.resolution, &a.out.join(format!("{}.png", prepared.id)))?;
         }
         Protocol::Inverse => {
-            let Some((label, edit)) = pick_edit(&category, &prepared.part_names, k) else {
+            let Some((label, edit)) = pick_edit(category, &prepared.part_names, k) else {
                 bars().suspend(|| tracing::warn!("{}: none of the {category} edits applies (parts: {})", prepared.id, prepared.part_names.join(", ")));
                 return Ok(None);
             };

@@ -78,7 +78,7 @@ impl MeshPayload {
     /// page read them without copying.
     pub fn to_bytes(&self) -> Vec<u8> {
         let mut header = serde_json::to_vec(&self.header).expect("the header serialises");
-        while header.len() % 4 != 0 {
+        while !header.len().is_multiple_of(4) {
             header.push(b' ');
         }
         let mut out = Vec::with_capacity(8 + header.len() + self.mesh.vertices.len() * 20 + self.mesh.faces.len() * 12);
