@@ -51,13 +51,18 @@ fn extract_with(field: &dyn BatchField, extent: f64, resolution: usize, slope: O
     extract_hierarchical(field, grid, 0.0, Hierarchy { coarse_resolution: cells / 4, dilation: 1, lipschitz: slope })
 }
 
+/// The index of the cuboid nearest to `x` (by signed distance): the part a point belongs to.
+pub fn nearest_cuboid(cuboids: &[Cuboid], x: DVec3) -> u32 {
+    cuboids.iter().enumerate().map(|(i, b)| (i, b.signed_distance(x))).fold((0, f64::INFINITY), |a, b| if b.1 < a.1 { b } else { a }).0 as u32
+}
+
 /// Labels each face with its nearest cuboid (how parts are defined).
 pub fn label_by_nearest(mesh: &mut TriMesh, cuboids: &[Cuboid]) {
     mesh.face_parts = (0..mesh.faces.len())
         .map(|f| {
             let [p, q, r] = mesh.triangle(f);
             let c = (p + q + r) / 3.0;
-            cuboids.iter().enumerate().map(|(i, b)| (i, b.signed_distance(c))).fold((0, f64::INFINITY), |a, b| if b.1 < a.1 { b } else { a }).0 as u32
+            nearest_cuboid(cuboids, c)
         })
         .collect();
 }

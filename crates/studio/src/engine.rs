@@ -380,11 +380,7 @@ impl EngineState {
             return Err(superseded());
         }
         let lambda = mesh.vertices.iter().map(|&v| comp.lambda(v) as f32).collect();
-        let vertex_parts = mesh
-            .vertices
-            .iter()
-            .map(|&v| comp.cuboids.iter().enumerate().map(|(i, c)| (i, c.signed_distance(v))).fold((0, f64::INFINITY), |a, b| if b.1 < a.1 { b } else { a }).0 as u32)
-            .collect();
+        let vertex_parts = mesh.vertices.iter().map(|&v| output::nearest_cuboid(&comp.cuboids, v)).collect();
         let header = MeshHeader {
             variant: variant.name().into(),
             resolution: spec.resolution,
