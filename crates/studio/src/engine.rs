@@ -353,15 +353,16 @@ impl EngineState {
         composition.map_err(ApiError::unprocessable)
     }
 
+    /// Opens every shape of `spec` (checking that they are overfitted unless
+    /// the view is the generalizable one); true when all are overfitted. The
+    /// generalizable view uses the overfitted shapes' frozen latents when
+    /// they are ready (the same latents either way), else the untrained copies.
     fn prepare_request(&mut self, spec: &CompositionSpec, variant: Variant) -> Result<bool, ApiError> {
-        let fitted = variant != Variant::Generalizable;
-        for shape in std::iter::once(&spec.shape).chain(spec.swaps.iter().map(|s| &s.donor)) {
-            self.networks(shape, fitted)?;
+        let shapes: Vec<&String> = std::iter::once(&spec.shape).chain(spec.swaps.iter().map(|s| &s.donor)).collect();
+        for shape in &shapes {
+            self.networks(shape, variant != Variant::Generalizable)?;
         }
-        // The generalizable view uses the overfitted shapes' frozen latents
-        // when they are ready (the same latents either way), else the untrained copies.
-        let all_fitted = std::iter::once(&spec.shape).chain(spec.swaps.iter().map(|s| &s.donor)).all(|s| self.shapes[s].fitted.is_some());
-        Ok(fitted || all_fitted)
+        Ok(shapes.iter().all(|s| self.shapes[*s].fitted.is_some()))
     }
 
     fn extract(&mut self, spec: &ExtractSpec, cancel: &Cancel) -> Result<MeshPayload, ApiError> {
