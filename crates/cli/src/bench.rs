@@ -88,7 +88,9 @@ fn winding() -> Result<serde_json::Value> {
     println!("| triangles | build (s) | queries/s (fast) | queries/s (exact sum, 1 thread) | max error vs exact (200 pts) | labels that differ |");
     println!("|---|---|---|---|---|---|");
     println!("| {} | {build:.3} | {qps:.0} | {exact_qps:.0} | {max_err:.2e} | {wrong} |\n", mesh.faces.len());
-    Ok(json!({"triangles": mesh.faces.len(), "build_s": build, "queries_per_s": qps, "exact_queries_per_s_one_thread": exact_qps, "max_error": max_err, "labels_that_differ": wrong}))
+    Ok(
+        json!({"triangles": mesh.faces.len(), "build_s": build, "queries_per_s": qps, "exact_queries_per_s_one_thread": exact_qps, "max_error": max_err, "labels_that_differ": wrong}),
+    )
 }
 
 /// Field evaluations of hierarchical vs dense marching cubes on an exact
@@ -109,10 +111,18 @@ fn marching(resolution: usize) -> serde_json::Value {
     let (dense, ds) = extract_dense(&field, grid, 0.0);
     let dense_s = t.elapsed().as_secs_f64();
     println!("| dense | {} | 100% | {dense_s:.2} | {} |", ds.evaluations, dense.faces.len());
-    let mut rows = vec![json!({"driver": "dense", "evaluations": ds.evaluations, "seconds": dense_s, "triangles": dense.faces.len()})];
+    let mut rows = vec![
+        json!({"driver": "dense", "evaluations": ds.evaluations, "seconds": dense_s, "triangles": dense.faces.len()}),
+    ];
     for (name, h) in [
-        ("hierarchical, sign change + dilation 1, coarse 32", Hierarchy { coarse_resolution: 32, dilation: 1, lipschitz: None }),
-        ("hierarchical, Lipschitz bound, coarse 32", Hierarchy { coarse_resolution: 32, dilation: 1, lipschitz: Some(1.0) }),
+        (
+            "hierarchical, sign change + dilation 1, coarse 32",
+            Hierarchy { coarse_resolution: 32, dilation: 1, lipschitz: None },
+        ),
+        (
+            "hierarchical, Lipschitz bound, coarse 32",
+            Hierarchy { coarse_resolution: 32, dilation: 1, lipschitz: Some(1.0) },
+        ),
     ] {
         let t = Instant::now();
         let (m, hs) = extract_hierarchical(&field, grid, 0.0, h);
@@ -201,7 +211,8 @@ fn model() -> Result<serde_json::Value> {
                 [x, y, z, 0.3, 0.8, 0.3, 1.0, 0.0, 0.0, 0.0, 1.0, 0.0]
             })
             .collect();
-        let parts = PartSet { cuboids: Tensor::from_slice(&codes).view([8, 12]), points: Tensor::randn([8, 4096, 6], opts) };
+        let parts =
+            PartSet { cuboids: Tensor::from_slice(&codes).view([8, 12]), points: Tensor::randn([8, 4096, 6], opts) };
         let x = Tensor::rand([65536, 3], opts) * 2.0 - 1.0;
         let (secs, pairs) = tch::no_grad(|| {
             let t = Instant::now();
@@ -227,11 +238,17 @@ fn model() -> Result<serde_json::Value> {
         let t = Instant::now();
         for _ in 0..3 {
             let ctx = net.context(&parts);
-            let loss = net.logits(&ctx, &xt).binary_cross_entropy_with_logits::<Tensor>(&y, None, None, tch::Reduction::Mean);
+            let loss =
+                net.logits(&ctx, &xt).binary_cross_entropy_with_logits::<Tensor>(&y, None, None, tch::Reduction::Mean);
             loss.backward();
         }
         let train_pps = 3.0 * 4096.0 / t.elapsed().as_secs_f64();
-        println!("| {name} (width {}) | {params} | {pairs:.2} | {infer_pps:.0} | {:.1} ({:.0}%) | {train_pps:.0} |", c.width, flops / 1e9, 100.0 * flops / matmul_flops);
+        println!(
+            "| {name} (width {}) | {params} | {pairs:.2} | {infer_pps:.0} | {:.1} ({:.0}%) | {train_pps:.0} |",
+            c.width,
+            flops / 1e9,
+            100.0 * flops / matmul_flops
+        );
         rows.push(json!({"preset": name, "parameters": params, "pairs_per_point": pairs, "inference_points_per_s": infer_pps, "inference_flops": flops, "matmul_flops": matmul_flops, "training_points_per_s": train_pps}));
     }
     println!();
@@ -249,24 +266,53 @@ fn blend(steps: usize) -> Result<serde_json::Value> {
     use neuform_method::{BlendMode, EditFile, Policy};
     let dir = tempfile_dir()?;
     let shape_dir = synth_shape("chair", 3, &dir, 128)?;
-    let prepared = neuform_data::prepare::prepare_shape(&neuform_data::partnet::read_shape(&shape_dir)?, &PrepareOptions::default())?;
-    let general = neuform_model::checkpoint::load_model(&crate::model::shipped_model("chair"), tch::Device::Cpu).map_err(anyhow::Error::msg)?;
+    let prepared = neuform_data::prepare::prepare_shape(
+        &neuform_data::partnet::read_shape(&shape_dir)?,
+        &PrepareOptions::default(),
+    )?;
+    let general = neuform_model::checkpoint::load_model(&crate::model::shipped_model("chair"), tch::Device::Cpu)
+        .map_err(anyhow::Error::msg)?;
     let options = OverfitOptions { steps, ..Default::default() };
     let t = Instant::now();
-    let o = overfit(&general, &OverfitTarget::from_prepared(&prepared, tch::Device::Cpu), &options, |_, _| {}).map_err(anyhow::Error::msg)?;
+    let o = overfit(&general, &OverfitTarget::from_prepared(&prepared, tch::Device::Cpu), &options, |_, _| {})
+        .map_err(anyhow::Error::msg)?;
     let overfit_secs = t.elapsed().as_secs_f64();
     let edits: EditFile = toml::from_str(crate::method::DEMO_EDIT)?;
     let (c, _) = Composition::edit(&general, &o, &edits, Policy::All).map_err(anyhow::Error::msg)?;
-    let points: Vec<DVec3> = prepared.uniform.points.iter().chain(&prepared.near.points).map(|p| DVec3::new(p[0] as f64, p[1] as f64, p[2] as f64)).collect();
+    let points: Vec<DVec3> = prepared
+        .uniform
+        .points
+        .iter()
+        .chain(&prepared.near.points)
+        .map(|p| DVec3::new(p[0] as f64, p[1] as f64, p[2] as f64))
+        .collect();
     let lambdas: Vec<f64> = points.iter().map(|&p| c.lambda(p)).collect();
     let share = |f: &dyn Fn(f64) -> bool| lambdas.iter().filter(|&&l| f(l)).count() as f64 / lambdas.len() as f64;
-    println!("## Overfitting and blended evaluation (shipped chair model, chair seed 3, {} threads)\n", tch::get_num_threads());
-    println!("overfitting: {steps} steps of {} points in {overfit_secs:.1} s ({:.0} ms per step)\n", options.query_points, 1000.0 * overfit_secs / steps as f64);
-    println!("points: {} (lambda = 0: {:.1}%, between: {:.1}%, = 1: {:.1}%)\n", points.len(), 100.0 * share(&|l| l == 0.0), 100.0 * share(&|l| l > 0.0 && l < 1.0), 100.0 * share(&|l| l == 1.0));
+    println!(
+        "## Overfitting and blended evaluation (shipped chair model, chair seed 3, {} threads)\n",
+        tch::get_num_threads()
+    );
+    println!(
+        "overfitting: {steps} steps of {} points in {overfit_secs:.1} s ({:.0} ms per step)\n",
+        options.query_points,
+        1000.0 * overfit_secs / steps as f64
+    );
+    println!(
+        "points: {} (lambda = 0: {:.1}%, between: {:.1}%, = 1: {:.1}%)\n",
+        points.len(),
+        100.0 * share(&|l| l == 0.0),
+        100.0 * share(&|l| l > 0.0 && l < 1.0),
+        100.0 * share(&|l| l == 1.0)
+    );
     println!("| variant | points/s | relative to the generalizable network |\n|---|---|---|");
     let mut rows = Vec::new();
     let mut base = f64::NAN;
-    for v in [Variant::Generalizable, Variant::Overfitted, Variant::NeuForm(BlendMode::Parameters), Variant::NeuForm(BlendMode::Occupancy)] {
+    for v in [
+        Variant::Generalizable,
+        Variant::Overfitted,
+        Variant::NeuForm(BlendMode::Parameters),
+        Variant::NeuForm(BlendMode::Occupancy),
+    ] {
         let t = Instant::now();
         for chunk in points.chunks(16384) {
             let _ = c.logits(chunk, v);
@@ -280,5 +326,7 @@ fn blend(steps: usize) -> Result<serde_json::Value> {
     }
     println!("\n(NeuForm's figure includes computing lambda for every point.)\n");
     let _ = std::fs::remove_dir_all(&dir);
-    Ok(json!({"overfit_steps": steps, "overfit_seconds": overfit_secs, "lambda_zero": share(&|l| l == 0.0), "lambda_between": share(&|l| l > 0.0 && l < 1.0), "variants": rows}))
+    Ok(
+        json!({"overfit_steps": steps, "overfit_seconds": overfit_secs, "lambda_zero": share(&|l| l == 0.0), "lambda_between": share(&|l| l > 0.0 && l < 1.0), "variants": rows}),
+    )
 }

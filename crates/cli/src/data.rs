@@ -126,8 +126,14 @@ fn synth(a: SynthArgs) -> Result<()> {
             tracing::error!("seed {s}: {e}");
         }
     }
-    tracing::info!("{} {} shapes in {} ({:.1} s){}", results.len() - failed, a.category, a.out.display(), start.elapsed().as_secs_f64(),
-        if failed > 0 { format!(", {failed} failed") } else { String::new() });
+    tracing::info!(
+        "{} {} shapes in {} ({:.1} s){}",
+        results.len() - failed,
+        a.category,
+        a.out.display(),
+        start.elapsed().as_secs_f64(),
+        if failed > 0 { format!(", {failed} failed") } else { String::new() }
+    );
     if failed == results.len() && failed > 0 {
         bail!("no shape could be generated");
     }
@@ -148,7 +154,11 @@ fn prepare(a: PrepareArgs) -> Result<()> {
     }
     tracing::info!(
         "{} prepared ({} up to date, {} skipped) into {} in {:.1} s",
-        summary.prepared.len(), summary.cached, summary.skipped.len(), a.out.display(), summary.seconds
+        summary.prepared.len(),
+        summary.cached,
+        summary.skipped.len(),
+        a.out.display(),
+        summary.seconds
     );
     Ok(())
 }
@@ -172,7 +182,14 @@ fn show(a: ShowArgs) -> Result<()> {
     let img = render_sheet(&scene, a.size);
     write_png(&a.png, &img)?;
     let names: Vec<&str> = shape.parts.iter().map(|p| p.name.as_str()).collect();
-    tracing::info!("{} ({}, {} parts: {}) -> {}", shape.id, shape.category, shape.parts.len(), names.join(", "), a.png.display());
+    tracing::info!(
+        "{} ({}, {} parts: {}) -> {}",
+        shape.id,
+        shape.category,
+        shape.parts.len(),
+        names.join(", "),
+        a.png.display()
+    );
     Ok(())
 }
 
@@ -186,8 +203,10 @@ fn show_prepared(a: ShowArgs) -> Result<()> {
         }
     }
     write_png(&a.png, &render_sheet(&scene, a.size))?;
-    let inside = p.uniform.occupancy.iter().filter(|&&o| o == 1).count() as f64 / p.uniform.occupancy.len().max(1) as f64;
-    let near_inside = p.near.occupancy.iter().filter(|&&o| o == 1).count() as f64 / p.near.occupancy.len().max(1) as f64;
+    let inside =
+        p.uniform.occupancy.iter().filter(|&&o| o == 1).count() as f64 / p.uniform.occupancy.len().max(1) as f64;
+    let near_inside =
+        p.near.occupancy.iter().filter(|&&o| o == 1).count() as f64 / p.near.occupancy.len().max(1) as f64;
     tracing::info!(
         "{} (prepared {}, {} parts, {} points per part; inside: {:.1}% of uniform, {:.1}% of near-surface queries) -> {}",
         p.id, p.source, p.cuboids.len(), p.part_points.first().map(Vec::len).unwrap_or(0), inside * 100.0, near_inside * 100.0, a.png.display()

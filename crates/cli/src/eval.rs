@@ -12,7 +12,10 @@ use neuform_data::procedural::ProceduralShape;
 use neuform_geometry::render::write_png;
 use neuform_geometry::TriMesh;
 use neuform_method::compose::Variant;
-use neuform_method::evaluate::{edited_target, pick_edit, score_edit, score_reconstruction, score_undo, truth_mesh, CaseScores, EvalOptions, Regions, VariantScores};
+use neuform_method::evaluate::{
+    edited_target, pick_edit, score_edit, score_reconstruction, score_undo, truth_mesh, CaseScores, EvalOptions,
+    Regions, VariantScores,
+};
 use neuform_method::output;
 use neuform_method::overfit::{OverfitOptions, Overfitted};
 use neuform_method::{BlendMode, Composition, Policy};
@@ -106,7 +109,9 @@ impl Protocol {
         match self {
             Protocol::Reconstruct => "Reconstruction (the paper's Table 1 protocol)",
             Protocol::Generator => "Edits of procedural shapes against their exact edited ground truth",
-            Protocol::Inverse => "Edits by the inverse protocol (overfit the edited configuration, undo the edit; supplement Table S1)",
+            Protocol::Inverse => {
+                "Edits by the inverse protocol (overfit the edited configuration, undo the edit; supplement Table S1)"
+            }
             Protocol::Ablate => "Ablations on procedural edits (exact edited ground truth)",
         }
     }
@@ -128,7 +133,12 @@ struct Report {
 
 /// Loads the overfitted file at `path` when it was made with this model,
 /// these options and this part set; otherwise overfits `target` and saves it.
-fn cached_overfit(general: &LoadedModel, prepared: &PreparedShape, options: &OverfitOptions, path: &Path) -> Result<Overfitted> {
+fn cached_overfit(
+    general: &LoadedModel,
+    prepared: &PreparedShape,
+    options: &OverfitOptions,
+    path: &Path,
+) -> Result<Overfitted> {
     if let Ok(o) = Overfitted::load(path, general) {
         if o.record.options == *options && o.check_shape(&prepared.id, &prepared.cuboids).is_ok() {
             return Ok(o);
@@ -180,10 +190,20 @@ fn run_protocol(a: &EvalArgs, protocol: Protocol) -> Result<()> {
     if !(a.sample_fraction > 0.0 && a.sample_fraction <= 1.0) {
         bail!("--sample-fraction {} must lie in (0, 1]", a.sample_fraction);
     }
-    let options = EvalOptions { resolution: a.resolution, truth_resolution: a.truth_resolution, seed: a.seed, ..Default::default() }.scaled(a.sample_fraction);
+    let options = EvalOptions {
+        resolution: a.resolution,
+        truth_resolution: a.truth_resolution,
+        seed: a.seed,
+        ..Default::default()
+    }
+    .scaled(a.sample_fraction);
     let mut variants = vec![Variant::Generalizable, Variant::Overfitted, Variant::NeuForm(BlendMode::Parameters)];
     if protocol == Protocol::Ablate {
-        variants.extend([Variant::NeuForm(BlendMode::Occupancy), Variant::NeuForm(BlendMode::QueryOnly), Variant::NeuForm(BlendMode::OccupancyOnly)]);
+        variants.extend([
+            Variant::NeuForm(BlendMode::Occupancy),
+            Variant::NeuForm(BlendMode::QueryOnly),
+            Variant::NeuForm(BlendMode::OccupancyOnly),
+        ]);
     }
     std::fs::create_dir_all(a.out.join("overfits"))?;
     if a.jobs == 0 {
@@ -195,20 +215,29 @@ fn run_protocol(a: &EvalArgs, protocol: Protocol) -> Result<()> {
         tch::set_num_threads(1);
     }
     let bar = progress(dirs.len() as u64, "eval");
-    let ctx = ShapeContext { a, protocol, category: &category, overfit_options: &overfit_options, options: &options, variants: &variants };
+    let ctx = ShapeContext {
+        a,
+        protocol,
+        category: &category,
+        overfit_options: &overfit_options,
+        options: &options,
+        variants: &variants,
+    };
     // libtorch tensors cannot be shared between threads, so each worker
     // loads its own copy of the model (megabytes) and takes the next shape.
     // Each shape's numbers depend only on its own seeds, so which worker
     // runs it changes nothing; results are put back in folder order.
     let next = std::sync::atomic::AtomicUsize::new(0);
-    let results: Vec<std::sync::Mutex<Option<Result<Option<ShapeResult>>>>> = dirs.iter().map(|_| Default::default()).collect();
+    let results: Vec<std::sync::Mutex<Option<Result<Option<ShapeResult>>>>> =
+        dirs.iter().map(|_| Default::default()).collect();
     let (model_dir, device) = (general.dir.clone(), general.vs.device());
     std::thread::scope(|scope| -> Result<()> {
         let workers: Vec<_> = (0..a.jobs.min(dirs.len()))
             .map(|_| {
                 let (ctx, next, results, bar, dirs, model_dir) = (&ctx, &next, &results, &bar, &dirs, &model_dir);
                 scope.spawn(move || -> Result<()> {
-                    let general = neuform_model::checkpoint::load_model(model_dir, device).map_err(anyhow::Error::msg)?;
+                    let general =
+                        neuform_model::checkpoint::load_model(model_dir, device).map_err(anyhow::Error::msg)?;
                     loop {
                         let k = next.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
                         if k >= dirs.len() {
@@ -245,7 +274,14 @@ fn run_protocol(a: &EvalArgs, protocol: Protocol) -> Result<()> {
     let mean = names
         .iter()
         .map(|name| {
-            let pick = |f: &dyn Fn(&VariantScores) -> Regions| -> Regions { Regions::mean(&cases.iter().flat_map(|c| c.variants.iter().filter(|s| &s.variant == name).map(f)).collect::<Vec<_>>()) };
+            let pick = |f: &dyn Fn(&VariantScores) -> Regions| -> Regions {
+                Regions::mean(
+                    &cases
+                        .iter()
+                        .flat_map(|c| c.variants.iter().filter(|s| &s.variant == name).map(f))
+                        .collect::<Vec<_>>(),
+                )
+            };
             (name.clone(), [pick(&|s| s.iou), pick(&|s| s.chamfer_x100), pick(&|s| s.emd), pick(&|s| s.sdf_x100)])
         })
         .collect();
@@ -292,7 +328,14 @@ fn eval_shape(ctx: &ShapeContext, general: &LoadedModel, k: usize, dir: &Path) -
     }
     let prepared = neuform_data::prepare::prepare_shape(&shape, &Default::default())?;
     if prepared.cuboids.len() > general.config.model.max_parts {
-        bars().suspend(|| tracing::warn!("{}: {} parts, more than the model's {}; skipped", prepared.id, prepared.cuboids.len(), general.config.model.max_parts));
+        bars().suspend(|| {
+            tracing::warn!(
+                "{}: {} parts, more than the model's {}; skipped",
+                prepared.id,
+                prepared.cuboids.len(),
+                general.config.model.max_parts
+            )
+        });
         return Ok(None);
     }
     let overfit_path = |suffix: &str| a.out.join("overfits").join(format!("{}{suffix}.safetensors", prepared.id));
@@ -302,35 +345,78 @@ fn eval_shape(ctx: &ShapeContext, general: &LoadedModel, k: usize, dir: &Path) -
             let o = cached_overfit(general, &prepared, overfit_options, &overfit_path(""))?;
             seconds = o.record.seconds;
             scored.push(score_reconstruction(general, &o, &prepared, variants, options).map_err(anyhow::Error::msg)?);
-            picture(general, &o, None, Some(prepared.surface.clone()), a.resolution, &a.out.join(format!("{}.png", prepared.id)))?;
+            picture(
+                general,
+                &o,
+                None,
+                Some(prepared.surface.clone()),
+                a.resolution,
+                &a.out.join(format!("{}.png", prepared.id)),
+            )?;
         }
         Protocol::Generator | Protocol::Ablate => {
-            let Some(procedural) = shape.procedural.clone() else { bail!("{}: not a procedural shape; use --protocol inverse for other shapes", dir.display()) };
+            let Some(procedural) = shape.procedural.clone() else {
+                bail!("{}: not a procedural shape; use --protocol inverse for other shapes", dir.display())
+            };
             let Some((label, edit)) = pick_edit(category, &prepared.part_names, k) else {
-                bars().suspend(|| tracing::warn!("{}: none of the {category} edits applies (parts: {})", prepared.id, prepared.part_names.join(", ")));
+                bars().suspend(|| {
+                    tracing::warn!(
+                        "{}: none of the {category} edits applies (parts: {})",
+                        prepared.id,
+                        prepared.part_names.join(", ")
+                    )
+                });
                 return Ok(None);
             };
             let o = cached_overfit(general, &prepared, overfit_options, &overfit_path(""))?;
             seconds = o.record.seconds;
-            scored.push(score_edit(general, &o, &prepared, &procedural, label, &edit, variants, options).map_err(anyhow::Error::msg)?);
+            scored.push(
+                score_edit(general, &o, &prepared, &procedural, label, &edit, variants, options)
+                    .map_err(anyhow::Error::msg)?,
+            );
             if protocol == Protocol::Ablate {
                 scored.extend(ablations(general, &o, &prepared, &procedural, label, &edit, options)?);
             }
             let (_, edited) = Composition::edit(general, &o, &edit, Policy::All).map_err(anyhow::Error::msg)?;
-            picture(general, &o, Some(&edit), Some(truth_mesh(&procedural, &prepared, &edited.maps, a.truth_resolution)), a.resolution, &a.out.join(format!("{}.png", prepared.id)))?;
+            picture(
+                general,
+                &o,
+                Some(&edit),
+                Some(truth_mesh(&procedural, &prepared, &edited.maps, a.truth_resolution)),
+                a.resolution,
+                &a.out.join(format!("{}.png", prepared.id)),
+            )?;
         }
         Protocol::Inverse => {
             let Some((label, edit)) = pick_edit(category, &prepared.part_names, k) else {
-                bars().suspend(|| tracing::warn!("{}: none of the {category} edits applies (parts: {})", prepared.id, prepared.part_names.join(", ")));
+                bars().suspend(|| {
+                    tracing::warn!(
+                        "{}: none of the {category} edits applies (parts: {})",
+                        prepared.id,
+                        prepared.part_names.join(", ")
+                    )
+                });
                 return Ok(None);
             };
             let edited = edit.apply(&prepared.cuboids, &prepared.part_names)?;
             let target_shape = edited_target(&prepared, &edited);
             let o = cached_overfit(general, &target_shape, overfit_options, &overfit_path("-edited"))?;
             seconds = o.record.seconds;
-            scored.push(score_undo(general, &o, &prepared, &edited, &format!("undo {label}"), variants, options).map_err(anyhow::Error::msg)?);
+            scored.push(
+                score_undo(general, &o, &prepared, &edited, &format!("undo {label}"), variants, options)
+                    .map_err(anyhow::Error::msg)?,
+            );
             let n = prepared.cuboids.len();
-            let comp = Composition::new(general, vec![&o], (0..n).map(|j| (0, j)).collect(), prepared.cuboids.clone(), (0..n).map(Some).collect(), edited.changed.clone(), Policy::All).map_err(anyhow::Error::msg)?;
+            let comp = Composition::new(
+                general,
+                vec![&o],
+                (0..n).map(|j| (0, j)).collect(),
+                prepared.cuboids.clone(),
+                (0..n).map(Some).collect(),
+                edited.changed.clone(),
+                Policy::All,
+            )
+            .map_err(anyhow::Error::msg)?;
             sheet_of(&comp, Some(prepared.surface.clone()), a.resolution, &a.out.join(format!("{}.png", prepared.id)))?;
         }
     }
@@ -348,28 +434,68 @@ fn eval_shape(ctx: &ShapeContext, general: &LoadedModel, k: usize, dir: &Path) -
 /// blending field's kernel radius (the networks keep the rho they were
 /// trained with; only lambda's radius changes).
 #[allow(clippy::too_many_arguments)]
-fn ablations(general: &LoadedModel, o: &Overfitted, prepared: &PreparedShape, procedural: &ProceduralShape, label: &str, edit: &neuform_method::EditFile, options: &EvalOptions) -> Result<Vec<CaseScores>> {
+fn ablations(
+    general: &LoadedModel,
+    o: &Overfitted,
+    prepared: &PreparedShape,
+    procedural: &ProceduralShape,
+    label: &str,
+    edit: &neuform_method::EditFile,
+    options: &EvalOptions,
+) -> Result<Vec<CaseScores>> {
     let mut out = Vec::new();
     // Regions are split by the standard field (policy all, the model's rho) for every row.
     let (standard, edited) = Composition::edit(general, o, edit, Policy::All).map_err(anyhow::Error::msg)?;
     let truth_shape = neuform_method::evaluate::edited_truth(procedural, prepared, &edited.maps);
-    let rows: [(&str, Policy, Option<f64>); 3] = [("neuform (policy changed)", Policy::Changed, None), ("neuform (blending rho 0.2)", Policy::All, Some(0.2)), ("neuform (blending rho 0.5)", Policy::All, Some(0.5))];
+    let rows: [(&str, Policy, Option<f64>); 3] = [
+        ("neuform (policy changed)", Policy::Changed, None),
+        ("neuform (blending rho 0.2)", Policy::All, Some(0.2)),
+        ("neuform (blending rho 0.5)", Policy::All, Some(0.5)),
+    ];
     for (name, policy, rho) in rows {
         let (mut comp, _) = Composition::edit(general, o, edit, policy).map_err(anyhow::Error::msg)?;
         if let Some(r) = rho {
             comp.field.rho = r;
         }
-        let mut rng = <rand_chacha::ChaCha8Rng as rand::SeedableRng>::seed_from_u64(options.seed ^ neuform_data::prepare::fnv1a(prepared.id.as_bytes()));
-        let truth = neuform_method::evaluate::Truth::procedural(&truth_shape, options.truth_resolution, options.volume_points, &mut rng);
-        let mut scores = neuform_method::evaluate::score(&comp, &standard.field, &truth, &[Variant::NeuForm(BlendMode::Parameters)], options, &mut rng).map_err(anyhow::Error::msg)?;
+        let mut rng = <rand_chacha::ChaCha8Rng as rand::SeedableRng>::seed_from_u64(
+            options.seed ^ neuform_data::prepare::fnv1a(prepared.id.as_bytes()),
+        );
+        let truth = neuform_method::evaluate::Truth::procedural(
+            &truth_shape,
+            options.truth_resolution,
+            options.volume_points,
+            &mut rng,
+        );
+        let mut scores = neuform_method::evaluate::score(
+            &comp,
+            &standard.field,
+            &truth,
+            &[Variant::NeuForm(BlendMode::Parameters)],
+            options,
+            &mut rng,
+        )
+        .map_err(anyhow::Error::msg)?;
         scores[0].variant = name.into();
-        out.push(CaseScores { shape: prepared.id.clone(), edit: label.into(), changed_parts: Vec::new(), joint_fraction: f64::NAN, variants: scores });
+        out.push(CaseScores {
+            shape: prepared.id.clone(),
+            edit: label.into(),
+            changed_parts: Vec::new(),
+            joint_fraction: f64::NAN,
+            variants: scores,
+        });
     }
     Ok(out)
 }
 
 /// A case's picture: truth, generalizable, NeuForm, overfitted (meshes at 96^3).
-fn picture(general: &LoadedModel, o: &Overfitted, edit: Option<&neuform_method::EditFile>, truth: Option<TriMesh>, resolution: usize, path: &Path) -> Result<()> {
+fn picture(
+    general: &LoadedModel,
+    o: &Overfitted,
+    edit: Option<&neuform_method::EditFile>,
+    truth: Option<TriMesh>,
+    resolution: usize,
+    path: &Path,
+) -> Result<()> {
     let comp = match edit {
         Some(e) => Composition::edit(general, o, e, Policy::All).map_err(anyhow::Error::msg)?.0,
         None => Composition::unedited(general, o, Policy::All).map_err(anyhow::Error::msg)?,
@@ -405,7 +531,21 @@ fn markdown(r: &Report, protocol: Protocol) -> String {
     );
     let _ = writeln!(s, "## Mean over cases\n\n| variant | joint CD | joint EMD | joint SDF | non-joint CD | non-joint EMD | non-joint SDF | all CD | all EMD | all SDF | IoU joint | IoU non-joint |\n|---|---|---|---|---|---|---|---|---|---|---|---|");
     for (v, [iou, cd, emd, sdf]) in &r.mean {
-        let _ = writeln!(s, "| {v} | {:.3} | {:.2} | {:.3} | {:.3} | {:.2} | {:.3} | {:.3} | {:.2} | {:.3} | {:.3} | {:.3} |", cd.joint, emd.joint, sdf.joint, cd.non_joint, emd.non_joint, sdf.non_joint, cd.all, emd.all, sdf.all, iou.joint, iou.non_joint);
+        let _ = writeln!(
+            s,
+            "| {v} | {:.3} | {:.2} | {:.3} | {:.3} | {:.2} | {:.3} | {:.3} | {:.2} | {:.3} | {:.3} | {:.3} |",
+            cd.joint,
+            emd.joint,
+            sdf.joint,
+            cd.non_joint,
+            emd.non_joint,
+            sdf.non_joint,
+            cd.all,
+            emd.all,
+            sdf.all,
+            iou.joint,
+            iou.non_joint
+        );
     }
     let _ = writeln!(s, "\nReference, not ours: the paper's figures on PartNet chairs ({}), trained at width 512 for 33 hours:\n\n| paper's row | joint CD | joint EMD | joint SDF | non-joint CD | non-joint EMD | non-joint SDF | all CD | all EMD | all SDF |\n|---|---|---|---|---|---|---|---|---|---|", if protocol == Protocol::Reconstruct { "Table 1" } else { "Table S1, edits by the inverse protocol" });
     for (name, v) in paper_rows(protocol) {
@@ -414,7 +554,22 @@ fn markdown(r: &Report, protocol: Protocol) -> String {
     let _ = writeln!(s, "\n## Cases\n\n| shape | case | joint fraction | variant | CD joint | CD non-joint | EMD joint | EMD non-joint | SDF joint | SDF non-joint | IoU joint | IoU non-joint |\n|---|---|---|---|---|---|---|---|---|---|---|---|");
     for c in &r.cases {
         for v in &c.variants {
-            let _ = writeln!(s, "| {} | {} | {:.2} | {} | {:.3} | {:.3} | {:.1} | {:.1} | {:.3} | {:.3} | {:.3} | {:.3} |", c.shape, c.edit, c.joint_fraction, v.variant, v.chamfer_x100.joint, v.chamfer_x100.non_joint, v.emd.joint, v.emd.non_joint, v.sdf_x100.joint, v.sdf_x100.non_joint, v.iou.joint, v.iou.non_joint);
+            let _ = writeln!(
+                s,
+                "| {} | {} | {:.2} | {} | {:.3} | {:.3} | {:.1} | {:.1} | {:.3} | {:.3} | {:.3} | {:.3} |",
+                c.shape,
+                c.edit,
+                c.joint_fraction,
+                v.variant,
+                v.chamfer_x100.joint,
+                v.chamfer_x100.non_joint,
+                v.emd.joint,
+                v.emd.non_joint,
+                v.sdf_x100.joint,
+                v.sdf_x100.non_joint,
+                v.iou.joint,
+                v.iou.non_joint
+            );
         }
     }
     let _ = writeln!(s, "\nPictures: `<shape>.png`, columns truth, generalizable, NeuForm, overfitted (meshes at 96^3); rows three-quarter and side view.\n\nOverfitting seconds per shape:");

@@ -46,7 +46,11 @@ pub fn model_for(model: &Option<PathBuf>, category: &str, cuda: bool) -> Result<
 }
 
 /// Overfits with a progress bar; returns the result and its seconds.
-pub fn overfit_with_progress(general: &LoadedModel, shape: &PreparedShape, options: &OverfitOptions) -> Result<Overfitted> {
+pub fn overfit_with_progress(
+    general: &LoadedModel,
+    shape: &PreparedShape,
+    options: &OverfitOptions,
+) -> Result<Overfitted> {
     let target = OverfitTarget::from_prepared(shape, general.vs.device());
     let bar = progress(options.steps as u64, &format!("overfit {}", shape.id));
     let result = overfit(general, &target, options, |_, loss| {
@@ -106,8 +110,11 @@ pub struct ResultArgs {
 
 impl ResultArgs {
     fn parsed(&self) -> Result<(Policy, BlendMode)> {
-        let policy = Policy::parse(&self.policy).ok_or_else(|| anyhow!("unknown --policy {:?}: expected all or changed", self.policy))?;
-        let mode = BlendMode::parse(&self.mode).ok_or_else(|| anyhow!("unknown --mode {:?}: expected parameters, query-only, occupancy-only or occupancy", self.mode))?;
+        let policy = Policy::parse(&self.policy)
+            .ok_or_else(|| anyhow!("unknown --policy {:?}: expected all or changed", self.policy))?;
+        let mode = BlendMode::parse(&self.mode).ok_or_else(|| {
+            anyhow!("unknown --mode {:?}: expected parameters, query-only, occupancy-only or occupancy", self.mode)
+        })?;
         if self.resolution < 16 || self.resolution > 1024 {
             bail!("--resolution {} must lie between 16 and 1024", self.resolution);
         }
@@ -177,13 +184,24 @@ fn write_result(c: &Composition, mode: BlendMode, resolution: usize, out: &Path)
         output::label_by_nearest(&mut mesh, &c.cuboids);
         output::write_formats(out, v.name(), &mesh)?;
         report.meshes.push((v.name().into(), mesh.faces.len(), stats.evaluations, secs));
-        bar.suspend(|| tracing::info!("{}: {} triangles, {} evaluations, {:.1} s", v.name(), mesh.faces.len(), stats.evaluations, secs));
+        bar.suspend(|| {
+            tracing::info!(
+                "{}: {} triangles, {} evaluations, {:.1} s",
+                v.name(),
+                mesh.faces.len(),
+                stats.evaluations,
+                secs
+            )
+        });
         meshes.push(mesh);
         bar.inc(1);
     }
     bar.finish_and_clear();
     let start = Instant::now();
-    write_png(&out.join("comparison.png"), &output::comparison_sheet(&[&meshes[0], &meshes[1], &meshes[2]], &c.cuboids, 320))?;
+    write_png(
+        &out.join("comparison.png"),
+        &output::comparison_sheet(&[&meshes[0], &meshes[1], &meshes[2]], &c.cuboids, 320),
+    )?;
     write_png(&out.join("lambda_surface.png"), &output::lambda_surface(&meshes[1], c, 320))?;
     let center = c.focus();
     write_png(&out.join("lambda_slices.png"), &output::lambda_slices(c, Variant::NeuForm(mode), center, 256))?;
@@ -204,7 +222,12 @@ pub fn run_edit(a: EditArgs) -> Result<()> {
     let (c, _) = Composition::edit(&general, &o, &edits, policy).map_err(anyhow::Error::msg)?;
     let (report, _) = write_result(&c, mode, a.result.resolution, &a.result.out)?;
     neuform_geometry::write_atomic(&a.result.out.join("edit.toml"), edits.to_toml().as_bytes())?;
-    tracing::info!("edited {} ({} changed parts) -> {}", o.record.shape_id, report.changed_parts.len(), a.result.out.display());
+    tracing::info!(
+        "edited {} ({} changed parts) -> {}",
+        o.record.shape_id,
+        report.changed_parts.len(),
+        a.result.out.display()
+    );
     Ok(())
 }
 
@@ -261,7 +284,9 @@ pub struct MixArgs {
 }
 
 fn part_refs(v: &[String]) -> Vec<PartRef> {
-    v.iter().map(|s| s.trim().parse::<usize>().map(PartRef::Index).unwrap_or_else(|_| PartRef::Name(s.trim().to_string()))).collect()
+    v.iter()
+        .map(|s| s.trim().parse::<usize>().map(PartRef::Index).unwrap_or_else(|_| PartRef::Name(s.trim().to_string())))
+        .collect()
 }
 
 impl MixArgs {
@@ -276,9 +301,18 @@ impl MixArgs {
         if self.parts.is_empty() {
             bail!("--parts names the donor's parts to take");
         }
-        let placement = Placement::parse(&self.placement).ok_or_else(|| anyhow!("unknown --placement {:?}: expected fit or donor", self.placement))?;
+        let placement = Placement::parse(&self.placement)
+            .ok_or_else(|| anyhow!("unknown --placement {:?}: expected fit or donor", self.placement))?;
         let replace = if self.replace.is_empty() { &self.parts } else { &self.replace };
-        Ok(MixRecipe { recipient: recipient.clone(), swaps: vec![SwapEntry { donor: donor.clone(), parts: part_refs(&self.parts), replace: part_refs(replace), placement }] })
+        Ok(MixRecipe {
+            recipient: recipient.clone(),
+            swaps: vec![SwapEntry {
+                donor: donor.clone(),
+                parts: part_refs(&self.parts),
+                replace: part_refs(replace),
+                placement,
+            }],
+        })
     }
 }
 
@@ -286,8 +320,17 @@ pub fn run_mix(a: MixArgs) -> Result<()> {
     let (policy, mode) = a.result.parsed()?;
     let recipe = a.recipe()?;
     let (general, recipient) = load_overfitted(&recipe.recipient, &a.result.model, a.result.cuda)?;
-    let donors: Vec<Overfitted> = recipe.swaps.iter().map(|s| Overfitted::load(&s.donor, &general).map_err(anyhow::Error::msg)).collect::<Result<_>>()?;
-    let swaps: Vec<Swap> = recipe.swaps.iter().zip(&donors).map(|(s, d)| Swap { donor: d, parts: s.parts.clone(), replace: s.replace.clone(), placement: s.placement }).collect();
+    let donors: Vec<Overfitted> = recipe
+        .swaps
+        .iter()
+        .map(|s| Overfitted::load(&s.donor, &general).map_err(anyhow::Error::msg))
+        .collect::<Result<_>>()?;
+    let swaps: Vec<Swap> = recipe
+        .swaps
+        .iter()
+        .zip(&donors)
+        .map(|(s, d)| Swap { donor: d, parts: s.parts.clone(), replace: s.replace.clone(), placement: s.placement })
+        .collect();
     let mut c = Composition::mix(&general, &recipient, &swaps, policy).map_err(anyhow::Error::msg)?;
     if let Some(path) = &a.edit {
         let edits = EditFile::read(path)?;
@@ -360,11 +403,18 @@ pub fn run_demo(a: DemoArgs) -> Result<()> {
     let (shape, donor_shape) = (&shapes[0], &shapes[1]);
     for (s, role) in [(shape, "recipient"), (donor_shape, "donor")] {
         if !s.part_names.iter().any(|n| n == "chair_back") {
-            bail!("the {role} chair (seed {}) has no chair_back; pick another seed", if role == "donor" { a.donor_seed } else { a.seed });
+            bail!(
+                "the {role} chair (seed {}) has no chair_back; pick another seed",
+                if role == "donor" { a.donor_seed } else { a.seed }
+            );
         }
     }
     if !shape.part_names.iter().any(|n| n == "leg") {
-        bail!("chair seed {} has no legs to stretch (its parts: {}); pick another --seed", a.seed, shape.part_names.join(", "));
+        bail!(
+            "chair seed {} has no legs to stretch (its parts: {}); pick another --seed",
+            a.seed,
+            shape.part_names.join(", ")
+        );
     }
 
     // 2. The shipped model, and each chair overfitted.
@@ -406,31 +456,68 @@ pub fn run_demo(a: DemoArgs) -> Result<()> {
         }
         write_png(&out.join(format!("{}.png", s.id)), &neuform_geometry::render::render_sheet(&scene, 320))?;
     }
-    let report = demo_report(&a, shape, donor_shape, [&o, &d], [("reconstruction", &recon), ("edit", &edit), ("mix", &mix)], &timings, total.elapsed().as_secs_f64());
+    let report = demo_report(
+        &a,
+        shape,
+        donor_shape,
+        [&o, &d],
+        [("reconstruction", &recon), ("edit", &edit), ("mix", &mix)],
+        &timings,
+        total.elapsed().as_secs_f64(),
+    );
     neuform_geometry::write_atomic(&out.join("report.md"), report.as_bytes())?;
     tracing::info!("demo finished in {:.0} s: {}", total.elapsed().as_secs_f64(), out.join("report.md").display());
     Ok(())
 }
 
-fn demo_report(a: &DemoArgs, shape: &PreparedShape, donor: &PreparedShape, overfits: [&Overfitted; 2], results: [(&str, &ResultReport); 3], timings: &[(String, f64)], total: f64) -> String {
+fn demo_report(
+    a: &DemoArgs,
+    shape: &PreparedShape,
+    donor: &PreparedShape,
+    overfits: [&Overfitted; 2],
+    results: [(&str, &ResultReport); 3],
+    timings: &[(String, f64)],
+    total: f64,
+) -> String {
     use std::fmt::Write;
     let mut s = String::new();
     let _ = writeln!(s, "# NeuForm demo\n");
     let _ = writeln!(s, "Chair `{}` (parts: {}) is overfitted, edited (longer legs, a taller back: `edit.toml`), and given the back of chair `{}` (parts: {}).\n", shape.id, shape.part_names.join(", "), donor.id, donor.part_names.join(", "));
-    let _ = writeln!(s, "Pictures of the inputs: `{}.png`, `{}.png` (surfaces with their cuboids).\n", shape.id, donor.id);
+    let _ =
+        writeln!(s, "Pictures of the inputs: `{}.png`, `{}.png` (surfaces with their cuboids).\n", shape.id, donor.id);
     let _ = writeln!(s, "In each of `reconstruction/`, `edit/` and `mix/`: `generalizable.*`, `neuform.*` and `overfitted.*` (OBJ, PLY, GLB), `comparison.png` (columns: generalizable, NeuForm, overfitted; rows: three-quarter and side view), `lambda_surface.png` (NeuForm's surface coloured by the blending factor: blue = overfitted, red = generalizable) and `lambda_slices.png` (the field in three axis slices through the changed parts, the shape's inside darkened, its outline black).\n");
     let _ = writeln!(s, "## Overfitting\n");
     let _ = writeln!(s, "| shape | steps | seconds | IoU before | IoU after | training points | joint points left out |\n|---|---|---|---|---|---|---|");
     for o in overfits {
         let r = &o.record;
-        let _ = writeln!(s, "| {} | {} | {:.1} | {:.3} | {:.3} | {} | {} |", r.shape_id, r.options.steps, r.seconds, r.iou_before, r.iou_after, r.training_points, r.joint_points_left_out);
+        let _ = writeln!(
+            s,
+            "| {} | {} | {:.1} | {:.3} | {:.3} | {} | {} |",
+            r.shape_id,
+            r.options.steps,
+            r.seconds,
+            r.iou_before,
+            r.iou_after,
+            r.training_points,
+            r.joint_points_left_out
+        );
     }
-    let _ = writeln!(s, "\nIoU on the non-joint training points: before = the generalizable network, after = the overfitted one.\n");
+    let _ = writeln!(
+        s,
+        "\nIoU on the non-joint training points: before = the generalizable network, after = the overfitted one.\n"
+    );
     let _ = writeln!(s, "## Meshes (marching cubes at {}^3)\n", a.resolution);
-    let _ = writeln!(s, "| result | changed parts | variant | triangles | field evaluations | seconds |\n|---|---|---|---|---|---|");
+    let _ = writeln!(
+        s,
+        "| result | changed parts | variant | triangles | field evaluations | seconds |\n|---|---|---|---|---|---|"
+    );
     for (name, r) in results {
         for (v, tri, ev, secs) in &r.meshes {
-            let _ = writeln!(s, "| {name} | {} | {v} | {tri} | {ev} | {secs:.1} |", if r.changed_parts.is_empty() { "none".to_string() } else { r.changed_parts.join(", ") });
+            let _ = writeln!(
+                s,
+                "| {name} | {} | {v} | {tri} | {ev} | {secs:.1} |",
+                if r.changed_parts.is_empty() { "none".to_string() } else { r.changed_parts.join(", ") }
+            );
         }
     }
     let _ = writeln!(s, "\n## Timings\n\n| step | seconds |\n|---|---|");

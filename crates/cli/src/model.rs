@@ -4,8 +4,8 @@ use anyhow::{bail, Context, Result};
 use clap::Args;
 use indicatif::{ProgressBar, ProgressStyle};
 use neuform_geometry::marching::BatchField;
-use neuform_method::output;
 use neuform_geometry::render::{render_sheet, write_png, Scene};
+use neuform_method::output;
 use neuform_model::checkpoint::LoadedModel;
 use neuform_model::dataset::{load_dir, TrainShape};
 use neuform_model::network::{device, NeuFormNet, ShapeContext};
@@ -43,29 +43,59 @@ pub fn run_train(a: TrainArgs) -> Result<()> {
         Some(p) => Config::from_toml(&std::fs::read_to_string(p).with_context(|| format!("reading {}", p.display()))?)
             .map_err(|e| anyhow::anyhow!("{}: {e}", p.display()))?,
         None => Config {
-            model: ModelConfig::preset(&a.preset).ok_or_else(|| anyhow::anyhow!("unknown preset {:?}: expected small or paper", a.preset))?,
+            model: ModelConfig::preset(&a.preset)
+                .ok_or_else(|| anyhow::anyhow!("unknown preset {:?}: expected small or paper", a.preset))?,
             train: TrainConfig::default(),
         },
     };
     let dev = device(a.cuda);
     let shapes = load_dir(&a.data, dev, config.model.max_parts).map_err(anyhow::Error::msg)?;
-    tracing::info!("{} shapes on {:?} ({} for validation), width {}", shapes.len(), dev, config.train.validation_shapes, config.model.width);
+    tracing::info!(
+        "{} shapes on {:?} ({} for validation), width {}",
+        shapes.len(),
+        dev,
+        config.train.validation_shapes,
+        config.model.width
+    );
     let bar = ProgressBar::new(config.train.epochs as u64);
-    bar.set_style(ProgressStyle::with_template("epoch {pos}/{len} [{bar:25}] {msg} {elapsed_precise}").unwrap().progress_chars("=> "));
+    bar.set_style(
+        ProgressStyle::with_template("epoch {pos}/{len} [{bar:25}] {msg} {elapsed_precise}")
+            .unwrap()
+            .progress_chars("=> "),
+    );
     let mut last_iou = f64::NAN;
     let state = train(shapes, &config, &a.out, a.resume, |e| match e {
         Event::Step(s) => {
             bar.set_position(s.epoch as u64);
-            bar.set_message(format!("step {} loss {:.4} IoU {:.3} {:.0} points/s", s.step, s.loss, last_iou, s.points_per_second));
+            bar.set_message(format!(
+                "step {} loss {:.4} IoU {:.3} {:.0} points/s",
+                s.step, s.loss, last_iou, s.points_per_second
+            ));
         }
         Event::Epoch(r) => {
             last_iou = r.validation_iou;
-            bar.suspend(|| tracing::info!("epoch {:>4}  step {:>6}  {:>7.0} s  loss {:.4}  validation IoU {:.4}  lr {:.2e}", r.epoch, r.step, r.seconds, r.train_loss, r.validation_iou, r.learning_rate));
+            bar.suspend(|| {
+                tracing::info!(
+                    "epoch {:>4}  step {:>6}  {:>7.0} s  loss {:.4}  validation IoU {:.4}  lr {:.2e}",
+                    r.epoch,
+                    r.step,
+                    r.seconds,
+                    r.train_loss,
+                    r.validation_iou,
+                    r.learning_rate
+                )
+            });
         }
     })
     .map_err(anyhow::Error::msg)?;
     bar.finish_and_clear();
-    tracing::info!("{} epochs, {} steps, {:.0} s; checkpoint in {}", state.epoch, state.step, state.seconds, a.out.display());
+    tracing::info!(
+        "{} epochs, {} steps, {:.0} s; checkpoint in {}",
+        state.epoch,
+        state.step,
+        state.seconds,
+        a.out.display()
+    );
     Ok(())
 }
 
@@ -127,7 +157,12 @@ pub fn run_reconstruct(a: ReconstructArgs) -> Result<()> {
     }
     let m = load_model(&model_dir, a.cuda)?;
     if prepared.cuboids.len() > m.config.model.max_parts {
-        bail!("shape {} has {} parts; the model supports {}", prepared.id, prepared.cuboids.len(), m.config.model.max_parts);
+        bail!(
+            "shape {} has {} parts; the model supports {}",
+            prepared.id,
+            prepared.cuboids.len(),
+            m.config.model.max_parts
+        );
     }
     let start = std::time::Instant::now();
     let shape = TrainShape::new(&prepared, m.net.query_device());
@@ -144,6 +179,14 @@ pub fn run_reconstruct(a: ReconstructArgs) -> Result<()> {
     let mut scene = Scene::default();
     scene.add_mesh_by_part(&mesh);
     write_png(&a.out.join("reconstruction.png"), &render_sheet(&scene, 320))?;
-    tracing::info!("{}: {} triangles, {} field evaluations ({:.1}% of dense) in {:.1} s -> {}", prepared.id, mesh.faces.len(), stats.evaluations, 100.0 * stats.evaluations as f64 / stats.dense_evaluations as f64, secs, a.out.display());
+    tracing::info!(
+        "{}: {} triangles, {} field evaluations ({:.1}% of dense) in {:.1} s -> {}",
+        prepared.id,
+        mesh.faces.len(),
+        stats.evaluations,
+        100.0 * stats.evaluations as f64 / stats.dense_evaluations as f64,
+        secs,
+        a.out.display()
+    );
     Ok(())
 }

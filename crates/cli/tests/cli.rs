@@ -21,7 +21,20 @@ fn synth_prepare_show() {
     let tmp = tempfile::tempdir().unwrap();
     let data = tmp.path().join("chairs");
     let d = data.to_str().unwrap();
-    let (ok, log) = neuform(&["data", "synth", "--category", "chair", "--count", "2", "--seed", "5", "--out", d, "--resolution", "48"]);
+    let (ok, log) = neuform(&[
+        "data",
+        "synth",
+        "--category",
+        "chair",
+        "--count",
+        "2",
+        "--seed",
+        "5",
+        "--out",
+        d,
+        "--resolution",
+        "48",
+    ]);
     assert!(ok, "{log}");
     assert!(data.join("chair-000005/procedural.json").exists());
     assert!(data.join("chair-000006/objs").is_dir());
@@ -36,11 +49,13 @@ fn synth_prepare_show() {
     assert!(ok && log.contains("2 up to date"), "{log}");
 
     let png = tmp.path().join("chair.png");
-    let (ok, log) = neuform(&["data", "show", &format!("{d}/chair-000005"), "--png", png.to_str().unwrap(), "--size", "64"]);
+    let (ok, log) =
+        neuform(&["data", "show", &format!("{d}/chair-000005"), "--png", png.to_str().unwrap(), "--size", "64"]);
     assert!(ok, "{log}");
     assert_eq!(png_size(&png), (256, 64), "four views side by side");
     let png2 = tmp.path().join("prepared.png");
-    let (ok, log) = neuform(&["data", "show", &format!("{p}/chair-000005"), "--png", png2.to_str().unwrap(), "--size", "64"]);
+    let (ok, log) =
+        neuform(&["data", "show", &format!("{p}/chair-000005"), "--png", png2.to_str().unwrap(), "--size", "64"]);
     assert!(ok && log.contains("prepared procedural"), "{log}");
 }
 
@@ -63,13 +78,32 @@ fn train_resume_and_reconstruct_a_tiny_model() {
     let tmp = tempfile::tempdir().unwrap();
     let data = tmp.path().join("lamps");
     let prepared = tmp.path().join("prepared");
-    let (ok, log) = neuform(&["data", "synth", "--category", "lamp", "--count", "3", "--out", data.to_str().unwrap(), "--resolution", "40"]);
+    let (ok, log) = neuform(&[
+        "data",
+        "synth",
+        "--category",
+        "lamp",
+        "--count",
+        "3",
+        "--out",
+        data.to_str().unwrap(),
+        "--resolution",
+        "40",
+    ]);
     assert!(ok, "{log}");
     let (ok, log) = neuform(&["data", "prepare", data.to_str().unwrap(), "--out", prepared.to_str().unwrap()]);
     assert!(ok, "{log}");
     let config = tiny_config(tmp.path());
     let model = tmp.path().join("model");
-    let args = ["train", "--data", prepared.to_str().unwrap(), "--config", config.to_str().unwrap(), "--out", model.to_str().unwrap()];
+    let args = [
+        "train",
+        "--data",
+        prepared.to_str().unwrap(),
+        "--config",
+        config.to_str().unwrap(),
+        "--out",
+        model.to_str().unwrap(),
+    ];
     let (ok, log) = neuform(&args);
     assert!(ok, "{log}");
     assert!(log.contains("validation IoU"), "{log}");
@@ -84,12 +118,36 @@ fn train_resume_and_reconstruct_a_tiny_model() {
     // Another config cannot resume this checkpoint.
     let other = tmp.path().join("other.toml");
     std::fs::write(&other, std::fs::read_to_string(&config).unwrap().replace("width = 32", "width = 64")).unwrap();
-    let (ok, log) = neuform(&["train", "--data", prepared.to_str().unwrap(), "--config", other.to_str().unwrap(), "--out", model.to_str().unwrap(), "--resume"]);
+    let (ok, log) = neuform(&[
+        "train",
+        "--data",
+        prepared.to_str().unwrap(),
+        "--config",
+        other.to_str().unwrap(),
+        "--out",
+        model.to_str().unwrap(),
+        "--resume",
+    ]);
     assert!(!ok && log.contains("differs"), "{log}");
 
-    let shape = std::fs::read_dir(&prepared).unwrap().flatten().map(|e| e.path()).find(|p| p.join("samples.safetensors").exists()).unwrap();
+    let shape = std::fs::read_dir(&prepared)
+        .unwrap()
+        .flatten()
+        .map(|e| e.path())
+        .find(|p| p.join("samples.safetensors").exists())
+        .unwrap();
     let out = tmp.path().join("recon");
-    let (ok, log) = neuform(&["reconstruct", "--shape", shape.to_str().unwrap(), "--model", model.to_str().unwrap(), "--out", out.to_str().unwrap(), "--resolution", "32"]);
+    let (ok, log) = neuform(&[
+        "reconstruct",
+        "--shape",
+        shape.to_str().unwrap(),
+        "--model",
+        model.to_str().unwrap(),
+        "--out",
+        out.to_str().unwrap(),
+        "--resolution",
+        "32",
+    ]);
     // A one-epoch tiny model may predict no inside at all; either way the
     // command must end cleanly with a clear message.
     if ok {
@@ -101,7 +159,15 @@ fn train_resume_and_reconstruct_a_tiny_model() {
     }
     // A corrupt model is refused with the file named.
     std::fs::write(model.join("model.safetensors"), b"junk").unwrap();
-    let (ok, log) = neuform(&["reconstruct", "--shape", shape.to_str().unwrap(), "--model", model.to_str().unwrap(), "--out", out.to_str().unwrap()]);
+    let (ok, log) = neuform(&[
+        "reconstruct",
+        "--shape",
+        shape.to_str().unwrap(),
+        "--model",
+        model.to_str().unwrap(),
+        "--out",
+        out.to_str().unwrap(),
+    ]);
     assert!(!ok && log.contains("model.safetensors"), "{log}");
 }
 
@@ -121,12 +187,26 @@ fn tiny_config(dir: &Path) -> std::path::PathBuf {
 /// model trained on them in `dir/model`; returns the model's config file.
 fn two_chairs_and_a_tiny_model(dir: &Path) -> std::path::PathBuf {
     let t = |p: &str| dir.join(p).to_str().unwrap().to_string();
-    let (ok, log) = neuform(&["data", "synth", "--category", "chair", "--count", "2", "--seed", "3", "--out", &t("chairs"), "--resolution", "40"]);
+    let (ok, log) = neuform(&[
+        "data",
+        "synth",
+        "--category",
+        "chair",
+        "--count",
+        "2",
+        "--seed",
+        "3",
+        "--out",
+        &t("chairs"),
+        "--resolution",
+        "40",
+    ]);
     assert!(ok, "{log}");
     let (ok, log) = neuform(&["data", "prepare", &t("chairs"), "--out", &t("prepared")]);
     assert!(ok, "{log}");
     let config = tiny_config(dir);
-    let (ok, log) = neuform(&["train", "--data", &t("prepared"), "--config", config.to_str().unwrap(), "--out", &t("model")]);
+    let (ok, log) =
+        neuform(&["train", "--data", &t("prepared"), "--config", config.to_str().unwrap(), "--out", &t("model")]);
     assert!(ok, "{log}");
     config
 }
@@ -142,29 +222,100 @@ fn overfit_edit_and_mix_with_a_tiny_model_and_refuse_bad_input() {
     let (ok, log) = neuform(&["train", "--data", &t("prepared"), "--config", &other, "--out", &t("other-model")]);
     assert!(ok, "{log}");
     for (shape, file) in [("chair-000003", "a.safetensors"), ("chair-000004", "b.safetensors")] {
-        let (ok, log) = neuform(&["overfit", "--shape", &t(&format!("prepared/{shape}")), "--model", &t("model"), "--out", &t(file), "--steps", "8"]);
+        let (ok, log) = neuform(&[
+            "overfit",
+            "--shape",
+            &t(&format!("prepared/{shape}")),
+            "--model",
+            &t("model"),
+            "--out",
+            &t(file),
+            "--steps",
+            "8",
+        ]);
         assert!(ok, "{log}");
         assert!(log.contains("IoU on non-joint training points"), "{log}");
     }
-    std::fs::write(tmp.path().join("edit.toml"), "[[edit]]\nparts = [\"leg\"]\nscale = [1.0, 1.3, 1.0]\npivot = \"top\"\n").unwrap();
-    let (ok, log) = neuform(&["edit", "--overfit", &t("a.safetensors"), "--edit", &t("edit.toml"), "--model", &t("model"), "--out", &t("edit"), "--resolution", "32", "--shape", &t("prepared/chair-000003")]);
+    std::fs::write(
+        tmp.path().join("edit.toml"),
+        "[[edit]]\nparts = [\"leg\"]\nscale = [1.0, 1.3, 1.0]\npivot = \"top\"\n",
+    )
+    .unwrap();
+    let (ok, log) = neuform(&[
+        "edit",
+        "--overfit",
+        &t("a.safetensors"),
+        "--edit",
+        &t("edit.toml"),
+        "--model",
+        &t("model"),
+        "--out",
+        &t("edit"),
+        "--resolution",
+        "32",
+        "--shape",
+        &t("prepared/chair-000003"),
+    ]);
     assert!(ok, "{log}");
-    for f in ["neuform.obj", "neuform.ply", "neuform.glb", "generalizable.obj", "overfitted.glb", "comparison.png", "lambda_surface.png", "lambda_slices.png", "result.json", "edit.toml"] {
+    for f in [
+        "neuform.obj",
+        "neuform.ply",
+        "neuform.glb",
+        "generalizable.obj",
+        "overfitted.glb",
+        "comparison.png",
+        "lambda_surface.png",
+        "lambda_slices.png",
+        "result.json",
+        "edit.toml",
+    ] {
         assert!(tmp.path().join("edit").join(f).exists(), "{f}: {log}");
     }
     assert_eq!(png_size(&tmp.path().join("edit/comparison.png")), (3 * 320, 2 * 320), "three columns, two views");
-    let (ok, log) = neuform(&["mix", "--recipient", &t("a.safetensors"), "--donor", &t("b.safetensors"), "--parts", "chair_back", "--model", &t("model"), "--out", &t("mix"), "--resolution", "32"]);
+    let (ok, log) = neuform(&[
+        "mix",
+        "--recipient",
+        &t("a.safetensors"),
+        "--donor",
+        &t("b.safetensors"),
+        "--parts",
+        "chair_back",
+        "--model",
+        &t("model"),
+        "--out",
+        &t("mix"),
+        "--resolution",
+        "32",
+    ]);
     assert!(ok, "{log}");
     assert!(tmp.path().join("mix/neuform.glb").exists() && tmp.path().join("mix/recipe.toml").exists(), "{log}");
     // A mix with edits on top (what the Studio saves): the legs change as well as the back.
-    let (ok, log) = neuform(&["mix", "--recipe", &t("mix/recipe.toml"), "--edit", &t("edit.toml"), "--model", &t("model"), "--out", &t("mix-edit"), "--resolution", "32"]);
+    let (ok, log) = neuform(&[
+        "mix",
+        "--recipe",
+        &t("mix/recipe.toml"),
+        "--edit",
+        &t("edit.toml"),
+        "--model",
+        &t("model"),
+        "--out",
+        &t("mix-edit"),
+        "--resolution",
+        "32",
+    ]);
     assert!(ok, "{log}");
     let changed = |dir: &str| -> Vec<String> {
-        let r: serde_json::Value = serde_json::from_slice(&std::fs::read(tmp.path().join(dir).join("result.json")).unwrap()).unwrap();
+        let r: serde_json::Value =
+            serde_json::from_slice(&std::fs::read(tmp.path().join(dir).join("result.json")).unwrap()).unwrap();
         r["changed_parts"].as_array().unwrap().iter().map(|v| v.as_str().unwrap().to_string()).collect()
     };
     let (plain, edited) = (changed("mix"), changed("mix-edit"));
-    assert!(plain.iter().all(|p| edited.contains(p)) && edited.iter().filter(|p| p.ends_with(" leg")).count() >= 2 && !plain.iter().any(|p| p.ends_with(" leg")), "{plain:?} -> {edited:?}");
+    assert!(
+        plain.iter().all(|p| edited.contains(p))
+            && edited.iter().filter(|p| p.ends_with(" leg")).count() >= 2
+            && !plain.iter().any(|p| p.ends_with(" leg")),
+        "{plain:?} -> {edited:?}"
+    );
 
     // Bad input: a clear error before any work, and nothing written.
     for (edit, needle) in [
@@ -175,18 +326,72 @@ fn overfit_edit_and_mix_with_a_tiny_model_and_refuse_bad_input() {
         ("this is not toml", "not a valid edit file"),
     ] {
         std::fs::write(tmp.path().join("bad.toml"), edit).unwrap();
-        let (ok, log) = neuform(&["edit", "--overfit", &t("a.safetensors"), "--edit", &t("bad.toml"), "--model", &t("model"), "--out", &t("bad-out")]);
+        let (ok, log) = neuform(&[
+            "edit",
+            "--overfit",
+            &t("a.safetensors"),
+            "--edit",
+            &t("bad.toml"),
+            "--model",
+            &t("model"),
+            "--out",
+            &t("bad-out"),
+        ]);
         assert!(!ok && log.contains(needle), "{edit}: {log}");
         assert!(!tmp.path().join("bad-out").exists(), "{edit}: output written despite the error");
     }
-    let (ok, log) = neuform(&["edit", "--overfit", &t("a.safetensors"), "--edit", &t("edit.toml"), "--model", &t("other-model"), "--out", &t("bad-out")]);
+    let (ok, log) = neuform(&[
+        "edit",
+        "--overfit",
+        &t("a.safetensors"),
+        "--edit",
+        &t("edit.toml"),
+        "--model",
+        &t("other-model"),
+        "--out",
+        &t("bad-out"),
+    ]);
     assert!(!ok && log.contains("another generalizable model"), "{log}");
-    let (ok, log) = neuform(&["edit", "--overfit", &t("a.safetensors"), "--edit", &t("edit.toml"), "--model", &t("model"), "--out", &t("bad-out"), "--shape", &t("prepared/chair-000004")]);
+    let (ok, log) = neuform(&[
+        "edit",
+        "--overfit",
+        &t("a.safetensors"),
+        "--edit",
+        &t("edit.toml"),
+        "--model",
+        &t("model"),
+        "--out",
+        &t("bad-out"),
+        "--shape",
+        &t("prepared/chair-000004"),
+    ]);
     assert!(!ok && log.contains("was made from shape chair-000003"), "{log}");
     std::fs::write(tmp.path().join("junk.safetensors"), b"junk").unwrap();
-    let (ok, log) = neuform(&["edit", "--overfit", &t("junk.safetensors"), "--edit", &t("edit.toml"), "--model", &t("model"), "--out", &t("bad-out")]);
+    let (ok, log) = neuform(&[
+        "edit",
+        "--overfit",
+        &t("junk.safetensors"),
+        "--edit",
+        &t("edit.toml"),
+        "--model",
+        &t("model"),
+        "--out",
+        &t("bad-out"),
+    ]);
     assert!(!ok && log.contains("junk.safetensors"), "{log}");
-    let (ok, log) = neuform(&["mix", "--recipient", &t("a.safetensors"), "--donor", &t("b.safetensors"), "--parts", "wing", "--model", &t("model"), "--out", &t("bad-out")]);
+    let (ok, log) = neuform(&[
+        "mix",
+        "--recipient",
+        &t("a.safetensors"),
+        "--donor",
+        &t("b.safetensors"),
+        "--parts",
+        "wing",
+        "--model",
+        &t("model"),
+        "--out",
+        &t("bad-out"),
+    ]);
     assert!(!ok && log.contains("wing"), "{log}");
     assert!(!tmp.path().join("bad-out").exists());
 }
@@ -212,17 +417,55 @@ fn eval_commands_run_on_partnet_layout_folders_and_repeat_exactly() {
     let tmp = tempfile::tempdir().unwrap();
     let t = |p: &str| tmp.path().join(p).to_str().unwrap().to_string();
     two_chairs_and_a_tiny_model(tmp.path());
-    let common = |out: &str| vec!["--data".to_string(), t("chairs"), "--count".into(), "1".into(), "--model".into(), t("model"), "--out".into(), t(out), "--steps".into(), "3".into(), "--resolution".into(), "24".into(), "--sample-fraction".into(), "0.03".into(), "--truth-resolution".into(), "48".into()];
+    let common = |out: &str| {
+        vec![
+            "--data".to_string(),
+            t("chairs"),
+            "--count".into(),
+            "1".into(),
+            "--model".into(),
+            t("model"),
+            "--out".into(),
+            t(out),
+            "--steps".into(),
+            "3".into(),
+            "--resolution".into(),
+            "24".into(),
+            "--sample-fraction".into(),
+            "0.03".into(),
+            "--truth-resolution".into(),
+            "48".into(),
+        ]
+    };
     let run = |args: Vec<String>| {
         let refs: Vec<&str> = args.iter().map(String::as_str).collect();
         neuform(&refs)
     };
     let scores = |out: &str| -> serde_json::Value {
-        let v: serde_json::Value = serde_json::from_slice(&std::fs::read(tmp.path().join(out).join("scores.json")).unwrap()).unwrap();
+        let v: serde_json::Value =
+            serde_json::from_slice(&std::fs::read(tmp.path().join(out).join("scores.json")).unwrap()).unwrap();
         // Only the metrics: timings differ from run to run.
-        serde_json::Value::Array(v["cases"].as_array().unwrap().iter().flat_map(|c| c["variants"].as_array().unwrap().iter().map(|s| serde_json::json!([s["iou"], s["chamfer_x100"], s["emd"], s["sdf_x100"]]))).collect())
+        serde_json::Value::Array(
+            v["cases"]
+                .as_array()
+                .unwrap()
+                .iter()
+                .flat_map(|c| {
+                    c["variants"]
+                        .as_array()
+                        .unwrap()
+                        .iter()
+                        .map(|s| serde_json::json!([s["iou"], s["chamfer_x100"], s["emd"], s["sdf_x100"]]))
+                })
+                .collect(),
+        )
     };
-    for (cmd, out, extra) in [("reconstruct", "rec", vec![]), ("edit", "gen", vec![]), ("edit", "inv", vec!["--protocol", "inverse"]), ("ablate", "abl", vec![])] {
+    for (cmd, out, extra) in [
+        ("reconstruct", "rec", vec![]),
+        ("edit", "gen", vec![]),
+        ("edit", "inv", vec!["--protocol", "inverse"]),
+        ("ablate", "abl", vec![]),
+    ] {
         let mut args = vec!["eval".to_string(), cmd.to_string()];
         args.extend(common(out));
         args.extend(extra.iter().map(|s| s.to_string()));
@@ -233,7 +476,13 @@ fn eval_commands_run_on_partnet_layout_folders_and_repeat_exactly() {
         assert!(tmp.path().join(out).join("chair-000003.png").exists());
     }
     let report = std::fs::read_to_string(tmp.path().join("abl/report.md")).unwrap();
-    for row in ["neuform-occupancy-blend", "neuform-query-only", "neuform-occupancy-only", "policy changed", "blending rho 0.2"] {
+    for row in [
+        "neuform-occupancy-blend",
+        "neuform-query-only",
+        "neuform-occupancy-only",
+        "policy changed",
+        "blending rho 0.2",
+    ] {
         assert!(report.contains(row), "{row}: {report}");
     }
     // The same seed gives the same numbers, overfitting included, and so
@@ -248,6 +497,17 @@ fn eval_commands_run_on_partnet_layout_folders_and_repeat_exactly() {
     let (one, two) = (scores("rec"), scores("rec2"));
     assert_eq!(two.as_array().unwrap().len(), 2 * one.as_array().unwrap().len());
     assert_eq!(one.as_array().unwrap()[..], two.as_array().unwrap()[..one.as_array().unwrap().len()]);
-    let (ok, log) = neuform(&["eval", "edit", "--data", &t("chairs"), "--out", &t("x"), "--protocol", "sideways", "--model", &t("model")]);
+    let (ok, log) = neuform(&[
+        "eval",
+        "edit",
+        "--data",
+        &t("chairs"),
+        "--out",
+        &t("x"),
+        "--protocol",
+        "sideways",
+        "--model",
+        &t("model"),
+    ]);
     assert!(!ok && log.contains("sideways"), "{log}");
 }

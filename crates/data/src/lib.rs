@@ -1,8 +1,8 @@
 //! Part-annotated shapes for neuform: read PartNet, generate procedural
 //! furniture, and prepare both into one training-sample format.
 
-pub mod procedural;
 pub mod partnet;
+pub mod procedural;
 
 /// Errors of the data crate; each names the shape it concerns.
 #[derive(Debug, thiserror::Error)]
@@ -20,5 +20,5 @@ impl DataError {
         DataError::Shape { shape: shape.to_string(), message: message.into() }
     }
 }
-pub mod synth;
 pub mod prepare;
+pub mod synth;

@@ -125,7 +125,8 @@ pub fn select_parts<'a>(root: &'a Node, category: &str) -> Vec<&'a Node> {
 }
 
 fn read_json<T: serde::de::DeserializeOwned>(path: &Path, shape: &str) -> Result<T, DataError> {
-    let bytes = std::fs::read(path).map_err(|e| DataError::shape(shape, format!("cannot read {}: {e}", path.display())))?;
+    let bytes =
+        std::fs::read(path).map_err(|e| DataError::shape(shape, format!("cannot read {}: {e}", path.display())))?;
     serde_json::from_slice(&bytes).map_err(|e| DataError::shape(shape, format!("malformed {}: {e}", path.display())))
 }
 
@@ -140,7 +141,8 @@ pub fn read_shape(dir: &Path) -> Result<PartShape, DataError> {
     let merged = dir.join("result_after_merging.json");
     let tree_path = if merged.exists() { merged } else { dir.join("result.json") };
     let roots: Vec<Node> = read_json(&tree_path, &id)?;
-    let root = roots.first().ok_or_else(|| DataError::shape(&id, format!("{} has no root node", tree_path.display())))?;
+    let root =
+        roots.first().ok_or_else(|| DataError::shape(&id, format!("{} has no root node", tree_path.display())))?;
     let mut parts = Vec::new();
     for node in select_parts(root, &category) {
         let objs = node.all_objs();
@@ -153,12 +155,18 @@ pub fn read_shape(dir: &Path) -> Result<PartShape, DataError> {
         }
         let mesh = mesh.without_degenerate_faces();
         if mesh.faces.is_empty() {
-            return Err(DataError::shape(&id, format!("part {:?} (node {}) has no surface in {:?}", node.name, node.id, objs)));
+            return Err(DataError::shape(
+                &id,
+                format!("part {:?} (node {}) has no surface in {:?}", node.name, node.id, objs),
+            ));
         }
         parts.push(Part { name: node.name.clone(), node_id: node.id, objs, mesh });
     }
     if parts.len() < 2 {
-        return Err(DataError::shape(&id, format!("{} part(s): NeuForm needs at least two parts to have joints", parts.len())));
+        return Err(DataError::shape(
+            &id,
+            format!("{} part(s): NeuForm needs at least two parts to have joints", parts.len()),
+        ));
     }
     let proc_path = dir.join("procedural.json");
     let procedural = if proc_path.exists() { Some(read_json(&proc_path, &id)?) } else { None };
@@ -170,11 +178,10 @@ pub fn list_shapes(root: &Path) -> Result<Vec<PathBuf>, DataError> {
     if root.join("meta.json").exists() {
         return Ok(vec![root.to_path_buf()]);
     }
-    let entries = std::fs::read_dir(root).map_err(|e| DataError::Other(format!("cannot list {}: {e}", root.display())))?;
-    let mut dirs: Vec<PathBuf> = entries
-        .filter_map(|e| e.ok().map(|e| e.path()))
-        .filter(|p| p.join("meta.json").exists())
-        .collect();
+    let entries =
+        std::fs::read_dir(root).map_err(|e| DataError::Other(format!("cannot list {}: {e}", root.display())))?;
+    let mut dirs: Vec<PathBuf> =
+        entries.filter_map(|e| e.ok().map(|e| e.path())).filter(|p| p.join("meta.json").exists()).collect();
     dirs.sort();
     Ok(dirs)
 }
@@ -193,7 +200,9 @@ pub struct PartToWrite<'a> {
 /// base, many legs); any other first-level node is one per part (two arms
 /// are two `chair_arm` nodes), as in PartNet.
 pub fn write_shape(dir: &Path, meta: &Meta, parts: &[PartToWrite], extra: &[(&str, Vec<u8>)]) -> Result<(), DataError> {
-    let io = |e: std::io::Error, what: &Path| DataError::shape(&meta.anno_id, format!("cannot write {}: {e}", what.display()));
+    let io = |e: std::io::Error, what: &Path| {
+        DataError::shape(&meta.anno_id, format!("cannot write {}: {e}", what.display()))
+    };
     let parent = dir.parent().unwrap_or(Path::new("."));
     std::fs::create_dir_all(parent).map_err(|e| io(e, parent))?;
     let tmp = tempfile::Builder::new().prefix(".partial-").tempdir_in(parent).map_err(|e| io(e, parent))?;
@@ -201,7 +210,8 @@ pub fn write_shape(dir: &Path, meta: &Meta, parts: &[PartToWrite], extra: &[(&st
     std::fs::create_dir_all(&objs_dir).map_err(|e| io(e, &objs_dir))?;
 
     let mut next_id = 1i64;
-    let mut root = Node { id: 0, name: meta.model_cat.clone(), text: meta.model_cat.clone(), objs: vec![], children: vec![] };
+    let mut root =
+        Node { id: 0, name: meta.model_cat.clone(), text: meta.model_cat.clone(), objs: vec![], children: vec![] };
     for (k, part) in parts.iter().enumerate() {
         let obj = format!("new-{k}");
         let path = objs_dir.join(format!("{obj}.obj"));
@@ -228,7 +238,8 @@ pub fn write_shape(dir: &Path, meta: &Meta, parts: &[PartToWrite], extra: &[(&st
     let raw = serde_json::to_vec_pretty(&vec![root.clone()]).expect("plain JSON");
     let merged = serde_json::to_vec_pretty(&vec![merged_tree(&root)]).expect("plain JSON");
     let meta_bytes = serde_json::to_vec_pretty(meta).expect("plain JSON");
-    let mut files: Vec<(&str, Vec<u8>)> = vec![("meta.json", meta_bytes), ("result.json", raw), ("result_after_merging.json", merged)];
+    let mut files: Vec<(&str, Vec<u8>)> =
+        vec![("meta.json", meta_bytes), ("result.json", raw), ("result_after_merging.json", merged)];
     files.extend(extra.iter().map(|(n, b)| (*n, b.clone())));
     for (name, bytes) in files {
         let path = tmp.path().join(name);
@@ -248,7 +259,13 @@ fn leaf_mesh(m: &TriMesh) -> TriMesh {
 }
 
 fn push_child<'a>(node: &'a mut Node, name: &str, next_id: &mut i64) -> &'a mut Node {
-    node.children.push(Node { id: *next_id, name: name.to_string(), text: name.replace('_', " "), objs: vec![], children: vec![] });
+    node.children.push(Node {
+        id: *next_id,
+        name: name.to_string(),
+        text: name.replace('_', " "),
+        objs: vec![],
+        children: vec![],
+    });
     *next_id += 1;
     node.children.last_mut().unwrap()
 }
@@ -276,14 +293,24 @@ pub(crate) mod tests {
     /// regular leg base with four legs and a stretcher.
     pub fn write_fixture_chair(dir: &Path) {
         let h = |v: &[&str]| v.iter().map(|s| s.to_string()).collect::<Vec<_>>();
-        let mut parts: Vec<(Vec<String>, TriMesh)> = vec![
-            (h(&["chair_seat", "seat_surface", "seat_hard_surface"]), cube(DVec3::new(-0.25, 0.40, -0.25), DVec3::new(0.25, 0.45, 0.25))),
-        ];
-        parts.push((h(&["chair_back", "back_surface", "back_hard_surface"]), cube(DVec3::new(-0.25, 0.45, -0.25), DVec3::new(0.25, 0.9, -0.2))));
+        let mut parts: Vec<(Vec<String>, TriMesh)> = vec![(
+            h(&["chair_seat", "seat_surface", "seat_hard_surface"]),
+            cube(DVec3::new(-0.25, 0.40, -0.25), DVec3::new(0.25, 0.45, 0.25)),
+        )];
+        parts.push((
+            h(&["chair_back", "back_surface", "back_hard_surface"]),
+            cube(DVec3::new(-0.25, 0.45, -0.25), DVec3::new(0.25, 0.9, -0.2)),
+        ));
         for (x, z) in [(-0.2, -0.2), (0.2, -0.2), (-0.2, 0.2), (0.2, 0.2)] {
-            parts.push((h(&["chair_base", "regular_leg_base", "leg"]), cube(DVec3::new(x - 0.02, 0.0, z - 0.02), DVec3::new(x + 0.02, 0.4, z + 0.02))));
+            parts.push((
+                h(&["chair_base", "regular_leg_base", "leg"]),
+                cube(DVec3::new(x - 0.02, 0.0, z - 0.02), DVec3::new(x + 0.02, 0.4, z + 0.02)),
+            ));
         }
-        parts.push((h(&["chair_base", "regular_leg_base", "bar_stretcher"]), cube(DVec3::new(-0.2, 0.1, -0.01), DVec3::new(0.2, 0.12, 0.01))));
+        parts.push((
+            h(&["chair_base", "regular_leg_base", "bar_stretcher"]),
+            cube(DVec3::new(-0.2, 0.1, -0.01), DVec3::new(0.2, 0.12, 0.01)),
+        ));
         let to_write: Vec<PartToWrite> = parts.iter().map(|(h, m)| PartToWrite { hierarchy: h, mesh: m }).collect();
         let meta = Meta { anno_id: "fixture".into(), model_id: "none".into(), model_cat: "Chair".into() };
         write_shape(dir, &meta, &to_write, &[]).unwrap();
@@ -305,7 +332,10 @@ pub(crate) mod tests {
         // A lamp with the same tree keeps the base whole.
         let roots: Vec<Node> = serde_json::from_slice(&std::fs::read(dir.join("result.json")).unwrap()).unwrap();
         let lamp = select_parts(&roots[0], "lamp");
-        assert_eq!(lamp.iter().map(|n| n.name.as_str()).collect::<Vec<_>>(), ["chair_seat", "chair_back", "chair_base"]);
+        assert_eq!(
+            lamp.iter().map(|n| n.name.as_str()).collect::<Vec<_>>(),
+            ["chair_seat", "chair_back", "chair_base"]
+        );
         assert_eq!(lamp[2].all_objs().len(), 5);
     }
 
@@ -329,12 +359,28 @@ pub(crate) mod tests {
         let one = tmp.path().join("one");
         let m = cube(DVec3::ZERO, DVec3::ONE);
         let h = vec!["chair_seat".to_string()];
-        write_shape(&one, &Meta { anno_id: "one".into(), model_id: String::new(), model_cat: "chair".into() }, &[PartToWrite { hierarchy: &h, mesh: &m }], &[]).unwrap();
+        write_shape(
+            &one,
+            &Meta { anno_id: "one".into(), model_id: String::new(), model_cat: "chair".into() },
+            &[PartToWrite { hierarchy: &h, mesh: &m }],
+            &[],
+        )
+        .unwrap();
         assert!(read_shape(&one).unwrap_err().to_string().contains("at least two parts"));
         // Writing over an existing shape is refused and leaves it intact.
-        assert!(write_shape(&one, &Meta { anno_id: "one".into(), model_id: String::new(), model_cat: "chair".into() }, &[PartToWrite { hierarchy: &h, mesh: &m }], &[]).is_err());
+        assert!(write_shape(
+            &one,
+            &Meta { anno_id: "one".into(), model_id: String::new(), model_cat: "chair".into() },
+            &[PartToWrite { hierarchy: &h, mesh: &m }],
+            &[]
+        )
+        .is_err());
         assert!(one.join("meta.json").exists());
-        let leftovers: Vec<_> = std::fs::read_dir(tmp.path()).unwrap().filter_map(|e| e.ok()).filter(|e| e.file_name().to_string_lossy().starts_with(".partial")).collect();
+        let leftovers: Vec<_> = std::fs::read_dir(tmp.path())
+            .unwrap()
+            .filter_map(|e| e.ok())
+            .filter(|e| e.file_name().to_string_lossy().starts_with(".partial"))
+            .collect();
         assert!(leftovers.is_empty(), "no half-written folders remain");
     }
 }

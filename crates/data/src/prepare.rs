@@ -60,7 +60,15 @@ pub struct PrepareOptions {
 
 impl Default for PrepareOptions {
     fn default() -> Self {
-        Self { seed: 0, force: false, part_points: 5000, uniform_points: 50_000, near_points: 50_000, near_sigma: 0.05, surface_resolution: 128 }
+        Self {
+            seed: 0,
+            force: false,
+            part_points: 5000,
+            uniform_points: 50_000,
+            near_points: 50_000,
+            near_sigma: 0.05,
+            surface_resolution: 128,
+        }
     }
 }
 
@@ -143,11 +151,19 @@ struct MeshOracle {
 impl Oracle for MeshOracle {
     fn sdf(&self, p: DVec3) -> f64 {
         let d = self.surface.unsigned_distance(p);
-        if self.winding.winding_number(p) >= 0.5 { -d } else { d }
+        if self.winding.winding_number(p) >= 0.5 {
+            -d
+        } else {
+            d
+        }
     }
     fn gradient(&self, p: DVec3) -> DVec3 {
         let c = self.surface.closest(p);
-        if self.winding.winding_number(p) >= 0.5 { -c.gradient } else { c.gradient }
+        if self.winding.winding_number(p) >= 0.5 {
+            -c.gradient
+        } else {
+            c.gradient
+        }
     }
     fn nearest_part(&self, p: DVec3) -> usize {
         self.soup_labels[self.soup.closest(p).face as usize] as usize
@@ -196,11 +212,20 @@ pub fn prepare_shape(shape: &PartShape, options: &PrepareOptions) -> Result<Prep
             let soup_distance = SurfaceDistance::new(&soup).map_err(|e| err(e.to_string()))?;
             let field = |p: DVec3| {
                 let d = soup_distance.unsigned_distance(p);
-                if winding.winding_number(p) >= 0.5 { -d } else { d }
+                if winding.winding_number(p) >= 0.5 {
+                    -d
+                } else {
+                    d
+                }
             };
             let res = options.surface_resolution;
             let grid = Grid::cube(1.0 + 2.0 / res as f64, res);
-            let (mut surface, _) = extract_hierarchical(&field, grid, 0.0, Hierarchy { coarse_resolution: (res / 8).max(8), dilation: 1, lipschitz: Some(1.0) });
+            let (mut surface, _) = extract_hierarchical(
+                &field,
+                grid,
+                0.0,
+                Hierarchy { coarse_resolution: (res / 8).max(8), dilation: 1, lipschitz: Some(1.0) },
+            );
             if surface.faces.is_empty() {
                 return Err(err("the winding number found no inside: the part soups enclose no volume".into()));
             }
@@ -212,7 +237,12 @@ pub fn prepare_shape(shape: &PartShape, options: &PrepareOptions) -> Result<Prep
                 })
                 .collect();
             let surface_distance = SurfaceDistance::new(&surface).map_err(|e| err(e.to_string()))?;
-            let oracle: Box<dyn Oracle> = Box::new(MeshOracle { winding, soup: soup_distance, soup_labels: soup.face_parts.clone(), surface: surface_distance });
+            let oracle: Box<dyn Oracle> = Box::new(MeshOracle {
+                winding,
+                soup: soup_distance,
+                soup_labels: soup.face_parts.clone(),
+                surface: surface_distance,
+            });
             (oracle, surface)
         }
     };
@@ -221,10 +251,15 @@ pub fn prepare_shape(shape: &PartShape, options: &PrepareOptions) -> Result<Prep
     let mut cuboids = Vec::with_capacity(n_parts);
     for (i, part) in shape.parts.iter().enumerate() {
         let pts: Vec<DVec3> = part.mesh.vertices.iter().map(|v| n.transform_point3(*v)).collect();
-        let c = oriented_bounding_box(&pts).ok_or_else(|| err(format!("part {i} ({}) has no points", part.name)))?.canonical();
+        let c = oriented_bounding_box(&pts)
+            .ok_or_else(|| err(format!("part {i} ({}) has no points", part.name)))?
+            .canonical();
         let flat_axes = (0..3).filter(|&k| c.size[k] < MIN_CUBOID_SIDE * 0.1).count();
         if flat_axes >= 2 || !c.size.is_finite() {
-            return Err(err(format!("part {i} ({}) has no volume: its box is {:.2e} x {:.2e} x {:.2e}", part.name, c.size.x, c.size.y, c.size.z)));
+            return Err(err(format!(
+                "part {i} ({}) has no volume: its box is {:.2e} x {:.2e} x {:.2e}",
+                part.name, c.size.x, c.size.y, c.size.z
+            )));
         }
         cuboids.push(Cuboid { size: c.size.max(DVec3::splat(MIN_CUBOID_SIDE)), ..c });
     }
@@ -237,7 +272,13 @@ pub fn prepare_shape(shape: &PartShape, options: &PrepareOptions) -> Result<Prep
         let piece = surface.part_submesh(i as u32);
         // A part hidden inside others has no piece of the outer surface:
         // its own mesh stands in.
-        let piece = if piece.area() > 0.0 { piece } else { let mut m = shape.parts[i].mesh.clone(); m.map_vertices(|v| n.transform_point3(v)); m };
+        let piece = if piece.area() > 0.0 {
+            piece
+        } else {
+            let mut m = shape.parts[i].mesh.clone();
+            m.map_vertices(|v| n.transform_point3(v));
+            m
+        };
         let surf = sample_surface(&piece, half, &mut rng);
         if surf.is_empty() {
             return Err(err(format!("part {i} ({}) has no surface area", shape.parts[i].name)));
@@ -265,10 +306,15 @@ pub fn prepare_shape(shape: &PartShape, options: &PrepareOptions) -> Result<Prep
     }
 
     // Query points.
-    let uniform_pts: Vec<DVec3> = (0..options.uniform_points).map(|_| uniform_in_box(DVec3::splat(-1.0), DVec3::splat(1.0), &mut rng)).collect();
+    let uniform_pts: Vec<DVec3> =
+        (0..options.uniform_points).map(|_| uniform_in_box(DVec3::splat(-1.0), DVec3::splat(1.0), &mut rng)).collect();
     let near_pts: Vec<DVec3> = sample_surface(&surface, options.near_points, &mut rng)
         .into_iter()
-        .map(|s| s.point + DVec3::new(standard_normal(&mut rng), standard_normal(&mut rng), standard_normal(&mut rng)) * options.near_sigma)
+        .map(|s| {
+            s.point
+                + DVec3::new(standard_normal(&mut rng), standard_normal(&mut rng), standard_normal(&mut rng))
+                    * options.near_sigma
+        })
         .collect();
     let label = |pts: &[DVec3]| -> Queries {
         let sdf: Vec<f64> = pts.par_iter().with_min_len(256).map(|p| oracle.sdf(*p)).collect();
@@ -295,12 +341,19 @@ pub fn prepare_shape(shape: &PartShape, options: &PrepareOptions) -> Result<Prep
 
 /// Up to `count` points inside the shape, in the part's (slightly grown)
 /// cuboid, where that part is the nearest; with their SDF gradients.
-fn sample_part_volume(oracle: &dyn Oracle, cuboid: &Cuboid, part: usize, count: usize, rng: &mut ChaCha8Rng) -> Vec<(DVec3, DVec3)> {
+fn sample_part_volume(
+    oracle: &dyn Oracle,
+    cuboid: &Cuboid,
+    part: usize,
+    count: usize,
+    rng: &mut ChaCha8Rng,
+) -> Vec<(DVec3, DVec3)> {
     let grown = cuboid.size * 0.55;
     let mut out = Vec::with_capacity(count);
     let batch = (count * 2).max(256);
     for _round in 0..20 {
-        let candidates: Vec<DVec3> = (0..batch).map(|_| cuboid.local_to_world(uniform_in_box(-grown, grown, rng))).collect();
+        let candidates: Vec<DVec3> =
+            (0..batch).map(|_| cuboid.local_to_world(uniform_in_box(-grown, grown, rng))).collect();
         let kept: Vec<(DVec3, DVec3)> = candidates
             .par_iter()
             .with_min_len(64)
@@ -327,7 +380,11 @@ pub fn fnv1a(bytes: &[u8]) -> u64 {
 
 /// A hash of everything a shape's samples depend on: its files and the options.
 pub fn source_hash(dir: &Path, options: &PrepareOptions) -> Result<u64, DataError> {
-    let mut files: Vec<PathBuf> = ["meta.json", "result.json", "result_after_merging.json", "procedural.json"].iter().map(|f| dir.join(f)).filter(|p| p.exists()).collect();
+    let mut files: Vec<PathBuf> = ["meta.json", "result.json", "result_after_merging.json", "procedural.json"]
+        .iter()
+        .map(|f| dir.join(f))
+        .filter(|p| p.exists())
+        .collect();
     if let Ok(entries) = std::fs::read_dir(dir.join("objs")) {
         files.extend(entries.filter_map(|e| e.ok().map(|e| e.path())));
     }
@@ -346,7 +403,12 @@ pub fn source_hash(dir: &Path, options: &PrepareOptions) -> Result<u64, DataErro
 /// Prepares every shape folder in `dirs` into `out`, in parallel. A shape
 /// that fails is skipped with its reason (in the summary, and in
 /// `summary.json`); the others go on. `tick` is called once per shape.
-pub fn prepare_all(dirs: &[PathBuf], out: &Path, options: &PrepareOptions, tick: &(dyn Fn() + Sync)) -> Result<Summary, DataError> {
+pub fn prepare_all(
+    dirs: &[PathBuf],
+    out: &Path,
+    options: &PrepareOptions,
+    tick: &(dyn Fn() + Sync),
+) -> Result<Summary, DataError> {
     let start = std::time::Instant::now();
     std::fs::create_dir_all(out).map_err(|e| DataError::Other(format!("cannot create {}: {e}", out.display())))?;
     enum Outcome {
@@ -408,7 +470,9 @@ pub fn save(p: &PreparedShape, dir: &Path, source_hash: u64) -> Result<(), DataE
     let m = p.part_points.first().map(Vec::len).unwrap_or(0);
     let cub = f32_bytes(p.cuboids.iter().flat_map(|c| c.code().map(|x| x as f32)));
     let pts = f32_bytes(p.part_points.iter().flatten().flatten().copied());
-    let q = |qs: &Queries| (f32_bytes(qs.points.iter().flatten().copied()), f32_bytes(qs.sdf.iter().copied()), qs.occupancy.clone());
+    let q = |qs: &Queries| {
+        (f32_bytes(qs.points.iter().flatten().copied()), f32_bytes(qs.sdf.iter().copied()), qs.occupancy.clone())
+    };
     let (up, us, uo) = q(&p.uniform);
     let (np, ns, no) = q(&p.near);
     let (u, k) = (p.uniform.points.len(), p.near.points.len());
@@ -440,7 +504,8 @@ pub fn save(p: &PreparedShape, dir: &Path, source_hash: u64) -> Result<(), DataE
     .into_iter()
     .map(|(k, v)| (k.to_string(), v))
     .collect();
-    let bytes = serialize(tensors, Some(meta)).map_err(|e| DataError::shape(&p.id, format!("cannot serialise samples: {e}")))?;
+    let bytes = serialize(tensors, Some(meta))
+        .map_err(|e| DataError::shape(&p.id, format!("cannot serialise samples: {e}")))?;
     neuform_geometry::io::write_mesh(&dir.join("surface.ply"), &p.surface)?;
     write_atomic(&dir.join("samples.safetensors"), &bytes)?;
     Ok(())
@@ -452,20 +517,26 @@ pub fn load(dir: &Path) -> Result<PreparedShape, DataError> {
     let path = dir.join("samples.safetensors");
     let bad = |m: String| DataError::Other(format!("{}: {m}", path.display()));
     let bytes = std::fs::read(&path).map_err(|e| bad(e.to_string()))?;
-    let st = safetensors::SafeTensors::deserialize(&bytes).map_err(|e| bad(format!("not a valid samples file: {e}")))?;
+    let st =
+        safetensors::SafeTensors::deserialize(&bytes).map_err(|e| bad(format!("not a valid samples file: {e}")))?;
     let (_, header) = safetensors::SafeTensors::read_metadata(&bytes).map_err(|e| bad(e.to_string()))?;
     let meta = header.metadata().clone().ok_or_else(|| bad("no metadata".into()))?;
     let get = |k: &str| meta.get(k).cloned().ok_or_else(|| bad(format!("metadata lacks {k}")));
     let version: u32 = get("format_version")?.parse().map_err(|_| bad("bad format_version".into()))?;
     if version != FORMAT_VERSION {
-        return Err(bad(format!("format version {version}, this build reads {FORMAT_VERSION}: prepare the data again")));
+        return Err(bad(format!(
+            "format version {version}, this build reads {FORMAT_VERSION}: prepare the data again"
+        )));
     }
     let f32s = |name: &str, dims: usize| -> Result<(Vec<f32>, Vec<usize>), DataError> {
         let t = st.tensor(name).map_err(|e| bad(format!("{name}: {e}")))?;
         if t.dtype() != safetensors::Dtype::F32 || t.shape().len() != dims {
             return Err(bad(format!("{name} has dtype {:?} and shape {:?}", t.dtype(), t.shape())));
         }
-        Ok((t.data().chunks_exact(4).map(|c| f32::from_le_bytes([c[0], c[1], c[2], c[3]])).collect(), t.shape().to_vec()))
+        Ok((
+            t.data().chunks_exact(4).map(|c| f32::from_le_bytes([c[0], c[1], c[2], c[3]])).collect(),
+            t.shape().to_vec(),
+        ))
     };
     let u8s = |name: &str| -> Result<Vec<u8>, DataError> {
         let t = st.tensor(name).map_err(|e| bad(format!("{name}: {e}")))?;
@@ -480,10 +551,15 @@ pub fn load(dir: &Path) -> Result<PreparedShape, DataError> {
         .chunks(12)
         .map(|c| {
             let c: Vec<f64> = c.iter().map(|&x| x as f64).collect();
-            Cuboid { center: DVec3::new(c[0], c[1], c[2]), size: DVec3::new(c[3], c[4], c[5]), rotation: Cuboid::rotation_from_6d([c[6], c[7], c[8], c[9], c[10], c[11]]) }
+            Cuboid {
+                center: DVec3::new(c[0], c[1], c[2]),
+                size: DVec3::new(c[3], c[4], c[5]),
+                rotation: Cuboid::rotation_from_6d([c[6], c[7], c[8], c[9], c[10], c[11]]),
+            }
         })
         .collect();
-    let part_points = pts.chunks(ps[1] * 6).map(|p| p.chunks(6).map(|q| [q[0], q[1], q[2], q[3], q[4], q[5]]).collect()).collect();
+    let part_points =
+        pts.chunks(ps[1] * 6).map(|p| p.chunks(6).map(|q| [q[0], q[1], q[2], q[3], q[4], q[5]]).collect()).collect();
     let queries = |prefix: &str| -> Result<Queries, DataError> {
         let (p, s) = f32s(&format!("{prefix}_points"), 2)?;
         let (sdf, _) = f32s(&format!("{prefix}_sdf"), 1)?;
@@ -493,7 +569,9 @@ pub fn load(dir: &Path) -> Result<PreparedShape, DataError> {
         }
         Ok(Queries { points: p.chunks(3).map(|c| [c[0], c[1], c[2]]).collect(), sdf, occupancy })
     };
-    let parse = |k: &str| -> Result<serde_json::Value, DataError> { serde_json::from_str(&get(k)?).map_err(|e| bad(format!("{k}: {e}"))) };
+    let parse = |k: &str| -> Result<serde_json::Value, DataError> {
+        serde_json::from_str(&get(k)?).map_err(|e| bad(format!("{k}: {e}")))
+    };
     Ok(PreparedShape {
         id: get("id")?,
         category: get("category")?,
@@ -516,7 +594,13 @@ mod tests {
     use crate::synth::synth_shape;
 
     fn small() -> PrepareOptions {
-        PrepareOptions { part_points: 400, uniform_points: 3000, near_points: 3000, surface_resolution: 48, ..Default::default() }
+        PrepareOptions {
+            part_points: 400,
+            uniform_points: 3000,
+            near_points: 3000,
+            surface_resolution: 48,
+            ..Default::default()
+        }
     }
 
     #[test]
@@ -546,7 +630,9 @@ mod tests {
         for (c, pts) in p.cuboids.iter().zip(&p.part_points) {
             let h = c.size * 0.5 + DVec3::splat(0.02);
             for q in pts {
-                assert!(q[0].abs() as f64 <= h.x * 1.2 && q[1].abs() as f64 <= h.y * 1.2 && q[2].abs() as f64 <= h.z * 1.2);
+                assert!(
+                    q[0].abs() as f64 <= h.x * 1.2 && q[1].abs() as f64 <= h.y * 1.2 && q[2].abs() as f64 <= h.z * 1.2
+                );
                 let g = DVec3::new(q[3] as f64, q[4] as f64, q[5] as f64);
                 assert!((g.length() - 1.0).abs() < 1e-3);
             }
@@ -563,10 +649,14 @@ mod tests {
         // Make the seat double-sided, as many PartNet meshes are.
         let seat = dir.join("objs/new-0.obj");
         let text = std::fs::read_to_string(&seat).unwrap();
-        let reversed: String = text.lines().filter(|l| l.starts_with("f ")).map(|l| {
-            let v: Vec<&str> = l.split_whitespace().collect();
-            format!("f {} {} {}\n", v[1], v[3], v[2])
-        }).collect();
+        let reversed: String = text
+            .lines()
+            .filter(|l| l.starts_with("f "))
+            .map(|l| {
+                let v: Vec<&str> = l.split_whitespace().collect();
+                format!("f {} {} {}\n", v[1], v[3], v[2])
+            })
+            .collect();
         std::fs::write(&seat, text + &reversed).unwrap();
         let shape = read_shape(&dir).unwrap();
         let p = prepare_shape(&shape, &small()).unwrap();
@@ -592,7 +682,11 @@ mod tests {
         // The watertight surface encloses about the fixture's volume (normalised).
         let s3 = p.scale.powi(3);
         let volume = 0.5 * 0.05 * 0.5 + 0.5 * 0.45 * 0.05 + 4.0 * 0.04 * 0.04 * 0.4 + 0.4 * 0.02 * 0.02;
-        assert!((p.surface.signed_volume() / s3 - volume).abs() < 0.35 * volume, "{} vs {volume}", p.surface.signed_volume() / s3);
+        assert!(
+            (p.surface.signed_volume() / s3 - volume).abs() < 0.35 * volume,
+            "{} vs {volume}",
+            p.surface.signed_volume() / s3
+        );
     }
 
     #[test]
@@ -610,7 +704,8 @@ mod tests {
         assert_eq!(s.skipped.len(), 1);
         assert!(s.skipped[0].reason.contains("new-1.obj"), "{}", s.skipped[0].reason);
         assert!(!out.join("broken").exists(), "nothing half-written for the skipped shape");
-        let summary: serde_json::Value = serde_json::from_slice(&std::fs::read(out.join("summary.json")).unwrap()).unwrap();
+        let summary: serde_json::Value =
+            serde_json::from_slice(&std::fs::read(out.join("summary.json")).unwrap()).unwrap();
         assert_eq!(summary["skipped"][0]["shape"], "broken");
         // Round trip.
         let name = good.file_name().unwrap();

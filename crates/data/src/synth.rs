@@ -21,7 +21,12 @@ pub fn labelled_surface(shape: &ProceduralShape, resolution: usize) -> TriMesh {
     let eval = shape.evaluator();
     let field = |p: DVec3| eval.sdf(p);
     let coarse = (resolution / 8).max(8);
-    let (mut mesh, _) = extract_hierarchical(&field, grid, 0.0, Hierarchy { coarse_resolution: coarse, dilation: 1, lipschitz: Some(1.0) });
+    let (mut mesh, _) = extract_hierarchical(
+        &field,
+        grid,
+        0.0,
+        Hierarchy { coarse_resolution: coarse, dilation: 1, lipschitz: Some(1.0) },
+    );
     mesh.face_parts = (0..mesh.faces.len())
         .into_par_iter()
         .map(|f| {
@@ -55,10 +60,15 @@ pub fn write_procedural(shape: &ProceduralShape, name: &str, dir: &Path, resolut
     let surface = labelled_surface(shape, resolution);
     let meshes: Vec<TriMesh> = (0..shape.parts.len() as u32).map(|p| surface.part_submesh(p)).collect();
     if let Some(i) = meshes.iter().position(|m| m.faces.is_empty()) {
-        return Err(DataError::shape(name, format!("part {i} ({}) has no surface of its own at resolution {resolution}", shape.parts[i].name())));
+        return Err(DataError::shape(
+            name,
+            format!("part {i} ({}) has no surface of its own at resolution {resolution}", shape.parts[i].name()),
+        ));
     }
-    let parts: Vec<PartToWrite> = shape.parts.iter().zip(&meshes).map(|(p, m)| PartToWrite { hierarchy: &p.hierarchy, mesh: m }).collect();
-    let meta = Meta { anno_id: name.to_string(), model_id: format!("procedural-{name}"), model_cat: shape.category.clone() };
+    let parts: Vec<PartToWrite> =
+        shape.parts.iter().zip(&meshes).map(|(p, m)| PartToWrite { hierarchy: &p.hierarchy, mesh: m }).collect();
+    let meta =
+        Meta { anno_id: name.to_string(), model_id: format!("procedural-{name}"), model_cat: shape.category.clone() };
     let params = serde_json::to_vec_pretty(shape).expect("plain JSON");
     write_shape(dir, &meta, &parts, &[("procedural.json", params)])
 }

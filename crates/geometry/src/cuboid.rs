@@ -65,11 +65,8 @@ impl Cuboid {
     }
 
     /// The twelve edges as pairs of corner indices into [`Cuboid::corners`].
-    pub const EDGES: [(usize, usize); 12] = [
-        (0, 1), (2, 3), (4, 5), (6, 7),
-        (0, 2), (1, 3), (4, 6), (5, 7),
-        (0, 4), (1, 5), (2, 6), (3, 7),
-    ];
+    pub const EDGES: [(usize, usize); 12] =
+        [(0, 1), (2, 3), (4, 5), (6, 7), (0, 2), (1, 3), (4, 6), (5, 7), (0, 4), (1, 5), (2, 6), (3, 7)];
 
     /// The continuous 6-d orientation code: the first two columns of the
     /// rotation (Zhou et al. 2019), which unlike Euler angles has no jumps.
@@ -83,7 +80,20 @@ impl Cuboid {
     /// files: centre (3), size (3), 6-d orientation code (6).
     pub fn code(&self) -> [f64; 12] {
         let r = self.orientation_6d();
-        [self.center.x, self.center.y, self.center.z, self.size.x, self.size.y, self.size.z, r[0], r[1], r[2], r[3], r[4], r[5]]
+        [
+            self.center.x,
+            self.center.y,
+            self.center.z,
+            self.size.x,
+            self.size.y,
+            self.size.z,
+            r[0],
+            r[1],
+            r[2],
+            r[3],
+            r[4],
+            r[5],
+        ]
     }
 
     /// The cuboid a [`Cuboid::code`] describes.
@@ -208,7 +218,11 @@ mod tests {
         }
         let l = c.world_to_local(x);
         let inside = l.x.abs() < h.x && l.y.abs() < h.y && l.z.abs() < h.z;
-        if inside { -best } else { best }
+        if inside {
+            -best
+        } else {
+            best
+        }
     }
 
     #[test]
@@ -221,7 +235,8 @@ mod tests {
                 rotation: random_rotation(&mut rng),
             };
             for _ in 0..20 {
-                let x = DVec3::new(rng.random_range(-1.2..1.2), rng.random_range(-1.2..1.2), rng.random_range(-1.2..1.2));
+                let x =
+                    DVec3::new(rng.random_range(-1.2..1.2), rng.random_range(-1.2..1.2), rng.random_range(-1.2..1.2));
                 let exact = c.signed_distance(x);
                 let brute = brute_force(&c, x);
                 // The face grid spacing bounds the brute-force error.
@@ -234,8 +249,16 @@ mod tests {
 
     #[test]
     fn affine_between_cuboids_maps_corners_and_singular_values() {
-        let a = Cuboid { center: DVec3::new(0.1, 0.2, 0.3), size: DVec3::new(0.2, 0.4, 0.6), rotation: DMat3::from_rotation_y(0.4) };
-        let b = Cuboid { center: DVec3::new(-0.3, 0.0, 0.5), size: DVec3::new(0.4, 0.4, 0.3), rotation: DMat3::from_rotation_x(1.1) };
+        let a = Cuboid {
+            center: DVec3::new(0.1, 0.2, 0.3),
+            size: DVec3::new(0.2, 0.4, 0.6),
+            rotation: DMat3::from_rotation_y(0.4),
+        };
+        let b = Cuboid {
+            center: DVec3::new(-0.3, 0.0, 0.5),
+            size: DVec3::new(0.4, 0.4, 0.3),
+            rotation: DMat3::from_rotation_x(1.1),
+        };
         let m = a.affine_to(&b);
         for (p, q) in a.corners().iter().zip(b.corners()) {
             assert!((m.transform_point3(*p) - q).length() < 1e-12);
@@ -247,7 +270,11 @@ mod tests {
     #[test]
     fn transforms_round_trip_and_6d_code() {
         let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(3);
-        let c = Cuboid { center: DVec3::new(0.3, -0.2, 0.5), size: DVec3::new(0.2, 0.4, 0.6), rotation: random_rotation(&mut rng) };
+        let c = Cuboid {
+            center: DVec3::new(0.3, -0.2, 0.5),
+            size: DVec3::new(0.2, 0.4, 0.6),
+            rotation: random_rotation(&mut rng),
+        };
         let x = DVec3::new(0.1, 0.7, -0.4);
         assert!((c.local_to_world(c.world_to_local(x)) - x).length() < 1e-12);
         let r = Cuboid::rotation_from_6d(c.orientation_6d());

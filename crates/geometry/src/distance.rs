@@ -31,7 +31,8 @@ impl SurfaceDistance {
     pub fn new(mesh: &TriMesh) -> Result<Self> {
         let scale = mesh.aabb().extent().max_element().max(f64::MIN_POSITIVE);
         let eps = 1e-14 * scale * scale;
-        let face_ids: Vec<u32> = (0..mesh.faces.len() as u32).filter(|&f| mesh.face_area_normal(f as usize).length() > eps).collect();
+        let face_ids: Vec<u32> =
+            (0..mesh.faces.len() as u32).filter(|&f| mesh.face_area_normal(f as usize).length() > eps).collect();
         if face_ids.is_empty() {
             return Err(GeometryError::Degenerate("a mesh without surface area has no distance field".into()));
         }

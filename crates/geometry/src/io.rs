@@ -171,7 +171,9 @@ fn prop_f64(p: &ply_rs_bw::ply::Property) -> f64 {
 
 /// Binary little-endian PLY with double coordinates and a `part` face property.
 pub fn ply_to_bytes(mesh: &TriMesh) -> Vec<u8> {
-    use ply_rs_bw::ply::{Addable, DefaultElement, ElementDef, Encoding, Ply, Property, PropertyDef, PropertyType, ScalarType};
+    use ply_rs_bw::ply::{
+        Addable, DefaultElement, ElementDef, Encoding, Ply, Property, PropertyDef, PropertyType, ScalarType,
+    };
     let mut ply = Ply::<DefaultElement>::new();
     ply.header.encoding = Encoding::BinaryLittleEndian;
     ply.header.comments.push("written by neuform; face property `part` is the part label".into());
@@ -181,7 +183,8 @@ pub fn ply_to_bytes(mesh: &TriMesh) -> Vec<u8> {
     }
     ply.header.elements.add(ve);
     let mut fe = ElementDef::new("face".into());
-    fe.properties.add(PropertyDef::new("vertex_indices".into(), PropertyType::List(ScalarType::UChar, ScalarType::UInt)));
+    fe.properties
+        .add(PropertyDef::new("vertex_indices".into(), PropertyType::List(ScalarType::UChar, ScalarType::UInt)));
     fe.properties.add(PropertyDef::new("part".into(), PropertyType::Scalar(ScalarType::UInt)));
     ply.header.elements.add(fe);
     let vertices = mesh
@@ -209,9 +212,7 @@ pub fn ply_to_bytes(mesh: &TriMesh) -> Vec<u8> {
         .collect();
     ply.payload.insert("face".into(), faces);
     let mut buf = Vec::new();
-    ply_rs_bw::writer::Writer::new()
-        .write_ply(&mut buf, &mut ply)
-        .expect("writing PLY to memory cannot fail");
+    ply_rs_bw::writer::Writer::new().write_ply(&mut buf, &mut ply).expect("writing PLY to memory cannot fail");
     buf
 }
 
@@ -231,7 +232,10 @@ pub fn stl_to_bytes(mesh: &TriMesh) -> Vec<u8> {
             let t = mesh.triangle(f);
             let n = mesh.face_area_normal(f).normalize_or_zero();
             let v = |p: DVec3| stl_io::Vertex::new([p.x as f32, p.y as f32, p.z as f32]);
-            stl_io::Triangle { normal: stl_io::Normal::new([n.x as f32, n.y as f32, n.z as f32]), vertices: [v(t[0]), v(t[1]), v(t[2])] }
+            stl_io::Triangle {
+                normal: stl_io::Normal::new([n.x as f32, n.y as f32, n.z as f32]),
+                vertices: [v(t[0]), v(t[1]), v(t[2])],
+            }
         })
         .collect();
     let mut buf = Vec::new();
@@ -303,13 +307,20 @@ pub fn glb_to_bytes(mesh: &TriMesh) -> Vec<u8> {
             }
         }
         let n_views = views.len();
-        views.push(json!({"buffer": 0, "byteOffset": pos_offset, "byteLength": idx_offset - pos_offset, "target": 34962}));
-        views.push(json!({"buffer": 0, "byteOffset": idx_offset, "byteLength": bin.len() - idx_offset, "target": 34963}));
+        views.push(
+            json!({"buffer": 0, "byteOffset": pos_offset, "byteLength": idx_offset - pos_offset, "target": 34962}),
+        );
+        views.push(
+            json!({"buffer": 0, "byteOffset": idx_offset, "byteLength": bin.len() - idx_offset, "target": 34963}),
+        );
         let n_acc = accessors.len();
         let f32s = |v: DVec3| [v.x as f32, v.y as f32, v.z as f32];
-        accessors.push(json!({"bufferView": n_views, "componentType": 5126, "count": sub.vertices.len(), "type": "VEC3",
+        accessors
+            .push(json!({"bufferView": n_views, "componentType": 5126, "count": sub.vertices.len(), "type": "VEC3",
             "min": f32s(aabb.min), "max": f32s(aabb.max)}));
-        accessors.push(json!({"bufferView": n_views + 1, "componentType": 5125, "count": sub.faces.len() * 3, "type": "SCALAR"}));
+        accessors.push(
+            json!({"bufferView": n_views + 1, "componentType": 5125, "count": sub.faces.len() * 3, "type": "SCALAR"}),
+        );
         nodes.push(json!({"mesh": meshes.len(), "name": format!("part_{part}")}));
         meshes.push(json!({"name": format!("part_{part}"), "primitives": [{"attributes": {"POSITION": n_acc}, "indices": n_acc + 1, "mode": 4}]}));
     }

@@ -67,13 +67,14 @@ const EDGE_CORNERS: [(usize, usize); 12] =
 /// Dense marching cubes: evaluates all `(resolution + 1)^3` grid points.
 pub fn extract_dense(field: &dyn BatchField, grid: Grid, level: f64) -> (TriMesh, ExtractionStats) {
     let n = grid.resolution as u32 + 1;
-    let points: Vec<DVec3> = (0..n * n * n)
-        .map(|idx| grid.point(idx % n, (idx / n) % n, idx / (n * n), grid.resolution))
-        .collect();
+    let points: Vec<DVec3> =
+        (0..n * n * n).map(|idx| grid.point(idx % n, (idx / n) % n, idx / (n * n), grid.resolution)).collect();
     let mut values = vec![0.0; points.len()];
     evaluate_chunked(field, &points, &mut values);
     let value = |i: u32, j: u32, k: u32| values[(i + n * (j + n * k)) as usize];
-    let cells = (0..grid.resolution as u32).flat_map(|k| (0..grid.resolution as u32).flat_map(move |j| (0..grid.resolution as u32).map(move |i| [i, j, k])));
+    let cells = (0..grid.resolution as u32).flat_map(|k| {
+        (0..grid.resolution as u32).flat_map(move |j| (0..grid.resolution as u32).map(move |i| [i, j, k]))
+    });
     let mesh = polygonise_cells(grid, level, cells, value);
     let stats = ExtractionStats { evaluations: points.len(), dense_evaluations: points.len() };
     (mesh, stats)
@@ -101,7 +102,12 @@ impl Default for Hierarchy {
 
 /// Hierarchical marching cubes (see the module documentation). The result
 /// equals dense marching cubes wherever the refinement found the surface.
-pub fn extract_hierarchical(field: &dyn BatchField, grid: Grid, level: f64, h: Hierarchy) -> (TriMesh, ExtractionStats) {
+pub fn extract_hierarchical(
+    field: &dyn BatchField,
+    grid: Grid,
+    level: f64,
+    h: Hierarchy,
+) -> (TriMesh, ExtractionStats) {
     let fine = grid.resolution;
     let mut coarse = h.coarse_resolution.clamp(1, fine);
     while fine % coarse != 0 || !(fine / coarse).is_power_of_two() {
@@ -138,7 +144,8 @@ pub fn extract_hierarchical(field: &dyn BatchField, grid: Grid, level: f64, h: H
         for (p, v) in wanted.iter().zip(out) {
             values.insert(key(p[0], p[1], p[2]), v);
         }
-        let corner = |c: &[u32; 3], o: [u32; 3]| values[&key((c[0] + o[0]) * step, (c[1] + o[1]) * step, (c[2] + o[2]) * step)];
+        let corner =
+            |c: &[u32; 3], o: [u32; 3]| values[&key((c[0] + o[0]) * step, (c[1] + o[1]) * step, (c[2] + o[2]) * step)];
         if res == fine {
             let value = |i: u32, j: u32, k: u32| values[&key(i, j, k)];
             let mesh = polygonise_cells(grid, level, cells.into_iter(), value);
@@ -174,7 +181,9 @@ pub fn extract_hierarchical(field: &dyn BatchField, grid: Grid, level: f64, h: H
         res *= 2;
         let mut next: Vec<[u32; 3]> = active
             .into_iter()
-            .flat_map(|c| (0..8u32).map(move |s| [2 * c[0] + (s & 1), 2 * c[1] + ((s >> 1) & 1), 2 * c[2] + ((s >> 2) & 1)]))
+            .flat_map(|c| {
+                (0..8u32).map(move |s| [2 * c[0] + (s & 1), 2 * c[1] + ((s >> 1) & 1), 2 * c[2] + ((s >> 2) & 1)])
+            })
             .collect();
         next.sort_unstable_by_key(|c| (c[2], c[1], c[0]));
         cells = next;
@@ -191,7 +200,12 @@ fn evaluate_chunked(field: &dyn BatchField, points: &[DVec3], out: &mut [f64]) {
 /// Marching cubes over the given cells of the finest grid, with vertices
 /// welded along shared edges so that the mesh is indexed and, for a closed
 /// level set inside the grid, watertight. Inside is `value < level`.
-fn polygonise_cells(grid: Grid, level: f64, cells: impl Iterator<Item = [u32; 3]>, value: impl Fn(u32, u32, u32) -> f64) -> TriMesh {
+fn polygonise_cells(
+    grid: Grid,
+    level: f64,
+    cells: impl Iterator<Item = [u32; 3]>,
+    value: impl Fn(u32, u32, u32) -> f64,
+) -> TriMesh {
     let res = grid.resolution;
     let n = res as u64 + 1;
     let mut vertex_of_edge: HashMap<(u64, u8), u32> = HashMap::new();
@@ -277,7 +291,10 @@ mod tests {
     fn hierarchical_matches_dense_within_a_cell() {
         let grid = Grid::cube(1.0, 64);
         let (dense, ds) = extract_dense(&sphere_torus, grid, 0.0);
-        for h in [Hierarchy { coarse_resolution: 16, dilation: 1, lipschitz: None }, Hierarchy { coarse_resolution: 8, dilation: 0, lipschitz: Some(1.0) }] {
+        for h in [
+            Hierarchy { coarse_resolution: 16, dilation: 1, lipschitz: None },
+            Hierarchy { coarse_resolution: 8, dilation: 0, lipschitz: Some(1.0) },
+        ] {
             let (hier, hs) = extract_hierarchical(&sphere_torus, grid, 0.0, h);
             assert!(hs.evaluations < ds.evaluations / 3, "{h:?}: {} of {}", hs.evaluations, ds.evaluations);
             assert_eq!(hier.faces.len(), dense.faces.len(), "{h:?}: the same cells produce the same triangles");
@@ -296,7 +313,12 @@ mod tests {
         let rod = |p: DVec3| DVec3::new(p.x - 0.13, 0.0, p.z - 0.11).length() - 0.02;
         let grid = Grid::cube(1.0, 128);
         let (dense, _) = extract_dense(&rod, grid, 0.0);
-        let (hier, _) = extract_hierarchical(&rod, grid, 0.0, Hierarchy { coarse_resolution: 8, dilation: 1, lipschitz: Some(1.0) });
+        let (hier, _) = extract_hierarchical(
+            &rod,
+            grid,
+            0.0,
+            Hierarchy { coarse_resolution: 8, dilation: 1, lipschitz: Some(1.0) },
+        );
         assert!(!dense.faces.is_empty());
         assert_eq!(hier.faces.len(), dense.faces.len());
     }

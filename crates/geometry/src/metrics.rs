@@ -29,7 +29,11 @@ pub fn iou(predicted: &[bool], truth: &[bool]) -> f64 {
     assert_eq!(predicted.len(), truth.len(), "one label each");
     let inter = predicted.iter().zip(truth).filter(|(p, t)| **p && **t).count();
     let union = predicted.iter().zip(truth).filter(|(p, t)| **p || **t).count();
-    if union == 0 { 1.0 } else { inter as f64 / union as f64 }
+    if union == 0 {
+        1.0
+    } else {
+        inter as f64 / union as f64
+    }
 }
 
 /// Earth Mover's distance between two equally large point sets: the
@@ -109,12 +113,16 @@ mod tests {
         let far = chamfer(&a, &b);
         assert!(far > 2.0 * 2.0 * 2.0 && far < 2.0 * 3.0 * 3.0, "{far}");
         // A small offset along a plane's normal adds exactly t^2 each way.
-        let plane: Vec<DVec3> = (0..60).flat_map(|i| (0..60).map(move |j| DVec3::new(i as f64 / 59.0, j as f64 / 59.0, 0.0))).collect();
+        let plane: Vec<DVec3> =
+            (0..60).flat_map(|i| (0..60).map(move |j| DVec3::new(i as f64 / 59.0, j as f64 / 59.0, 0.0))).collect();
         let lifted: Vec<DVec3> = plane.iter().map(|p| *p + DVec3::new(0.0, 0.0, 0.01)).collect();
         assert!((chamfer(&plane, &lifted) - 2.0 * 1e-4).abs() < 1e-12);
         // Brute force agrees on random sets.
         let c = cloud(300, 2);
-        let brute = |x: &[DVec3], y: &[DVec3]| x.iter().map(|p| y.iter().map(|q| p.distance_squared(*q)).fold(f64::INFINITY, f64::min)).sum::<f64>() / x.len() as f64;
+        let brute = |x: &[DVec3], y: &[DVec3]| {
+            x.iter().map(|p| y.iter().map(|q| p.distance_squared(*q)).fold(f64::INFINITY, f64::min)).sum::<f64>()
+                / x.len() as f64
+        };
         assert!((chamfer(&a[..500], &c) - (brute(&a[..500], &c) + brute(&c, &a[..500]))).abs() < 1e-12);
         assert!(chamfer(&a, &[]).is_nan());
     }

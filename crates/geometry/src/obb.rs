@@ -64,7 +64,8 @@ fn box_flush_with(points: &[DVec3], n: DVec3) -> Cuboid {
         hmin = hmin.min(h);
         hmax = hmax.max(h);
     }
-    let center_local = DVec3::new((rect_min.x + rect_max.x) * 0.5, (rect_min.y + rect_max.y) * 0.5, (hmin + hmax) * 0.5);
+    let center_local =
+        DVec3::new((rect_min.x + rect_max.x) * 0.5, (rect_min.y + rect_max.y) * 0.5, (hmin + hmax) * 0.5);
     let rotation = DMat3::from_cols(a, b, n);
     Cuboid {
         center: rotation * center_local,
@@ -80,8 +81,15 @@ fn min_area_rectangle(points: &[DVec2]) -> (f64, DVec2, DVec2) {
     let hull = convex_hull_2d(points);
     let mut best = (f64::INFINITY, 0.0, DVec2::ZERO, DVec2::ZERO);
     let m = hull.len();
-    let candidates = if m < 2 { vec![0.0] } else {
-        (0..m).map(|i| { let e = hull[(i + 1) % m] - hull[i]; e.y.atan2(e.x) }).collect()
+    let candidates = if m < 2 {
+        vec![0.0]
+    } else {
+        (0..m)
+            .map(|i| {
+                let e = hull[(i + 1) % m] - hull[i];
+                e.y.atan2(e.x)
+            })
+            .collect()
     };
     for angle in candidates {
         let (s, c) = f64::sin_cos(angle);
@@ -112,7 +120,8 @@ fn convex_hull_2d(points: &[DVec2]) -> Vec<DVec2> {
     let mut hull: Vec<DVec2> = Vec::with_capacity(2 * p.len());
     for pass in 0..2 {
         let start = hull.len();
-        let iter: Box<dyn Iterator<Item = &DVec2>> = if pass == 0 { Box::new(p.iter()) } else { Box::new(p.iter().rev()) };
+        let iter: Box<dyn Iterator<Item = &DVec2>> =
+            if pass == 0 { Box::new(p.iter()) } else { Box::new(p.iter().rev()) };
         for &q in iter {
             while hull.len() >= start + 2 && cross(hull[hull.len() - 2], hull[hull.len() - 1], q) <= 0.0 {
                 hull.pop();
@@ -174,14 +183,20 @@ mod tests {
         // PCA's axes do not line up with the box.
         let mut pts: Vec<DVec3> = truth.corners().to_vec();
         for _ in 0..400 {
-            let l = DVec3::new(rng.random_range(-0.5..0.5), rng.random_range(-0.15..0.15), rng.random_range(-0.05..0.05));
+            let l =
+                DVec3::new(rng.random_range(-0.5..0.5), rng.random_range(-0.15..0.15), rng.random_range(-0.05..0.05));
             let l = l * DVec3::new(1.0, 1.0, 1.0);
             pts.push(truth.local_to_world(l * DVec3::new(if l.x > 0.2 { 1.0 } else { 0.3 }, 1.0, 1.0)));
         }
         let obb = oriented_bounding_box(&pts).unwrap();
         let pca = pca_bounding_box(&pts).unwrap();
         assert!(contains_all(&obb, &pts) && contains_all(&pca, &pts));
-        assert!((obb.volume() - truth.volume()).abs() < 1e-6 * truth.volume() + 1e-9, "obb {} truth {}", obb.volume(), truth.volume());
+        assert!(
+            (obb.volume() - truth.volume()).abs() < 1e-6 * truth.volume() + 1e-9,
+            "obb {} truth {}",
+            obb.volume(),
+            truth.volume()
+        );
         assert!(obb.volume() <= pca.volume() + 1e-12);
     }
 
@@ -190,9 +205,18 @@ mod tests {
         let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(5);
         let mut strictly_better = 0;
         for _ in 0..20 {
-            let r = DMat3::from_axis_angle(DVec3::new(rng.random(), rng.random(), rng.random::<f64>() + 0.1).normalize(), rng.random_range(0.0..3.0));
+            let r = DMat3::from_axis_angle(
+                DVec3::new(rng.random(), rng.random(), rng.random::<f64>() + 0.1).normalize(),
+                rng.random_range(0.0..3.0),
+            );
             let pts: Vec<DVec3> = (0..200)
-                .map(|_| r * DVec3::new(rng.random_range(-1.0..1.0), rng.random_range(-0.4..0.4) * rng.random::<f64>(), rng.random_range(-0.2..0.2)))
+                .map(|_| {
+                    r * DVec3::new(
+                        rng.random_range(-1.0..1.0),
+                        rng.random_range(-0.4..0.4) * rng.random::<f64>(),
+                        rng.random_range(-0.2..0.2),
+                    )
+                })
                 .collect();
             let obb = oriented_bounding_box(&pts).unwrap();
             let pca = pca_bounding_box(&pts).unwrap();

@@ -40,7 +40,15 @@ pub fn orient_outward(mesh: &TriMesh, resolution: usize) -> TriMesh {
             // Points spread on the triangle: a large triangle may be half
             // inside another part, and its centroid alone may lie there.
             let m = (a + b + c) / 3.0;
-            let probes = [m, (m + a) * 0.5, (m + b) * 0.5, (m + c) * 0.5, (a + b + m * 2.0) * 0.25, (b + c + m * 2.0) * 0.25, (c + a + m * 2.0) * 0.25];
+            let probes = [
+                m,
+                (m + a) * 0.5,
+                (m + b) * 0.5,
+                (m + c) * 0.5,
+                (a + b + m * 2.0) * 0.25,
+                (b + c + m * 2.0) * 0.25,
+                (c + a + m * 2.0) * 0.25,
+            ];
             probes
                 .iter()
                 .map(|&p| match (grid.is_outside(&outside, p + n * h), grid.is_outside(&outside, p - n * h)) {
@@ -62,7 +70,11 @@ pub fn orient_outward(mesh: &TriMesh, resolution: usize) -> TriMesh {
             .map(|&f| {
                 let [a, b, c] = out.triangle(f);
                 let v = a.dot(b.cross(c)) / 6.0;
-                if flipped[f] { -v } else { v }
+                if flipped[f] {
+                    -v
+                } else {
+                    v
+                }
             })
             .sum();
         let turn = if vote != 0 { vote < 0 } else { volume < 0.0 };
@@ -214,12 +226,24 @@ impl VoxelGrid {
                     queue.push_back(j);
                 }
             };
-            if x > 0 { visit(i - 1); }
-            if x + 1 < nx { visit(i + 1); }
-            if y > 0 { visit(i - nx); }
-            if y + 1 < ny { visit(i + nx); }
-            if z > 0 { visit(i - nx * ny); }
-            if z + 1 < nz { visit(i + nx * ny); }
+            if x > 0 {
+                visit(i - 1);
+            }
+            if x + 1 < nx {
+                visit(i + 1);
+            }
+            if y > 0 {
+                visit(i - nx);
+            }
+            if y + 1 < ny {
+                visit(i + nx);
+            }
+            if z > 0 {
+                visit(i - nx * ny);
+            }
+            if z + 1 < nz {
+                visit(i + nx * ny);
+            }
         }
         outside
     }

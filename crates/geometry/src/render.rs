@@ -13,8 +13,18 @@ use image::{Rgb, RgbImage};
 /// Part colours (a qualitative palette in the manner of ColorBrewer's Set3
 /// and Tableau's), indexed by part label modulo its length.
 pub const PALETTE: [[u8; 3]; 12] = [
-    [78, 121, 167], [242, 142, 43], [225, 87, 89], [118, 183, 178], [89, 161, 79], [237, 201, 72],
-    [176, 122, 161], [255, 157, 167], [156, 117, 95], [186, 176, 172], [31, 119, 180], [148, 103, 189],
+    [78, 121, 167],
+    [242, 142, 43],
+    [225, 87, 89],
+    [118, 183, 178],
+    [89, 161, 79],
+    [237, 201, 72],
+    [176, 122, 161],
+    [255, 157, 167],
+    [156, 117, 95],
+    [186, 176, 172],
+    [31, 119, 180],
+    [148, 103, 189],
 ];
 
 pub fn part_color(part: u32) -> [u8; 3] {
@@ -240,7 +250,8 @@ pub fn sheet(images: &[RgbImage], columns: usize) -> RgbImage {
     let cw = images.iter().map(|i| i.width()).max().unwrap_or(1);
     let ch = images.iter().map(|i| i.height()).max().unwrap_or(1);
     let rows = images.len().div_ceil(columns).max(1);
-    let mut out = RgbImage::from_pixel(cw * columns.min(images.len().max(1)) as u32, ch * rows as u32, Rgb([250, 250, 250]));
+    let mut out =
+        RgbImage::from_pixel(cw * columns.min(images.len().max(1)) as u32, ch * rows as u32, Rgb([250, 250, 250]));
     for (k, img) in images.iter().enumerate() {
         let (cx, cy) = ((k % columns) as u32 * cw, (k / columns) as u32 * ch);
         image::imageops::overlay(&mut out, img, cx as i64, cy as i64);

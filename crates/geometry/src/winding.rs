@@ -143,11 +143,8 @@ fn build(tris: &[[DVec3; 3]], centroids: &[DVec3], order: &mut [u32], first: usi
         cmax = cmax.max(centroids[i as usize]);
     }
     let center = if area > 0.0 { weighted / area } else { (cmin + cmax) * 0.5 };
-    let radius = order
-        .iter()
-        .flat_map(|&i| tris[i as usize].iter())
-        .map(|v| (*v - center).length())
-        .fold(0.0, f64::max);
+    let radius =
+        order.iter().flat_map(|&i| tris[i as usize].iter()).map(|v| (*v - center).length()).fold(0.0, f64::max);
     let mut moment = DMat3::ZERO;
     for &i in order.iter() {
         let t = &tris[i as usize];
@@ -209,7 +206,9 @@ pub(crate) mod tests {
 
     fn random_points(n: usize, seed: u64) -> Vec<DVec3> {
         let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(seed);
-        (0..n).map(|_| DVec3::new(rng.random_range(-1.5..1.5), rng.random_range(-1.5..1.5), rng.random_range(-1.5..1.5))).collect()
+        (0..n)
+            .map(|_| DVec3::new(rng.random_range(-1.5..1.5), rng.random_range(-1.5..1.5), rng.random_range(-1.5..1.5)))
+            .collect()
     }
 
     #[test]

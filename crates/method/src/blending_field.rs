@@ -69,9 +69,20 @@ impl BlendingField {
     /// `changed[i]` says whether edited part `i` differs from its origin (a
     /// part without origin always counts as changed). An original part is
     /// changed unless an unchanged edited part comes from it.
-    pub fn new(original: &[Cuboid], edited: &[Cuboid], origin: &[Option<usize>], changed: &[bool], policy: Policy, rho: f64) -> Self {
-        assert!(edited.len() == origin.len() && edited.len() == changed.len(), "one origin and one changed flag per edited part");
-        let kept: std::collections::HashSet<usize> = origin.iter().zip(changed).filter(|(_, &c)| !c).filter_map(|(o, _)| *o).collect();
+    pub fn new(
+        original: &[Cuboid],
+        edited: &[Cuboid],
+        origin: &[Option<usize>],
+        changed: &[bool],
+        policy: Policy,
+        rho: f64,
+    ) -> Self {
+        assert!(
+            edited.len() == origin.len() && edited.len() == changed.len(),
+            "one origin and one changed flag per edited part"
+        );
+        let kept: std::collections::HashSet<usize> =
+            origin.iter().zip(changed).filter(|(_, &c)| !c).filter_map(|(o, _)| *o).collect();
         Self {
             original: original.to_vec(),
             original_changed: (0..original.len()).map(|j| !kept.contains(&j)).collect(),
@@ -105,7 +116,11 @@ impl BlendingField {
                 best = best.min(c.signed_distance(x));
             }
         }
-        if best.is_finite() { triweight(best, self.rho) } else { 0.0 }
+        if best.is_finite() {
+            triweight(best, self.rho)
+        } else {
+            0.0
+        }
     }
 
     /// Joint regions, as the metrics split them: `lambda >= 0.5`.
@@ -125,7 +140,10 @@ mod tests {
 
     fn two_boxes() -> Vec<Cuboid> {
         // Two unit cubes side by side along x, a gap of 0.1 between them.
-        vec![Cuboid::axis_aligned(DVec3::new(-0.55, 0.0, 0.0), DVec3::ONE), Cuboid::axis_aligned(DVec3::new(0.55, 0.0, 0.0), DVec3::ONE)]
+        vec![
+            Cuboid::axis_aligned(DVec3::new(-0.55, 0.0, 0.0), DVec3::ONE),
+            Cuboid::axis_aligned(DVec3::new(0.55, 0.0, 0.0), DVec3::ONE),
+        ]
     }
 
     #[test]

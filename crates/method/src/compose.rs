@@ -99,7 +99,15 @@ fn codes(cuboids: &[Cuboid], device: tch::Device) -> Tensor {
 impl<'a> Composition<'a> {
     /// `origin[i] = Some(j)`: part `i` is (or, a donor's, stands in for)
     /// part `j` of the first overfitted shape; `changed[i]`: it differs from it.
-    pub fn new(general: &'a LoadedModel, overfits: Vec<&'a Overfitted>, sources: Vec<(usize, usize)>, cuboids: Vec<Cuboid>, origin: Vec<Option<usize>>, changed: Vec<bool>, policy: Policy) -> Result<Self, String> {
+    pub fn new(
+        general: &'a LoadedModel,
+        overfits: Vec<&'a Overfitted>,
+        sources: Vec<(usize, usize)>,
+        cuboids: Vec<Cuboid>,
+        origin: Vec<Option<usize>>,
+        changed: Vec<bool>,
+        policy: Policy,
+    ) -> Result<Self, String> {
         if overfits.is_empty() {
             return Err("a composition needs an overfitted shape".into());
         }
@@ -112,7 +120,9 @@ impl<'a> Composition<'a> {
             }
         }
         let device = general.vs.device();
-        let rows = |pick: &dyn Fn(&Overfitted) -> &Tensor| -> Tensor { Tensor::stack(&sources.iter().map(|&(k, j)| pick(overfits[k]).get(j as i64)).collect::<Vec<_>>(), 0) };
+        let rows = |pick: &dyn Fn(&Overfitted) -> &Tensor| -> Tensor {
+            Tensor::stack(&sources.iter().map(|&(k, j)| pick(overfits[k]).get(j as i64)).collect::<Vec<_>>(), 0)
+        };
         let features = rows(&|o| &o.features);
         let frozen = rows(&|o| &o.latents);
         let code = codes(&cuboids, device);
@@ -123,10 +133,23 @@ impl<'a> Composition<'a> {
         // so that an edit's transformation is applied to the overfitted
         // occupancy (paper, Section "Overfitted Shape Representation").
         let frozen_sizes: Vec<Cuboid> = sources.iter().map(|&(k, j)| overfits[k].cuboids()[j]).collect();
-        let stretch: Vec<f32> = frozen_sizes.iter().zip(&cuboids).flat_map(|(f, c)| (f.size / c.size.max(DVec3::splat(1e-9))).to_array().map(|v| v as f32)).collect();
+        let stretch: Vec<f32> = frozen_sizes
+            .iter()
+            .zip(&cuboids)
+            .flat_map(|(f, c)| (f.size / c.size.max(DVec3::splat(1e-9))).to_array().map(|v| v as f32))
+            .collect();
         let stretch = Tensor::from_slice(&stretch).view([cuboids.len() as i64, 3]).to(device);
         let modes = overfits.iter().map(|o| o.record.options.nearest_weights).collect();
-        let blended = Blended::new(&general.net, overfits.iter().map(|o| &o.net).collect(), modes, &code, &latents, &frozen, &source_nets, &stretch)?;
+        let blended = Blended::new(
+            &general.net,
+            overfits.iter().map(|o| &o.net).collect(),
+            modes,
+            &code,
+            &latents,
+            &frozen,
+            &source_nets,
+            &stretch,
+        )?;
         let original = overfits[0].cuboids();
         let field = BlendingField::new(&original, &cuboids, &origin, &changed, policy, general.config.model.rho);
         let names = sources.iter().map(|&(k, j)| overfits[k].record.part_names[j].clone()).collect();
@@ -136,23 +159,63 @@ impl<'a> Composition<'a> {
     /// The shape of `overfit` as it is (a reconstruction).
     pub fn unedited(general: &'a LoadedModel, overfit: &'a Overfitted, policy: Policy) -> Result<Self, String> {
         let n = overfit.record.part_names.len();
-        Self::new(general, vec![overfit], (0..n).map(|j| (0, j)).collect(), overfit.cuboids(), (0..n).map(Some).collect(), vec![false; n], policy)
+        Self::new(
+            general,
+            vec![overfit],
+            (0..n).map(|j| (0, j)).collect(),
+            overfit.cuboids(),
+            (0..n).map(Some).collect(),
+            vec![false; n],
+            policy,
+        )
     }
 
     /// The shape of `overfit` with `edits` applied.
-    pub fn edit(general: &'a LoadedModel, overfit: &'a Overfitted, edits: &EditFile, policy: Policy) -> Result<(Self, EditedParts), String> {
+    pub fn edit(
+        general: &'a LoadedModel,
+        overfit: &'a Overfitted,
+        edits: &EditFile,
+        policy: Policy,
+    ) -> Result<(Self, EditedParts), String> {
         let n = overfit.record.part_names.len();
-        Self::with_edits(general, vec![overfit], (0..n).map(|j| (0, j)).collect(), &overfit.cuboids(), (0..n).map(Some).collect(), &vec![false; n], edits, policy)
+        Self::with_edits(
+            general,
+            vec![overfit],
+            (0..n).map(|j| (0, j)).collect(),
+            &overfit.cuboids(),
+            (0..n).map(Some).collect(),
+            &vec![false; n],
+            edits,
+            policy,
+        )
     }
 
     /// This composition (an edit or a mix) with `edits` applied on top: part
     /// indices and names are this composition's.
     pub fn edited(&self, edits: &EditFile, policy: Policy) -> Result<(Self, EditedParts), String> {
-        Self::with_edits(self.general, self.overfits.clone(), self.sources.clone(), &self.cuboids, self.origin.clone(), &self.changed, edits, policy)
+        Self::with_edits(
+            self.general,
+            self.overfits.clone(),
+            self.sources.clone(),
+            &self.cuboids,
+            self.origin.clone(),
+            &self.changed,
+            edits,
+            policy,
+        )
     }
 
     #[allow(clippy::too_many_arguments)]
-    fn with_edits(general: &'a LoadedModel, overfits: Vec<&'a Overfitted>, sources: Vec<(usize, usize)>, cuboids: &[Cuboid], origin: Vec<Option<usize>>, changed: &[bool], edits: &EditFile, policy: Policy) -> Result<(Self, EditedParts), String> {
+    fn with_edits(
+        general: &'a LoadedModel,
+        overfits: Vec<&'a Overfitted>,
+        sources: Vec<(usize, usize)>,
+        cuboids: &[Cuboid],
+        origin: Vec<Option<usize>>,
+        changed: &[bool],
+        edits: &EditFile,
+        policy: Policy,
+    ) -> Result<(Self, EditedParts), String> {
         let names: Vec<String> = sources.iter().map(|&(k, j)| overfits[k].record.part_names[j].clone()).collect();
         let edited = edits.apply(cuboids, &names).map_err(|e| e.to_string())?;
         let changed = edited.changed.iter().zip(changed).map(|(a, b)| *a || *b).collect();
@@ -161,7 +224,12 @@ impl<'a> Composition<'a> {
     }
 
     /// The recipient's parts with donors' parts in place of some of them.
-    pub fn mix(general: &'a LoadedModel, recipient: &'a Overfitted, swaps: &[Swap<'a>], policy: Policy) -> Result<Self, String> {
+    pub fn mix(
+        general: &'a LoadedModel,
+        recipient: &'a Overfitted,
+        swaps: &[Swap<'a>],
+        policy: Policy,
+    ) -> Result<Self, String> {
         let original = recipient.cuboids();
         let names = &recipient.record.part_names;
         let mut removed = Vec::new();
@@ -179,18 +247,25 @@ impl<'a> Composition<'a> {
             let placed = match s.placement {
                 Placement::Donor => chosen,
                 Placement::Fit => {
-                    let bounds = |cs: &mut dyn Iterator<Item = &Cuboid>| cs.fold(Aabb::EMPTY, |b, c| c.corners().iter().fold(b, |b, p| b.grow(*p)));
+                    let bounds = |cs: &mut dyn Iterator<Item = &Cuboid>| {
+                        cs.fold(Aabb::EMPTY, |b, c| c.corners().iter().fold(b, |b, p| b.grow(*p)))
+                    };
                     let from = bounds(&mut chosen.iter());
                     let to = bounds(&mut replace.iter().map(|&r| &original[r]));
                     let scale = to.extent() / from.extent().max(DVec3::splat(1e-9));
-                    chosen.iter().map(|c| scale_about(&c.translated(to.center() - from.center()), to.center(), scale)).collect()
+                    chosen
+                        .iter()
+                        .map(|c| scale_about(&c.translated(to.center() - from.center()), to.center(), scale))
+                        .collect()
                 }
             };
             let index = overfits.len();
             overfits.push(s.donor);
             // Each donor part stands in for the replaced part nearest to it.
             for (&p, c) in parts.iter().zip(placed) {
-                let stand_in = replace.iter().copied().min_by(|&a, &b| (original[a].center - c.center).length().total_cmp(&(original[b].center - c.center).length()));
+                let stand_in = replace.iter().copied().min_by(|&a, &b| {
+                    (original[a].center - c.center).length().total_cmp(&(original[b].center - c.center).length())
+                });
                 added.push(((index, p), c, stand_in));
             }
             removed.extend(replace);
@@ -223,7 +298,11 @@ impl<'a> Composition<'a> {
     /// cuboids, or of all of them when none changed.
     pub fn focus(&self) -> DVec3 {
         let changed = self.changed();
-        let pick: Vec<&Cuboid> = if changed.is_empty() { self.cuboids.iter().collect() } else { changed.iter().map(|&i| &self.cuboids[i]).collect() };
+        let pick: Vec<&Cuboid> = if changed.is_empty() {
+            self.cuboids.iter().collect()
+        } else {
+            changed.iter().map(|&i| &self.cuboids[i]).collect()
+        };
         pick.iter().map(|c| c.center).sum::<DVec3>() / pick.len().max(1) as f64
     }
 

@@ -115,7 +115,9 @@ impl EditFile {
             let mut mirrored = Vec::new();
             if e.symmetric {
                 for &i in &selected {
-                    let j = mirror_partner(&current, i).ok_or_else(|| invalid(format!("part {i} ({}) has no mirror partner across x = 0", names[i])))?;
+                    let j = mirror_partner(&current, i).ok_or_else(|| {
+                        invalid(format!("part {i} ({}) has no mirror partner across x = 0", names[i]))
+                    })?;
                     if j != i && !selected.contains(&j) && !mirrored.contains(&j) {
                         mirrored.push(j);
                     }
@@ -152,7 +154,9 @@ impl EditedParts {
 }
 
 fn same_cuboid(a: &Cuboid, b: &Cuboid) -> bool {
-    (a.center - b.center).abs().max_element() < 1e-9 && (a.size - b.size).abs().max_element() < 1e-9 && (a.rotation - b.rotation).abs().to_cols_array().iter().all(|v| *v < 1e-9)
+    (a.center - b.center).abs().max_element() < 1e-9
+        && (a.size - b.size).abs().max_element() < 1e-9
+        && (a.rotation - b.rotation).abs().to_cols_array().iter().all(|v| *v < 1e-9)
 }
 
 /// The parts `refs` name; an error for an index out of range or a name no part has.
@@ -164,14 +168,23 @@ pub fn resolve(refs: &[PartRef], names: &[String]) -> Result<Vec<usize>, String>
     for r in refs {
         match r {
             PartRef::Index(i) if *i < names.len() => out.push(*i),
-            PartRef::Index(i) => return Err(format!("part {i} does not exist (the shape has {} parts: 0 to {})", names.len(), names.len().saturating_sub(1))),
+            PartRef::Index(i) => {
+                return Err(format!(
+                    "part {i} does not exist (the shape has {} parts: 0 to {})",
+                    names.len(),
+                    names.len().saturating_sub(1)
+                ))
+            }
             PartRef::Name(n) => {
                 let found: Vec<usize> = names.iter().enumerate().filter(|(_, m)| *m == n).map(|(i, _)| i).collect();
                 if found.is_empty() {
                     let mut known: Vec<&String> = names.iter().collect();
                     known.sort();
                     known.dedup();
-                    return Err(format!("no part is named {n:?} (the shape's parts: {})", known.iter().map(|s| s.as_str()).collect::<Vec<_>>().join(", ")));
+                    return Err(format!(
+                        "no part is named {n:?} (the shape's parts: {})",
+                        known.iter().map(|s| s.as_str()).collect::<Vec<_>>().join(", ")
+                    ));
                 }
                 out.extend(found);
             }
@@ -197,7 +210,9 @@ pub fn mirror_partner(cuboids: &[Cuboid], i: usize) -> Option<usize> {
     cuboids
         .iter()
         .enumerate()
-        .map(|(j, d)| (j, (d.center - m).length() / scale + (sorted(d.size) - sorted(c.size)).abs().max_element() / scale))
+        .map(|(j, d)| {
+            (j, (d.center - m).length() / scale + (sorted(d.size) - sorted(c.size)).abs().max_element() / scale)
+        })
         .filter(|&(_, cost)| cost < 0.25)
         .min_by(|a, b| a.1.total_cmp(&b.1))
         .map(|(j, _)| j)
@@ -210,7 +225,13 @@ pub fn scale_about(c: &Cuboid, pivot: DVec3, s: DVec3) -> Cuboid {
     let mut local = [1.0; 3];
     for (k, f) in local.iter_mut().enumerate() {
         let axis = c.rotation.col(k).abs();
-        *f = if axis.x >= axis.y && axis.x >= axis.z { s.x } else if axis.y >= axis.z { s.y } else { s.z };
+        *f = if axis.x >= axis.y && axis.x >= axis.z {
+            s.x
+        } else if axis.y >= axis.z {
+            s.y
+        } else {
+            s.z
+        };
     }
     Cuboid { center: pivot + (c.center - pivot) * s, size: c.size * DVec3::from_array(local), rotation: c.rotation }
 }
@@ -238,11 +259,16 @@ impl Edit {
         }
         if let Some(r) = &self.rotate {
             if !finite(&r.axis) || !r.degrees.is_finite() || DVec3::from_array(r.axis).length() < 1e-9 {
-                return Err(format!("rotate needs a finite, non-zero axis and finite degrees (got axis {:?}, {} degrees)", r.axis, r.degrees));
+                return Err(format!(
+                    "rotate needs a finite, non-zero axis and finite degrees (got axis {:?}, {} degrees)",
+                    r.axis, r.degrees
+                ));
             }
         }
         match &self.pivot {
-            Pivot::Named(n) if !["center", "top", "bottom"].contains(&n.as_str()) => Err(format!("pivot {n:?}: expected \"center\", \"top\", \"bottom\" or [x, y, z]")),
+            Pivot::Named(n) if !["center", "top", "bottom"].contains(&n.as_str()) => {
+                Err(format!("pivot {n:?}: expected \"center\", \"top\", \"bottom\" or [x, y, z]"))
+            }
             Pivot::Point(p) if !finite(p) => Err(format!("pivot {p:?} is not finite")),
             _ => Ok(()),
         }
@@ -316,7 +342,8 @@ mod tests {
     #[test]
     fn scaling_legs_from_the_top_keeps_their_tops_and_stretches_their_maps() {
         let (c, names) = chair();
-        let file: EditFile = toml::from_str("[[edit]]\nparts = [\"leg\"]\nscale = [1.0, 1.5, 1.0]\npivot = \"top\"\n").unwrap();
+        let file: EditFile =
+            toml::from_str("[[edit]]\nparts = [\"leg\"]\nscale = [1.0, 1.5, 1.0]\npivot = \"top\"\n").unwrap();
         let e = file.apply(&c, &names).unwrap();
         assert_eq!(e.changed_parts(), vec![1, 2]);
         assert!(!e.changed[0]);
@@ -351,8 +378,16 @@ mod tests {
         let tmp = tempfile::tempdir().unwrap();
         let toml_path = tmp.path().join("e.toml");
         let json_path = tmp.path().join("e.json");
-        std::fs::write(&toml_path, "[[edit]]\nparts = [\"leg\", 0]\nscale = [1.0, 1.2, 1.0]\npivot = \"top\"\nsymmetric = true\n").unwrap();
-        std::fs::write(&json_path, r#"{"edit": [{"parts": ["leg", 0], "scale": [1.0, 1.2, 1.0], "pivot": "top", "symmetric": true}]}"#).unwrap();
+        std::fs::write(
+            &toml_path,
+            "[[edit]]\nparts = [\"leg\", 0]\nscale = [1.0, 1.2, 1.0]\npivot = \"top\"\nsymmetric = true\n",
+        )
+        .unwrap();
+        std::fs::write(
+            &json_path,
+            r#"{"edit": [{"parts": ["leg", 0], "scale": [1.0, 1.2, 1.0], "pivot": "top", "symmetric": true}]}"#,
+        )
+        .unwrap();
         let (a, b) = (EditFile::read(&toml_path).unwrap(), EditFile::read(&json_path).unwrap());
         assert_eq!(a, b);
         assert_eq!(a.edits[0].parts, vec![PartRef::Name("leg".into()), PartRef::Index(0)]);
@@ -380,6 +415,9 @@ mod tests {
             let err = file.apply(&c, &names).unwrap_err().to_string();
             assert!(err.contains(needle), "{text}: {err}");
         }
-        assert!(toml::from_str::<EditFile>("[[edit]]\nparts = [0]\nmove = [1, 2, 3]\n").is_err(), "unknown keys are refused");
+        assert!(
+            toml::from_str::<EditFile>("[[edit]]\nparts = [0]\nmove = [1, 2, 3]\n").is_err(),
+            "unknown keys are refused"
+        );
     }
 }

@@ -51,7 +51,11 @@ impl Regions {
     pub fn mean(items: &[Regions]) -> Regions {
         let m = |f: fn(&Regions) -> f64| {
             let v: Vec<f64> = items.iter().map(f).filter(|x| x.is_finite()).collect();
-            if v.is_empty() { f64::NAN } else { v.iter().sum::<f64>() / v.len() as f64 }
+            if v.is_empty() {
+                f64::NAN
+            } else {
+                v.iter().sum::<f64>() / v.len() as f64
+            }
         };
         Regions { joint: m(|r| r.joint), non_joint: m(|r| r.non_joint), all: m(|r| r.all) }
     }
@@ -122,7 +126,18 @@ impl EvalOptions {
 
 impl Default for EvalOptions {
     fn default() -> Self {
-        Self { resolution: 128, truth_resolution: 128, volume_points: 100_000, sdf_non_joint: 25_000, sdf_joint: 5_000, surface_points: 120_000, chamfer_non_joint: 30_000, chamfer_joint: 10_000, emd_points: 1024, seed: 0 }
+        Self {
+            resolution: 128,
+            truth_resolution: 128,
+            volume_points: 100_000,
+            sdf_non_joint: 25_000,
+            sdf_joint: 5_000,
+            surface_points: 120_000,
+            chamfer_non_joint: 30_000,
+            chamfer_joint: 10_000,
+            emd_points: 1024,
+            seed: 0,
+        }
     }
 }
 
@@ -130,26 +145,63 @@ impl Default for EvalOptions {
 /// each applicable when the shape has the parts it names.
 pub fn generator_edits(category: &str) -> Vec<(&'static str, EditFile)> {
     let e = |parts: &[&str], f: &dyn Fn(&mut Edit)| {
-        let mut edit = Edit { parts: parts.iter().map(|p| PartRef::Name(p.to_string())).collect(), ..Default::default() };
+        let mut edit =
+            Edit { parts: parts.iter().map(|p| PartRef::Name(p.to_string())).collect(), ..Default::default() };
         f(&mut edit);
         edit
     };
     let file = |edits: Vec<Edit>| EditFile { edits };
     match category {
         "chair" => vec![
-            ("longer legs", file(vec![e(&["leg"], &|x| { x.scale = Some([1.0, 1.3, 1.0]); x.pivot = Pivot::Named("top".into()); })])),
-            ("taller back", file(vec![e(&["chair_back"], &|x| { x.scale = Some([1.0, 1.25, 1.0]); x.pivot = Pivot::Named("bottom".into()); })])),
+            (
+                "longer legs",
+                file(vec![e(&["leg"], &|x| {
+                    x.scale = Some([1.0, 1.3, 1.0]);
+                    x.pivot = Pivot::Named("top".into());
+                })]),
+            ),
+            (
+                "taller back",
+                file(vec![e(&["chair_back"], &|x| {
+                    x.scale = Some([1.0, 1.25, 1.0]);
+                    x.pivot = Pivot::Named("bottom".into());
+                })]),
+            ),
             ("wider seat and back", file(vec![e(&["chair_seat", "chair_back"], &|x| x.scale = Some([1.2, 1.0, 1.0]))])),
             ("back raised", file(vec![e(&["chair_back"], &|x| x.translate = Some([0.0, 0.08, 0.0]))])),
         ],
         "table" => vec![
-            ("longer legs", file(vec![e(&["leg"], &|x| { x.scale = Some([1.0, 1.3, 1.0]); x.pivot = Pivot::Named("top".into()); })])),
+            (
+                "longer legs",
+                file(vec![e(&["leg"], &|x| {
+                    x.scale = Some([1.0, 1.3, 1.0]);
+                    x.pivot = Pivot::Named("top".into());
+                })]),
+            ),
             ("wider top", file(vec![e(&["table_top"], &|x| x.scale = Some([1.25, 1.0, 1.15]))])),
-            ("taller sides", file(vec![e(&["vertical_side_panel"], &|x| { x.scale = Some([1.0, 1.25, 1.0]); x.pivot = Pivot::Named("top".into()); })])),
-            ("thicker top", file(vec![e(&["table_top"], &|x| { x.scale = Some([1.0, 1.6, 1.0]); x.pivot = Pivot::Named("bottom".into()); })])),
+            (
+                "taller sides",
+                file(vec![e(&["vertical_side_panel"], &|x| {
+                    x.scale = Some([1.0, 1.25, 1.0]);
+                    x.pivot = Pivot::Named("top".into());
+                })]),
+            ),
+            (
+                "thicker top",
+                file(vec![e(&["table_top"], &|x| {
+                    x.scale = Some([1.0, 1.6, 1.0]);
+                    x.pivot = Pivot::Named("bottom".into());
+                })]),
+            ),
         ],
         "lamp" => vec![
-            ("taller pole", file(vec![e(&["lamp_body"], &|x| { x.scale = Some([1.0, 1.3, 1.0]); x.pivot = Pivot::Named("bottom".into()); })])),
+            (
+                "taller pole",
+                file(vec![e(&["lamp_body"], &|x| {
+                    x.scale = Some([1.0, 1.3, 1.0]);
+                    x.pivot = Pivot::Named("bottom".into());
+                })]),
+            ),
             ("bigger shade", file(vec![e(&["lamp_unit"], &|x| x.scale = Some([1.25, 1.25, 1.25]))])),
         ],
         _ => Vec::new(),
@@ -161,7 +213,9 @@ pub fn generator_edits(category: &str) -> Vec<(&'static str, EditFile)> {
 pub fn pick_edit(category: &str, names: &[String], k: usize) -> Option<(&'static str, EditFile)> {
     let applicable: Vec<_> = generator_edits(category)
         .into_iter()
-        .filter(|(_, f)| f.edits.iter().all(|e| e.parts.iter().all(|p| matches!(p, PartRef::Name(n) if names.contains(n)))))
+        .filter(|(_, f)| {
+            f.edits.iter().all(|e| e.parts.iter().all(|p| matches!(p, PartRef::Name(n) if names.contains(n))))
+        })
         .collect();
     if applicable.is_empty() {
         return None;
@@ -218,7 +272,8 @@ impl Truth {
         let surface = neuform_data::synth::labelled_surface(shape, resolution);
         let eval = shape.evaluator();
         let uniform = points / 8;
-        let mut pts: Vec<DVec3> = (0..uniform).map(|_| uniform_in_box(DVec3::splat(-1.0), DVec3::splat(1.0), rng)).collect();
+        let mut pts: Vec<DVec3> =
+            (0..uniform).map(|_| uniform_in_box(DVec3::splat(-1.0), DVec3::splat(1.0), rng)).collect();
         for s in sample_surface(&surface, points - uniform, rng) {
             pts.push(s.point + DVec3::new(standard_normal(rng), standard_normal(rng), standard_normal(rng)) * 0.05);
         }
@@ -250,13 +305,21 @@ impl Truth {
 /// Scores `variants` of a composition against `truth`, split into regions
 /// by `mask` (the composition's own field, except in ablations of the field,
 /// which must be split as the others are).
-pub fn score(comp: &Composition, mask: &crate::BlendingField, truth: &Truth, variants: &[Variant], options: &EvalOptions, rng: &mut ChaCha8Rng) -> Result<Vec<VariantScores>, String> {
+pub fn score(
+    comp: &Composition,
+    mask: &crate::BlendingField,
+    truth: &Truth,
+    variants: &[Variant],
+    options: &EvalOptions,
+    rng: &mut ChaCha8Rng,
+) -> Result<Vec<VariantScores>, String> {
     use rand::seq::SliceRandom;
     let points: Vec<DVec3> = truth.volume.iter().map(|v| v.0).collect();
     let truth_sdf: Vec<f64> = truth.volume.iter().map(|v| v.1).collect();
     let truth_inside: Vec<bool> = truth_sdf.iter().map(|&d| d < 0.0).collect();
     let joint: Vec<bool> = points.iter().map(|&p| mask.is_joint(p)).collect();
-    let mut truth_surface: Vec<DVec3> = sample_surface(&truth.surface, options.surface_points, rng).into_iter().map(|s| s.point).collect();
+    let mut truth_surface: Vec<DVec3> =
+        sample_surface(&truth.surface, options.surface_points, rng).into_iter().map(|s| s.point).collect();
     truth_surface.shuffle(rng);
     let truth_joint: Vec<bool> = truth_surface.iter().map(|&p| mask.is_joint(p)).collect();
     let mut out = Vec::new();
@@ -264,21 +327,31 @@ pub fn score(comp: &Composition, mask: &crate::BlendingField, truth: &Truth, var
         let start = std::time::Instant::now();
         let logits: Vec<f64> = points.chunks(16384).flat_map(|c| comp.logits(c, v)).collect();
         let inside: Vec<bool> = logits.iter().map(|&l| l > 0.0).collect();
-        let region_iou = |want: bool| iou(&split(&inside, &joint, want, usize::MAX), &split(&truth_inside, &joint, want, usize::MAX));
+        let region_iou = |want: bool| {
+            iou(&split(&inside, &joint, want, usize::MAX), &split(&truth_inside, &joint, want, usize::MAX))
+        };
         tracing::debug!("{}: logits {:.1} s", v.name(), start.elapsed().as_secs_f64());
         let (mesh, _) = output::extract(&comp.field(v), comp.extent(), options.resolution);
         tracing::debug!("{}: mesh {:.1} s", v.name(), start.elapsed().as_secs_f64());
-        let mut surface: Vec<DVec3> = sample_surface(&mesh, options.surface_points, rng).into_iter().map(|s| s.point).collect();
+        let mut surface: Vec<DVec3> =
+            sample_surface(&mesh, options.surface_points, rng).into_iter().map(|s| s.point).collect();
         surface.shuffle(rng);
         let surface_joint: Vec<bool> = surface.iter().map(|&p| mask.is_joint(p)).collect();
-        let region_cd = |want: bool, cap: usize| 100.0 * chamfer(&split(&surface, &surface_joint, want, cap), &split(&truth_surface, &truth_joint, want, cap));
+        let region_cd = |want: bool, cap: usize| {
+            100.0
+                * chamfer(&split(&surface, &surface_joint, want, cap), &split(&truth_surface, &truth_joint, want, cap))
+        };
         // EMD between equally many points of each surface in the region,
         // scaled to the paper's 1024 when a region holds fewer.
         let region_emd = |want: bool| {
             let a = split(&surface, &surface_joint, want, options.emd_points);
             let b = split(&truth_surface, &truth_joint, want, options.emd_points);
             let m = a.len().min(b.len());
-            if m == 0 { f64::NAN } else { earth_movers(&a[..m], &b[..m]).0 * options.emd_points as f64 / m as f64 }
+            if m == 0 {
+                f64::NAN
+            } else {
+                earth_movers(&a[..m], &b[..m]).0 * options.emd_points as f64 / m as f64
+            }
         };
         // Predicted signed distance: distance to the predicted surface, signed by the field.
         let distance = if mesh.faces.is_empty() { None } else { SurfaceDistance::new(&mesh).ok() };
@@ -298,7 +371,8 @@ pub fn score(comp: &Composition, mask: &crate::BlendingField, truth: &Truth, var
             100.0 * err / idx.len() as f64
         };
         let iou = Regions::new(region_iou(true), region_iou(false));
-        let chamfer_x100 = Regions::new(region_cd(true, options.chamfer_joint), region_cd(false, options.chamfer_non_joint));
+        let chamfer_x100 =
+            Regions::new(region_cd(true, options.chamfer_joint), region_cd(false, options.chamfer_non_joint));
         tracing::debug!("{}: chamfer {:.1} s", v.name(), start.elapsed().as_secs_f64());
         let emd = Regions::new(region_emd(true), region_emd(false));
         tracing::debug!("{}: emd {:.1} s", v.name(), start.elapsed().as_secs_f64());
@@ -326,13 +400,20 @@ fn case(comp: &Composition, truth: &Truth, id: &str, label: &str, variants: Vec<
         shape: id.into(),
         edit: label.into(),
         changed_parts: comp.changed().iter().map(|&i| format!("{i} {}", comp.names[i])).collect(),
-        joint_fraction: truth.volume.iter().filter(|v| comp.field.is_joint(v.0)).count() as f64 / truth.volume.len().max(1) as f64,
+        joint_fraction: truth.volume.iter().filter(|v| comp.field.is_joint(v.0)).count() as f64
+            / truth.volume.len().max(1) as f64,
         variants,
     }
 }
 
 /// Scores the reconstruction of a prepared shape (the paper's Table 1 protocol).
-pub fn score_reconstruction(general: &LoadedModel, overfit: &Overfitted, prepared: &PreparedShape, variants: &[Variant], options: &EvalOptions) -> Result<CaseScores, String> {
+pub fn score_reconstruction(
+    general: &LoadedModel,
+    overfit: &Overfitted,
+    prepared: &PreparedShape,
+    variants: &[Variant],
+    options: &EvalOptions,
+) -> Result<CaseScores, String> {
     overfit.check_shape(&prepared.id, &prepared.cuboids)?;
     let comp = Composition::unedited(general, overfit, Policy::All)?;
     let mut rng = case_rng(options, &prepared.id);
@@ -343,15 +424,34 @@ pub fn score_reconstruction(general: &LoadedModel, overfit: &Overfitted, prepare
 
 /// Scores one edit of one procedural shape against its exact edited truth.
 #[allow(clippy::too_many_arguments)]
-pub fn score_edit(general: &LoadedModel, overfit: &Overfitted, prepared: &PreparedShape, procedural: &ProceduralShape, label: &str, edit: &EditFile, variants: &[Variant], options: &EvalOptions) -> Result<CaseScores, String> {
+pub fn score_edit(
+    general: &LoadedModel,
+    overfit: &Overfitted,
+    prepared: &PreparedShape,
+    procedural: &ProceduralShape,
+    label: &str,
+    edit: &EditFile,
+    variants: &[Variant],
+    options: &EvalOptions,
+) -> Result<CaseScores, String> {
     overfit.check_shape(&prepared.id, &prepared.cuboids)?;
     if procedural.parts.len() != prepared.cuboids.len() {
-        return Err(format!("{}: {} generator parts but {} prepared parts", prepared.id, procedural.parts.len(), prepared.cuboids.len()));
+        return Err(format!(
+            "{}: {} generator parts but {} prepared parts",
+            prepared.id,
+            procedural.parts.len(),
+            prepared.cuboids.len()
+        ));
     }
     let (comp, edited) = Composition::edit(general, overfit, edit, Policy::All)?;
     let mut rng = case_rng(options, &prepared.id);
     let start = std::time::Instant::now();
-    let truth = Truth::procedural(&edited_truth(procedural, prepared, &edited.maps), options.truth_resolution, options.volume_points, &mut rng);
+    let truth = Truth::procedural(
+        &edited_truth(procedural, prepared, &edited.maps),
+        options.truth_resolution,
+        options.volume_points,
+        &mut rng,
+    );
     tracing::debug!("{}: truth {:.1} s", prepared.id, start.elapsed().as_secs_f64());
     let scores = score(&comp, &comp.field, &truth, variants, options, &mut rng)?;
     Ok(case(&comp, &truth, &prepared.id, label, scores))
@@ -372,7 +472,14 @@ pub fn edited_target(p: &PreparedShape, edited: &EditedParts) -> PreparedShape {
         for q in pts.iter_mut() {
             let g = DVec3::new(q[3] as f64, q[4] as f64, q[5] as f64) / s;
             let g = g.normalize_or_zero();
-            *q = [(q[0] as f64 * s.x) as f32, (q[1] as f64 * s.y) as f32, (q[2] as f64 * s.z) as f32, g.x as f32, g.y as f32, g.z as f32];
+            *q = [
+                (q[0] as f64 * s.x) as f32,
+                (q[1] as f64 * s.y) as f32,
+                (q[2] as f64 * s.z) as f32,
+                g.x as f32,
+                g.y as f32,
+                g.z as f32,
+            ];
         }
     }
     let field = crate::BlendingField::unedited(&edited.cuboids, Policy::All, neuform_geometry::kernel::RHO);
@@ -380,7 +487,9 @@ pub fn edited_target(p: &PreparedShape, edited: &EditedParts) -> PreparedShape {
         let mut moved = neuform_data::prepare::Queries::default();
         for ((x, &d), &o) in q.points.iter().zip(&q.sdf).zip(&q.occupancy) {
             let x = DVec3::new(x[0] as f64, x[1] as f64, x[2] as f64);
-            let nearest = (0..p.cuboids.len()).min_by(|&a, &b| p.cuboids[a].signed_distance(x).total_cmp(&p.cuboids[b].signed_distance(x))).unwrap_or(0);
+            let nearest = (0..p.cuboids.len())
+                .min_by(|&a, &b| p.cuboids[a].signed_distance(x).total_cmp(&p.cuboids[b].signed_distance(x)))
+                .unwrap_or(0);
             let y = edited.maps[nearest].transform_point3(x);
             if field.is_joint(y) {
                 continue;
@@ -399,10 +508,26 @@ pub fn edited_target(p: &PreparedShape, edited: &EditedParts) -> PreparedShape {
 /// Scores the inverse protocol: `overfit` was made on [`edited_target`];
 /// the edit is undone (every part back to its original cuboid) and the
 /// result compared with the original prepared shape.
-pub fn score_undo(general: &LoadedModel, overfit: &Overfitted, original: &PreparedShape, edited: &EditedParts, label: &str, variants: &[Variant], options: &EvalOptions) -> Result<CaseScores, String> {
+pub fn score_undo(
+    general: &LoadedModel,
+    overfit: &Overfitted,
+    original: &PreparedShape,
+    edited: &EditedParts,
+    label: &str,
+    variants: &[Variant],
+    options: &EvalOptions,
+) -> Result<CaseScores, String> {
     overfit.check_shape(&original.id, &edited.cuboids)?;
     let n = original.cuboids.len();
-    let comp = Composition::new(general, vec![overfit], (0..n).map(|j| (0, j)).collect(), original.cuboids.clone(), (0..n).map(Some).collect(), edited.changed.clone(), Policy::All)?;
+    let comp = Composition::new(
+        general,
+        vec![overfit],
+        (0..n).map(|j| (0, j)).collect(),
+        original.cuboids.clone(),
+        (0..n).map(Some).collect(),
+        edited.changed.clone(),
+        Policy::All,
+    )?;
     let mut rng = case_rng(options, &original.id);
     let truth = Truth::prepared(original, options.volume_points, &mut rng);
     let scores = score(&comp, &comp.field, &truth, variants, options, &mut rng)?;
@@ -410,6 +535,11 @@ pub fn score_undo(general: &LoadedModel, overfit: &Overfitted, original: &Prepar
 }
 
 /// A mesh's surface for pictures of a case: the true edited shape.
-pub fn truth_mesh(procedural: &ProceduralShape, prepared: &PreparedShape, maps: &[DAffine3], resolution: usize) -> TriMesh {
+pub fn truth_mesh(
+    procedural: &ProceduralShape,
+    prepared: &PreparedShape,
+    maps: &[DAffine3],
+    resolution: usize,
+) -> TriMesh {
     neuform_data::synth::labelled_surface(&edited_truth(procedural, prepared, maps), resolution)
 }

@@ -45,7 +45,12 @@ pub fn extract_preview(field: &dyn BatchField, extent: f64, resolution: usize) -
     extract_with(field, extent, resolution, None)
 }
 
-fn extract_with(field: &dyn BatchField, extent: f64, resolution: usize, slope: Option<f64>) -> (TriMesh, ExtractionStats) {
+fn extract_with(
+    field: &dyn BatchField,
+    extent: f64,
+    resolution: usize,
+    slope: Option<f64>,
+) -> (TriMesh, ExtractionStats) {
     let cells = ((resolution as f64) * extent / NORMALISED_EXTENT / 4.0 - 1e-9).ceil().max(2.0) as usize * 4;
     let grid = Grid::cube(extent, cells);
     extract_hierarchical(field, grid, 0.0, Hierarchy { coarse_resolution: cells / 4, dilation: 1, lipschitz: slope })
@@ -53,7 +58,12 @@ fn extract_with(field: &dyn BatchField, extent: f64, resolution: usize, slope: O
 
 /// The index of the cuboid nearest to `x` (by signed distance): the part a point belongs to.
 pub fn nearest_cuboid(cuboids: &[Cuboid], x: DVec3) -> u32 {
-    cuboids.iter().enumerate().map(|(i, b)| (i, b.signed_distance(x))).fold((0, f64::INFINITY), |a, b| if b.1 < a.1 { b } else { a }).0 as u32
+    cuboids
+        .iter()
+        .enumerate()
+        .map(|(i, b)| (i, b.signed_distance(x)))
+        .fold((0, f64::INFINITY), |a, b| if b.1 < a.1 { b } else { a })
+        .0 as u32
 }
 
 /// Labels each face with its nearest cuboid (how parts are defined).
@@ -136,7 +146,8 @@ pub fn lambda_slices(composition: &Composition, variant: Variant, center: DVec3,
             for (k, p) in points.iter().enumerate() {
                 let (x, y) = (k % size, k / size);
                 let mut c = heat_color(composition.lambda(*p));
-                let edge = (x + 1 < size && inside[k] != inside[k + 1]) || (y + 1 < size && inside[k] != inside[k + size]);
+                let edge =
+                    (x + 1 < size && inside[k] != inside[k + 1]) || (y + 1 < size && inside[k] != inside[k + size]);
                 if edge {
                     c = [0, 0, 0];
                 } else if inside[k] {

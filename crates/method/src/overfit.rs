@@ -50,7 +50,16 @@ pub struct OverfitOptions {
 
 impl Default for OverfitOptions {
     fn default() -> Self {
-        Self { steps: 400, learning_rate: 5e-4, final_learning_rate_fraction: 0.1, query_points: 4096, uniform_fraction: 0.125, joint_threshold: 0.5, nearest_weights: NearestWeights::Kernel, seed: 0 }
+        Self {
+            steps: 400,
+            learning_rate: 5e-4,
+            final_learning_rate_fraction: 0.1,
+            query_points: 4096,
+            uniform_fraction: 0.125,
+            joint_threshold: 0.5,
+            nearest_weights: NearestWeights::Kernel,
+            seed: 0,
+        }
     }
 }
 
@@ -100,7 +109,13 @@ pub struct OverfitTarget<'a> {
 
 impl<'a> OverfitTarget<'a> {
     pub fn from_prepared(p: &'a PreparedShape, device: tch::Device) -> Self {
-        Self { id: &p.id, category: &p.category, names: &p.part_names, cuboids: &p.cuboids, shape: TrainShape::new(p, device) }
+        Self {
+            id: &p.id,
+            category: &p.category,
+            names: &p.part_names,
+            cuboids: &p.cuboids,
+            shape: TrainShape::new(p, device),
+        }
     }
 }
 
@@ -137,9 +152,18 @@ pub fn annealed_weights(signed_distance: &Tensor, rho: f64, t: f64, mode: Neares
 /// an unchanged copy of `general` as its networks, so that every variant
 /// shows the generalizable network. What an interactive editor shows while
 /// the shape is being overfitted. Its record says 0 steps.
-pub fn untrained(general: &LoadedModel, target: &OverfitTarget, options: &OverfitOptions) -> Result<Overfitted, String> {
+pub fn untrained(
+    general: &LoadedModel,
+    target: &OverfitTarget,
+    options: &OverfitOptions,
+) -> Result<Overfitted, String> {
     if target.cuboids.len() > general.config.model.max_parts {
-        return Err(format!("shape {} has {} parts; the model supports {}", target.id, target.cuboids.len(), general.config.model.max_parts));
+        return Err(format!(
+            "shape {} has {} parts; the model supports {}",
+            target.id,
+            target.cuboids.len(),
+            general.config.model.max_parts
+        ));
     }
     let (features, latents) = frozen_latents(general, target);
     let (vs, net) = copy_of(general)?;
@@ -173,7 +197,12 @@ fn frozen_latents(general: &LoadedModel, target: &OverfitTarget) -> (Tensor, Ten
 
 /// Overfits copies of `general`'s f^x and f^o to `target`. `on_step` sees
 /// (step, loss) after each step.
-pub fn overfit(general: &LoadedModel, target: &OverfitTarget, options: &OverfitOptions, mut on_step: impl FnMut(usize, f64)) -> Result<Overfitted, String> {
+pub fn overfit(
+    general: &LoadedModel,
+    target: &OverfitTarget,
+    options: &OverfitOptions,
+    mut on_step: impl FnMut(usize, f64),
+) -> Result<Overfitted, String> {
     if options.steps == 0 || options.query_points == 0 || !(options.learning_rate > 0.0) {
         return Err("overfitting needs steps > 0, query points > 0 and a positive learning rate".into());
     }
@@ -211,7 +240,9 @@ pub fn overfit(general: &LoadedModel, target: &OverfitTarget, options: &OverfitO
     for step in 0..options.steps {
         let t = if options.steps > 1 { step as f64 / (options.steps - 1) as f64 } else { 1.0 };
         let lr = options.learning_rate * options.final_learning_rate_fraction.powf(t);
-        let pick = |n: i64, k: usize, rng: &mut ChaCha8Rng| Tensor::from_slice(&(0..k).map(|_| rng.random_range(0..n)).collect::<Vec<i64>>()).to(uniform.device());
+        let pick = |n: i64, k: usize, rng: &mut ChaCha8Rng| {
+            Tensor::from_slice(&(0..k).map(|_| rng.random_range(0..n)).collect::<Vec<i64>>()).to(uniform.device())
+        };
         let iu = pick(uniform.size()[0], nu, &mut rng);
         let inn = pick(near.size()[0], nn_, &mut rng);
         let x = Tensor::cat(&[uniform.index_select(0, &iu), near.index_select(0, &inn)], 0);
@@ -220,7 +251,12 @@ pub fn overfit(general: &LoadedModel, target: &OverfitTarget, options: &OverfitO
         let ctx = net.context_from_latents(latents.shallow_clone(), &s.cuboids);
         let local = ctx.frames.local(&x);
         let w = annealed_weights(&ctx.frames.signed_distance(&local), rho, t, options.nearest_weights);
-        let loss = net.logits_with_weights(&ctx, &local, &w).binary_cross_entropy_with_logits::<Tensor>(&y, None, None, tch::Reduction::Mean);
+        let loss = net.logits_with_weights(&ctx, &local, &w).binary_cross_entropy_with_logits::<Tensor>(
+            &y,
+            None,
+            None,
+            tch::Reduction::Mean,
+        );
         let value = loss.double_value(&[]);
         if !value.is_finite() {
             return Err(format!("shape {}: the overfitting loss became {value} at step {step}", target.id));
@@ -269,9 +305,16 @@ impl Overfitted {
         named.sort_by(|a, b| a.0.cmp(&b.0));
         let views: Vec<(String, safetensors::tensor::TensorView)> = named
             .iter()
-            .map(|(n, (shape, data))| (n.clone(), safetensors::tensor::TensorView::new(safetensors::Dtype::F32, shape.clone(), data).expect("shape matches data")))
+            .map(|(n, (shape, data))| {
+                (
+                    n.clone(),
+                    safetensors::tensor::TensorView::new(safetensors::Dtype::F32, shape.clone(), data)
+                        .expect("shape matches data"),
+                )
+            })
             .collect();
-        let meta: HashMap<String, String> = [("neuform_overfit".to_string(), serde_json::to_string(&self.record).unwrap())].into();
+        let meta: HashMap<String, String> =
+            [("neuform_overfit".to_string(), serde_json::to_string(&self.record).unwrap())].into();
         let bytes = safetensors::serialize(views, Some(meta)).map_err(|e| format!("{}: {e}", path.display()))?;
         neuform_geometry::write_atomic(path, &bytes).map_err(|e| e.to_string())
     }
@@ -281,12 +324,20 @@ impl Overfitted {
     pub fn load(path: &Path, general: &LoadedModel) -> Result<Self, String> {
         let bad = |m: String| format!("{}: {m}", path.display());
         let bytes = std::fs::read(path).map_err(|e| bad(e.to_string()))?;
-        let st = safetensors::SafeTensors::deserialize(&bytes).map_err(|e| bad(format!("not an overfitted file: {e}")))?;
+        let st =
+            safetensors::SafeTensors::deserialize(&bytes).map_err(|e| bad(format!("not an overfitted file: {e}")))?;
         let (_, header) = safetensors::SafeTensors::read_metadata(&bytes).map_err(|e| bad(e.to_string()))?;
-        let text = header.metadata().as_ref().and_then(|m| m.get("neuform_overfit")).ok_or_else(|| bad("not an overfitted file (no neuform_overfit record)".into()))?;
+        let text = header
+            .metadata()
+            .as_ref()
+            .and_then(|m| m.get("neuform_overfit"))
+            .ok_or_else(|| bad("not an overfitted file (no neuform_overfit record)".into()))?;
         let record: OverfitRecord = serde_json::from_str(text).map_err(|e| bad(format!("unreadable record: {e}")))?;
         if record.format_version != FORMAT_VERSION {
-            return Err(bad(format!("format version {}, this build reads {FORMAT_VERSION}: overfit again", record.format_version)));
+            return Err(bad(format!(
+                "format version {}, this build reads {FORMAT_VERSION}: overfit again",
+                record.format_version
+            )));
         }
         if record.model_hash != general.hash {
             return Err(bad(format!(
@@ -302,7 +353,8 @@ impl Overfitted {
             if t.dtype() != safetensors::Dtype::F32 {
                 return Err(bad(format!("{name} is {:?}, not F32", t.dtype())));
             }
-            let values: Vec<f32> = t.data().chunks_exact(4).map(|c| f32::from_le_bytes([c[0], c[1], c[2], c[3]])).collect();
+            let values: Vec<f32> =
+                t.data().chunks_exact(4).map(|c| f32::from_le_bytes([c[0], c[1], c[2], c[3]])).collect();
             let shape: Vec<i64> = t.shape().iter().map(|&d| d as i64).collect();
             Ok(Tensor::from_slice(&values).view(shape.as_slice()).to(general.vs.device()))
         };
@@ -320,14 +372,22 @@ impl Overfitted {
             Ok(())
         })?;
         if st.len() != expected + 2 {
-            return Err(bad(format!("{} tensors where {} were expected: a file from another model?", st.len(), expected + 2)));
+            return Err(bad(format!(
+                "{} tensors where {} were expected: a file from another model?",
+                st.len(),
+                expected + 2
+            )));
         }
         let n = record.frozen_cuboids.len() as i64;
         let d = general.config.model.width;
         let features = read("frozen.features")?;
         let latents = read("frozen.latents")?;
         if features.size() != [n, d] || latents.size() != [n, d] || record.part_names.len() as i64 != n {
-            return Err(bad(format!("the frozen part set is inconsistent ({n} cuboids, features {:?}, latents {:?})", features.size(), latents.size())));
+            return Err(bad(format!(
+                "the frozen part set is inconsistent ({n} cuboids, features {:?}, latents {:?})",
+                features.size(),
+                latents.size()
+            )));
         }
         Ok(Self { vs, net, features, latents, record })
     }
@@ -336,11 +396,17 @@ impl Overfitted {
     /// part count and every cuboid must match.
     pub fn check_shape(&self, id: &str, cuboids: &[Cuboid]) -> Result<(), String> {
         let mine = self.cuboids();
-        let same = mine.len() == cuboids.len() && mine.iter().zip(cuboids).all(|(a, b)| a.code().iter().zip(b.code()).all(|(x, y)| (x - y).abs() < 1e-5));
+        let same = mine.len() == cuboids.len()
+            && mine.iter().zip(cuboids).all(|(a, b)| a.code().iter().zip(b.code()).all(|(x, y)| (x - y).abs() < 1e-5));
         if same {
             Ok(())
         } else {
-            Err(format!("the overfitted file was made from shape {} ({} parts), not from {id} ({} parts, or other cuboids)", self.record.shape_id, mine.len(), cuboids.len()))
+            Err(format!(
+                "the overfitted file was made from shape {} ({} parts), not from {id} ({} parts, or other cuboids)",
+                self.record.shape_id,
+                mine.len(),
+                cuboids.len()
+            ))
         }
     }
 }
@@ -349,7 +415,12 @@ impl Overfitted {
 pub fn read_record(path: &Path) -> Result<OverfitRecord, String> {
     let bad = |m: String| format!("{}: {m}", path.display());
     let bytes = std::fs::read(path).map_err(|e| bad(e.to_string()))?;
-    let (_, header) = safetensors::SafeTensors::read_metadata(&bytes).map_err(|e| bad(format!("not an overfitted file: {e}")))?;
-    let text = header.metadata().as_ref().and_then(|m| m.get("neuform_overfit")).ok_or_else(|| bad("not an overfitted file (no neuform_overfit record)".into()))?;
+    let (_, header) =
+        safetensors::SafeTensors::read_metadata(&bytes).map_err(|e| bad(format!("not an overfitted file: {e}")))?;
+    let text = header
+        .metadata()
+        .as_ref()
+        .and_then(|m| m.get("neuform_overfit"))
+        .ok_or_else(|| bad("not an overfitted file (no neuform_overfit record)".into()))?;
     serde_json::from_str(text).map_err(|e| bad(format!("unreadable record: {e}")))
 }

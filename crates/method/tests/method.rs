@@ -14,7 +14,18 @@ use tch::{nn, Device};
 
 fn tiny_model(dir: &Path, seed: i64) -> LoadedModel {
     let config = Config {
-        model: ModelConfig { width: 32, encoder_layers: vec![16, 32], mixing_blocks: 1, query_blocks: 2, heads: 4, ffn_ratio: 2, occupancy_hidden: 32, positional_w0: 10.0, rho: 0.35, max_parts: 16 },
+        model: ModelConfig {
+            width: 32,
+            encoder_layers: vec![16, 32],
+            mixing_blocks: 1,
+            query_blocks: 2,
+            heads: 4,
+            ffn_ratio: 2,
+            occupancy_hidden: 32,
+            positional_w0: 10.0,
+            rho: 0.35,
+            max_parts: 16,
+        },
         train: TrainConfig::default(),
     };
     tch::manual_seed(seed);
@@ -33,7 +44,13 @@ fn tiny_model(dir: &Path, seed: i64) -> LoadedModel {
 fn chair(dir: &Path, seed: u64) -> PreparedShape {
     let shape_dir = neuform_data::synth::synth_shape("chair", seed, dir, 40).unwrap();
     let shape = neuform_data::partnet::read_shape(&shape_dir).unwrap();
-    let options = PrepareOptions { part_points: 300, uniform_points: 4000, near_points: 4000, surface_resolution: 48, ..Default::default() };
+    let options = PrepareOptions {
+        part_points: 300,
+        uniform_points: 4000,
+        near_points: 4000,
+        surface_resolution: 48,
+        ..Default::default()
+    };
     prepare_shape(&shape, &options).unwrap()
 }
 
@@ -73,7 +90,10 @@ fn overfitting_fits_the_shape_and_its_file_round_trips_and_refuses_mismatches() 
     let back = Overfitted::load(&path, &general).unwrap();
     assert_eq!(back.record, o.record);
     let points = grid_points();
-    let (a, b) = (Composition::unedited(&general, &o, Policy::All).unwrap(), Composition::unedited(&general, &back, Policy::All).unwrap());
+    let (a, b) = (
+        Composition::unedited(&general, &o, Policy::All).unwrap(),
+        Composition::unedited(&general, &back, Policy::All).unwrap(),
+    );
     for v in [Variant::Overfitted, Variant::NeuForm(BlendMode::Parameters)] {
         assert_eq!(a.logits(&points, v), b.logits(&points, v), "{v:?} after a round trip");
     }
@@ -84,7 +104,10 @@ fn overfitting_fits_the_shape_and_its_file_round_trips_and_refuses_mismatches() 
     let other_shape = chair(tmp.path(), 4);
     assert!(o.check_shape(&other_shape.id, &other_shape.cuboids).unwrap_err().contains("was made from shape"));
     std::fs::write(tmp.path().join("junk.safetensors"), b"not a file").unwrap();
-    assert!(Overfitted::load(&tmp.path().join("junk.safetensors"), &general).err().unwrap().contains("junk.safetensors"));
+    assert!(Overfitted::load(&tmp.path().join("junk.safetensors"), &general)
+        .err()
+        .unwrap()
+        .contains("junk.safetensors"));
     // Without ground truth outside joints nothing can be fitted.
     let none = OverfitOptions { joint_threshold: 0.0, ..quick(5) };
     assert!(overfit(&general, &target, &none, |_, _| {}).err().unwrap().contains("joint region"));
@@ -104,14 +127,25 @@ fn the_overfitted_occupancy_moves_and_stretches_with_its_cuboids() {
     let points = grid_points();
     let before = base.logits(&points, Variant::Overfitted);
     let t = DVec3::new(0.1, -0.05, 0.2);
-    let moved = EditFile { edits: vec![neuform_method::edit::Edit { parts: all.clone(), translate: Some(t.to_array()), ..Default::default() }] };
+    let moved = EditFile {
+        edits: vec![neuform_method::edit::Edit {
+            parts: all.clone(),
+            translate: Some(t.to_array()),
+            ..Default::default()
+        }],
+    };
     let (c, _) = Composition::edit(&general, &o, &moved, Policy::All).unwrap();
     let shifted: Vec<DVec3> = points.iter().map(|p| *p + t).collect();
     let after = c.logits(&shifted, Variant::Overfitted);
     let worst = before.iter().zip(&after).map(|(a, b)| (a - b).abs()).fold(0.0, f64::max);
     assert!(worst < 1e-4, "translation: worst difference {worst}");
     let scaled = EditFile {
-        edits: vec![neuform_method::edit::Edit { parts: all, scale: Some([1.3, 1.3, 1.3]), pivot: neuform_method::edit::Pivot::Point([0.0; 3]), ..Default::default() }],
+        edits: vec![neuform_method::edit::Edit {
+            parts: all,
+            scale: Some([1.3, 1.3, 1.3]),
+            pivot: neuform_method::edit::Pivot::Point([0.0; 3]),
+            ..Default::default()
+        }],
     };
     let (c, _) = Composition::edit(&general, &o, &scaled, Policy::All).unwrap();
     let stretched: Vec<DVec3> = points.iter().map(|p| *p * 1.3).collect();
@@ -135,7 +169,11 @@ fn blends_stay_between_and_mixes_use_each_parts_own_shape() {
     let points = grid_points();
     // With no edit, lambda = 0 points are the overfitted network's, lambda = 1 the generalizable one's.
     let c = Composition::unedited(&general, &oa, Policy::All).unwrap();
-    let (n, g, o) = (c.logits(&points, Variant::NeuForm(BlendMode::Parameters)), c.logits(&points, Variant::Generalizable), c.logits(&points, Variant::Overfitted));
+    let (n, g, o) = (
+        c.logits(&points, Variant::NeuForm(BlendMode::Parameters)),
+        c.logits(&points, Variant::Generalizable),
+        c.logits(&points, Variant::Overfitted),
+    );
     let (mut zeros, mut ones) = (0, 0);
     for (k, p) in points.iter().enumerate() {
         let l = c.lambda(*p);
@@ -172,6 +210,7 @@ fn blends_stay_between_and_mixes_use_each_parts_own_shape() {
     // copy of it, mapped by the placement).
     assert!(m.logits(&points, Variant::NeuForm(BlendMode::Parameters)).iter().all(|v| v.is_finite()));
     // Bad swaps are refused.
-    let bad = [Swap { donor: &ob, parts: vec![PartRef::Name("wing".into())], replace: back, placement: Placement::Donor }];
+    let bad =
+        [Swap { donor: &ob, parts: vec![PartRef::Name("wing".into())], replace: back, placement: Placement::Donor }];
     assert!(Composition::mix(&general, &oa, &bad, Policy::All).err().unwrap().contains("wing"));
 }

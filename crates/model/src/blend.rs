@@ -28,7 +28,9 @@
 //! each point uses the overfitted network of the shape its nearest part
 //! came from.
 
-use crate::network::{box_signed_distance, nearest_weights, triweight, CrossBlock, CuboidFrames, NearestWeights, NeuFormNet};
+use crate::network::{
+    box_signed_distance, nearest_weights, triweight, CrossBlock, CuboidFrames, NearestWeights, NeuFormNet,
+};
 use tch::nn::{self, Module};
 use tch::{Kind, Tensor};
 
@@ -49,7 +51,8 @@ pub enum BlendMode {
 }
 
 impl BlendMode {
-    pub const ALL: [BlendMode; 4] = [BlendMode::Parameters, BlendMode::QueryOnly, BlendMode::OccupancyOnly, BlendMode::Occupancy];
+    pub const ALL: [BlendMode; 4] =
+        [BlendMode::Parameters, BlendMode::QueryOnly, BlendMode::OccupancyOnly, BlendMode::Occupancy];
 
     pub fn name(self) -> &'static str {
         match self {
@@ -100,12 +103,27 @@ impl BlockTerms {
         let a1 = &c * gh + &ch * g;
         let a2 = &c * g;
         let cubic = |lh: &nn::Linear, l: &nn::Linear| {
-            Tensor::stack(&[no_bias(lh, &a0), no_bias(lh, &a1) + no_bias(l, &a0), no_bias(lh, &a2) + no_bias(l, &a1), no_bias(l, &a2)], 0)
+            Tensor::stack(
+                &[
+                    no_bias(lh, &a0),
+                    no_bias(lh, &a1) + no_bias(l, &a0),
+                    no_bias(lh, &a2) + no_bias(l, &a1),
+                    no_bias(l, &a2),
+                ],
+                0,
+            )
         };
         let (vh, v) = (&over.attention.v, &general.attention.v);
         let (vbh, vb) = (vh.bs.as_ref().unwrap(), v.bs.as_ref().unwrap());
-        let value_shift = Tensor::stack(&[no_bias(vh, bh) + vbh, no_bias(vh, b) + no_bias(v, bh) + vbh + vb, no_bias(v, b) + vb], 0);
-        Self { keys: cubic(&over.attention.k, &general.attention.k), values: cubic(vh, v), value_shift, variance, eps: 1e-5 }
+        let value_shift =
+            Tensor::stack(&[no_bias(vh, bh) + vbh, no_bias(vh, b) + no_bias(v, bh) + vbh + vb, no_bias(v, b) + vb], 0);
+        Self {
+            keys: cubic(&over.attention.k, &general.attention.k),
+            values: cubic(vh, v),
+            value_shift,
+            variance,
+            eps: 1e-5,
+        }
     }
 }
 
@@ -165,10 +183,25 @@ impl<'a> Blended<'a> {
     /// cuboid as it is; blended points take `(1 - lambda) x_hat + lambda x`,
     /// like every other input of the blend.
     #[allow(clippy::too_many_arguments)]
-    pub fn new(general: &'a NeuFormNet, overfits: Vec<&'a NeuFormNet>, nearest_modes: Vec<NearestWeights>, cuboids: &Tensor, general_latents: &Tensor, frozen_latents: &Tensor, sources: &[usize], stretch: &Tensor) -> Result<Self, String> {
+    pub fn new(
+        general: &'a NeuFormNet,
+        overfits: Vec<&'a NeuFormNet>,
+        nearest_modes: Vec<NearestWeights>,
+        cuboids: &Tensor,
+        general_latents: &Tensor,
+        frozen_latents: &Tensor,
+        sources: &[usize],
+        stretch: &Tensor,
+    ) -> Result<Self, String> {
         let n = cuboids.size()[0];
-        if general_latents.size()[0] != n || frozen_latents.size()[0] != n || sources.len() as i64 != n || stretch.size() != [n, 3] {
-            return Err(format!("a part set of {n} cuboids needs {n} latents of each kind, {n} sources and ({n}, 3) stretches"));
+        if general_latents.size()[0] != n
+            || frozen_latents.size()[0] != n
+            || sources.len() as i64 != n
+            || stretch.size() != [n, 3]
+        {
+            return Err(format!(
+                "a part set of {n} cuboids needs {n} latents of each kind, {n} sources and ({n}, 3) stretches"
+            ));
         }
         if nearest_modes.len() != overfits.len() {
             return Err("one nearest-weight mode per overfitted network".into());
@@ -189,7 +222,14 @@ impl<'a> Blended<'a> {
             for o in &overfits {
                 let memory_hat = o.query.memories(frozen_latents);
                 overfit_kv.push(o.query.keys_values(frozen_latents));
-                terms.push(o.query.blocks.iter().zip(&general.query.blocks).map(|(bo, bg)| BlockTerms::new(bo, bg, &memory_hat, &memory)).collect());
+                terms.push(
+                    o.query
+                        .blocks
+                        .iter()
+                        .zip(&general.query.blocks)
+                        .map(|(bo, bg)| BlockTerms::new(bo, bg, &memory_hat, &memory))
+                        .collect(),
+                );
             }
             let idx: Vec<i64> = sources.iter().map(|&s| s as i64).collect();
             Ok(Self {
@@ -268,7 +308,10 @@ impl<'a> Blended<'a> {
                 let mine = active.logical_and(&source.eq(k as i64)).logical_and(&pure_general.logical_not());
                 let idx = where_(&mine.logical_and(&pure_overfit));
                 if idx.size()[0] > 0 {
-                    add(idx.shallow_clone(), self.overfits[k].query.forward(&li_hat.index_select(0, &idx), i, &self.overfit_kv[k]));
+                    add(
+                        idx.shallow_clone(),
+                        self.overfits[k].query.forward(&li_hat.index_select(0, &idx), i, &self.overfit_kv[k]),
+                    );
                 }
                 let idx = where_(&mine.logical_and(&pure_overfit.logical_not()));
                 if idx.size()[0] > 0 {
@@ -282,7 +325,8 @@ impl<'a> Blended<'a> {
         let mut logits = Tensor::zeros([x.size()[0]], (Kind::Float, x.device()));
         let gen_idx = where_(&lambda_occupancy.ge(1.0));
         if gen_idx.size()[0] > 0 {
-            logits = logits.index_copy(0, &gen_idx, &self.general.occupancy.forward(&aggregated.index_select(0, &gen_idx)));
+            logits =
+                logits.index_copy(0, &gen_idx, &self.general.occupancy.forward(&aggregated.index_select(0, &gen_idx)));
         }
         for k in 0..self.overfits.len() {
             let mine = source.eq(k as i64).logical_and(&lambda_occupancy.lt(1.0));
@@ -332,10 +376,12 @@ impl<'a> Blended<'a> {
             let keys = t.keys.select(1, i).reshape([4 * n, heads, dh]);
             let values = t.values.select(1, i).reshape([4 * n, heads, dh]);
             let raw = Tensor::einsum("phd,mhd->phm", &[q, keys], None::<i64>).reshape([p, heads, 4, n]);
-            let scores = (raw * coef.unsqueeze(1)).sum_dim_intlist([2i64].as_slice(), false, Kind::Float) / (dh as f64).sqrt();
+            let scores =
+                (raw * coef.unsqueeze(1)).sum_dim_intlist([2i64].as_slice(), false, Kind::Float) / (dh as f64).sqrt();
             let att = scores.softmax(-1, Kind::Float); // (P, heads, n)
             let weighted = (att.unsqueeze(2) * coef.unsqueeze(1)).reshape([p, heads, 4 * n]);
-            let out = Tensor::einsum("phm,mhd->phd", &[weighted, values], None::<i64>).reshape([p, d]) + quadratic.matmul(&t.value_shift);
+            let out = Tensor::einsum("phm,mhd->phd", &[weighted, values], None::<i64>).reshape([p, d])
+                + quadratic.matmul(&t.value_shift);
             h = &h + mix_linear(&bo.attention.o, &bg.attention.o, &out, &nu, &mu);
             let hn = mix_layer_norm(&bo.ffn.norm, &bg.ffn.norm, &h, &nu, &mu);
             let a = mix_linear(&bo.ffn.a, &bg.ffn.a, &hn, &nu, &mu).gelu("none");

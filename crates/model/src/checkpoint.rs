@@ -87,16 +87,29 @@ impl Checkpoint {
     /// missing, extra or differently shaped tensor) or a corrupt one.
     pub fn load_weights(&self, vs: &mut nn::VarStore) -> Result<(), String> {
         let path = self.dir.join("model.safetensors");
-        let tensors = Tensor::read_safetensors(&path).map_err(|e| err(&path, format!("not a readable weights file: {e}")))?;
+        let tensors =
+            Tensor::read_safetensors(&path).map_err(|e| err(&path, format!("not a readable weights file: {e}")))?;
         let mut vars = vs.variables();
         if tensors.len() != vars.len() {
-            return Err(err(&path, format!("{} tensors, but the config's network has {}: a checkpoint from another config?", tensors.len(), vars.len())));
+            return Err(err(
+                &path,
+                format!(
+                    "{} tensors, but the config's network has {}: a checkpoint from another config?",
+                    tensors.len(),
+                    vars.len()
+                ),
+            ));
         }
         tch::no_grad(|| {
             for (name, t) in &tensors {
-                let v = vars.get_mut(name).ok_or_else(|| err(&path, format!("unknown tensor {name}: a checkpoint from another config?")))?;
+                let v = vars
+                    .get_mut(name)
+                    .ok_or_else(|| err(&path, format!("unknown tensor {name}: a checkpoint from another config?")))?;
                 if v.size() != t.size() {
-                    return Err(err(&path, format!("{name} has shape {:?}, the config wants {:?}", t.size(), v.size())));
+                    return Err(err(
+                        &path,
+                        format!("{name} has shape {:?}, the config wants {:?}", t.size(), v.size()),
+                    ));
                 }
                 v.copy_(t);
             }

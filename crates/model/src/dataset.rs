@@ -79,7 +79,8 @@ impl TrainShape {
         let iu = random_indices(self.uniform.size()[0] as usize, nu, rng, dev);
         let inn = random_indices(self.near.size()[0] as usize, nn, rng, dev);
         let x = Tensor::cat(&[self.uniform.index_select(0, &iu), self.near.index_select(0, &inn)], 0);
-        let y = Tensor::cat(&[self.uniform_occupancy.index_select(0, &iu), self.near_occupancy.index_select(0, &inn)], 0);
+        let y =
+            Tensor::cat(&[self.uniform_occupancy.index_select(0, &iu), self.near_occupancy.index_select(0, &inn)], 0);
         (x, y)
     }
 }
@@ -124,5 +125,9 @@ pub fn iou(logits: &Tensor, occupancy: &Tensor) -> f64 {
     let gt = occupancy.gt(0.5);
     let inter = pred.logical_and(&gt).sum(Kind::Float).double_value(&[]);
     let union = pred.logical_or(&gt).sum(Kind::Float).double_value(&[]);
-    if union > 0.0 { inter / union } else { 1.0 }
+    if union > 0.0 {
+        inter / union
+    } else {
+        1.0
+    }
 }

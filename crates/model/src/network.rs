@@ -43,7 +43,13 @@ pub(crate) struct Attention {
 impl Attention {
     fn new(p: nn::Path, d: i64, heads: i64) -> Self {
         let c = Default::default;
-        Self { q: nn::linear(&p / "q", d, d, c()), k: nn::linear(&p / "k", d, d, c()), v: nn::linear(&p / "v", d, d, c()), o: nn::linear(&p / "o", d, d, zero_init()), heads }
+        Self {
+            q: nn::linear(&p / "q", d, d, c()),
+            k: nn::linear(&p / "k", d, d, c()),
+            v: nn::linear(&p / "v", d, d, c()),
+            o: nn::linear(&p / "o", d, d, zero_init()),
+            heads,
+        }
     }
 
     /// Attention of `queries` (P, d) to one memory's keys and values (n, d),
@@ -157,7 +163,12 @@ impl QueryNetwork {
     fn new(p: nn::Path, c: &ModelConfig) -> Self {
         let d = c.width;
         // SIREN's first-layer initialisation keeps w0 * (W x) in a few periods.
-        let encode = nn::linear(&p / "encode", 3, d, nn::LinearConfig { ws_init: nn::Init::Uniform { lo: -1.0 / 3.0, up: 1.0 / 3.0 }, ..Default::default() });
+        let encode = nn::linear(
+            &p / "encode",
+            3,
+            d,
+            nn::LinearConfig { ws_init: nn::Init::Uniform { lo: -1.0 / 3.0, up: 1.0 / 3.0 }, ..Default::default() },
+        );
         Self {
             encode,
             mix: nn::linear(&p / "mix", d, d, Default::default()),
@@ -208,7 +219,10 @@ pub struct OccupancyNetwork {
 
 impl OccupancyNetwork {
     fn new(p: nn::Path, c: &ModelConfig) -> Self {
-        Self { a: nn::linear(&p / "a", c.width, c.occupancy_hidden, Default::default()), b: nn::linear(&p / "b", c.occupancy_hidden, 1, Default::default()) }
+        Self {
+            a: nn::linear(&p / "a", c.width, c.occupancy_hidden, Default::default()),
+            b: nn::linear(&p / "b", c.occupancy_hidden, 1, Default::default()),
+        }
     }
 
     /// Logits (N) of aggregated features (N, d).
@@ -288,7 +302,12 @@ pub enum NearestWeights {
 /// Nearest-part weights (N, n) from signed distances (N, n) to the cuboids
 /// the nearest part is chosen among, and to the overfitted network's own
 /// (frozen) cuboids, which the kernel is taken of.
-pub fn nearest_weights(signed_distance: &Tensor, own_signed_distance: &Tensor, rho: f64, mode: NearestWeights) -> Tensor {
+pub fn nearest_weights(
+    signed_distance: &Tensor,
+    own_signed_distance: &Tensor,
+    rho: f64,
+    mode: NearestWeights,
+) -> Tensor {
     let one_hot = signed_distance.argmin(1, false).one_hot(signed_distance.size()[1]).to_kind(Kind::Float);
     match mode {
         NearestWeights::OneHot => one_hot,
@@ -334,9 +353,16 @@ impl NeuFormNet {
             encoder_points.push(nn::linear(&enc / format!("point{k}"), input, w, Default::default()));
             input = w;
         }
-        let encoder_head = [nn::linear(&enc / "head0", input, d, Default::default()), nn::linear(&enc / "head1", d, d, Default::default())];
+        let encoder_head = [
+            nn::linear(&enc / "head0", input, d, Default::default()),
+            nn::linear(&enc / "head1", d, d, Default::default()),
+        ];
         let mix = root / "mixing";
-        let cuboid_mlp = [nn::linear(&mix / "cuboid0", 12, d, Default::default()), nn::linear(&mix / "cuboid1", d, d, Default::default()), nn::linear(&mix / "cuboid2", d, d, Default::default())];
+        let cuboid_mlp = [
+            nn::linear(&mix / "cuboid0", 12, d, Default::default()),
+            nn::linear(&mix / "cuboid1", d, d, Default::default()),
+            nn::linear(&mix / "cuboid2", d, d, Default::default()),
+        ];
         let mixing = (0..c.mixing_blocks).map(|k| SelfBlock::new(&mix / format!("block{k}"), c)).collect();
         Self {
             config: c.clone(),
@@ -366,7 +392,8 @@ impl NeuFormNet {
 
     /// `p_i = f^m(P_i | P)`: latents (n, d) from `g` (n, d) and cuboid codes (n, 12).
     pub fn mix_parts(&self, g: &Tensor, cuboids: &Tensor) -> Tensor {
-        let c = self.cuboid_mlp[2].forward(&self.cuboid_mlp[1].forward(&self.cuboid_mlp[0].forward(cuboids).relu()).relu());
+        let c =
+            self.cuboid_mlp[2].forward(&self.cuboid_mlp[1].forward(&self.cuboid_mlp[0].forward(cuboids).relu()).relu());
         let mut p = g + c;
         for b in &self.mixing {
             p = b.forward(&p);
@@ -429,5 +456,9 @@ impl NeuFormNet {
 
 /// The device to run on: CUDA when asked for and available.
 pub fn device(cuda: bool) -> Device {
-    if cuda && tch::Cuda::is_available() { Device::Cuda(0) } else { Device::Cpu }
+    if cuda && tch::Cuda::is_available() {
+        Device::Cuda(0)
+    } else {
+        Device::Cpu
+    }
 }

@@ -163,10 +163,20 @@ pub fn validation_iou(net: &NeuFormNet, shapes: &[TrainShape], points: usize) ->
 
 /// Trains (or, with `resume`, continues) into `out`. Shapes are split into
 /// training and the last `validation_shapes` for validation.
-pub fn train(shapes: Vec<TrainShape>, config: &Config, out: &Path, resume: bool, mut on_event: impl FnMut(Event)) -> Result<TrainState, String> {
+pub fn train(
+    shapes: Vec<TrainShape>,
+    config: &Config,
+    out: &Path,
+    resume: bool,
+    mut on_event: impl FnMut(Event),
+) -> Result<TrainState, String> {
     let t = &config.train;
     if shapes.len() <= t.validation_shapes {
-        return Err(format!("{} shapes: need more than the {} held out for validation", shapes.len(), t.validation_shapes));
+        return Err(format!(
+            "{} shapes: need more than the {} held out for validation",
+            shapes.len(),
+            t.validation_shapes
+        ));
     }
     if t.threads > 0 {
         tch::set_num_threads(t.threads as i32);
@@ -197,12 +207,17 @@ pub fn train(shapes: Vec<TrainShape>, config: &Config, out: &Path, resume: bool,
         while state.step_in_epoch < steps_per_epoch {
             let step_start = std::time::Instant::now();
             let k = state.step_in_epoch * batch;
-            let shapes: Vec<&TrainShape> = order[k..(k + batch).min(order.len())].iter().map(|&i| &train_set[i]).collect();
+            let shapes: Vec<&TrainShape> =
+                order[k..(k + batch).min(order.len())].iter().map(|&i| &train_set[i]).collect();
             adam.zero_grad();
             let loss = batch_loss(&net, &shapes, config, state.step);
             let value = loss.double_value(&[]);
             if !value.is_finite() {
-                return Err(format!("loss became {value} at step {}; the last good checkpoint in {} is kept", state.step, out.display()));
+                return Err(format!(
+                    "loss became {value} at step {}; the last good checkpoint in {} is kept",
+                    state.step,
+                    out.display()
+                ));
             }
             loss.backward();
             adam.step(lr);
@@ -214,8 +229,15 @@ pub fn train(shapes: Vec<TrainShape>, config: &Config, out: &Path, resume: bool,
             if state.step % 25 == 0 {
                 tracing::debug!("step {} loss {value:.4} ({pps:.0} points/s)", state.step);
             }
-            on_event(Event::Step(&StepReport { epoch: state.epoch, step: state.step, steps_per_epoch, loss: value, points_per_second: pps }));
-            let out_of_time = deadline.is_some_and(|d| state.seconds >= d) || (t.max_steps > 0 && state.step >= t.max_steps);
+            on_event(Event::Step(&StepReport {
+                epoch: state.epoch,
+                step: state.step,
+                steps_per_epoch,
+                loss: value,
+                points_per_second: pps,
+            }));
+            let out_of_time =
+                deadline.is_some_and(|d| state.seconds >= d) || (t.max_steps > 0 && state.step >= t.max_steps);
             if out_of_time || (t.checkpoint_every > 0 && state.step % t.checkpoint_every as u64 == 0) {
                 checkpoint::save(out, config, &vs, &adam, &state)?;
             }

@@ -6,9 +6,10 @@ mod common;
 use common::{random_parts, tiny};
 
 use neuform_model::blend::{BlendMode, Blended};
-use neuform_model::network::{box_signed_distance, nearest_weights, triweight, CuboidFrames, NearestWeights, NeuFormNet};
+use neuform_model::network::{
+    box_signed_distance, nearest_weights, triweight, CuboidFrames, NearestWeights, NeuFormNet,
+};
 use tch::{nn, Device, Kind, Tensor};
-
 
 /// A network whose every parameter is perturbed (zero-initialised residual
 /// outputs and unit LayerNorms would hide mistakes), and copies of it whose
@@ -43,13 +44,30 @@ fn networks(copies: usize) -> (nn::VarStore, NeuFormNet, Vec<(nn::VarStore, NeuF
 /// and f^o parameters are `(1 - l) theta_hat + l theta`, latents
 /// `(1 - l) p_bar + l p`, weights `(1 - l) w_nearest + l w_kernel`.
 #[allow(clippy::too_many_arguments)]
-fn naive(general_vs: &nn::VarStore, over_vs: &nn::VarStore, mode: NearestWeights, cuboids: &Tensor, stretch: &Tensor, gen_latents: &Tensor, frozen: &Tensor, x: &Tensor, lq: f64, lo: f64) -> f64 {
+fn naive(
+    general_vs: &nn::VarStore,
+    over_vs: &nn::VarStore,
+    mode: NearestWeights,
+    cuboids: &Tensor,
+    stretch: &Tensor,
+    gen_latents: &Tensor,
+    frozen: &Tensor,
+    x: &Tensor,
+    lq: f64,
+    lo: f64,
+) -> f64 {
     let vs = nn::VarStore::new(Device::Cpu);
     let net = NeuFormNet::new(&vs.root(), &tiny());
     let (g, o) = (general_vs.variables(), over_vs.variables());
     tch::no_grad(|| {
         for (name, mut v) in vs.variables() {
-            let l = if name.starts_with("query.") { lq } else if name.starts_with("occupancy.") { lo } else { 1.0 };
+            let l = if name.starts_with("query.") {
+                lq
+            } else if name.starts_with("occupancy.") {
+                lo
+            } else {
+                1.0
+            };
             v.copy_(&(&o[&name] * (1.0 - l) + &g[&name] * l));
         }
         let latents = frozen * (1.0 - lq) + gen_latents * lq;
@@ -70,7 +88,15 @@ fn naive(general_vs: &nn::VarStore, over_vs: &nn::VarStore, mode: NearestWeights
 fn points_and_factors(count: i64) -> (Tensor, Vec<f64>) {
     let x = Tensor::rand([count, 3], (Kind::Float, Device::Cpu)) * 1.6 - 0.8;
     // Exact 0 and 1 (fast paths) and values between.
-    let lambda: Vec<f64> = (0..count).map(|k| match k % 5 { 0 => 0.0, 1 => 1.0, 2 => 0.5, 3 => 0.13, _ => 0.91 }).collect();
+    let lambda: Vec<f64> = (0..count)
+        .map(|k| match k % 5 {
+            0 => 0.0,
+            1 => 1.0,
+            2 => 0.5,
+            3 => 0.13,
+            _ => 0.91,
+        })
+        .collect();
     (x, lambda)
 }
 
@@ -84,31 +110,50 @@ fn blended_evaluation_matches_the_interpolated_network() {
     let frozen = tch::no_grad(|| general.context(&random_parts(5, 40)).latents);
     let stretch = Tensor::rand([5, 3], (Kind::Float, Device::Cpu)) * 0.7 + 0.7;
     for nearest in [NearestWeights::Kernel, NearestWeights::OneHot] {
-    let blended = Blended::new(&general, vec![over], vec![nearest], &parts.cuboids, &gen_latents, &frozen, &[0; 5], &stretch).unwrap();
-    let (x, lambda) = points_and_factors(40);
-    let lt = Tensor::from_slice(&lambda).to_kind(Kind::Float);
-    for mode in [BlendMode::Parameters, BlendMode::QueryOnly, BlendMode::OccupancyOnly] {
-        let fast = blended.logits(&x, &lt, mode);
-        for (k, &l) in lambda.iter().enumerate() {
-            let (lq, lo) = match mode {
-                BlendMode::Parameters => (l, l),
-                BlendMode::QueryOnly => (l, 1.0),
-                _ => (1.0, l),
-            };
-            let reference = naive(&gvs, ovs, nearest, &parts.cuboids, &stretch, &gen_latents, &frozen, &x.narrow(0, k as i64, 1), lq, lo);
-            let got = fast.double_value(&[k as i64]);
-            assert!((got - reference).abs() <= 1e-5 * reference.abs().max(1.0), "{mode:?} point {k}, lambda {l}: {got} vs {reference}");
+        let blended =
+            Blended::new(&general, vec![over], vec![nearest], &parts.cuboids, &gen_latents, &frozen, &[0; 5], &stretch)
+                .unwrap();
+        let (x, lambda) = points_and_factors(40);
+        let lt = Tensor::from_slice(&lambda).to_kind(Kind::Float);
+        for mode in [BlendMode::Parameters, BlendMode::QueryOnly, BlendMode::OccupancyOnly] {
+            let fast = blended.logits(&x, &lt, mode);
+            for (k, &l) in lambda.iter().enumerate() {
+                let (lq, lo) = match mode {
+                    BlendMode::Parameters => (l, l),
+                    BlendMode::QueryOnly => (l, 1.0),
+                    _ => (1.0, l),
+                };
+                let reference = naive(
+                    &gvs,
+                    ovs,
+                    nearest,
+                    &parts.cuboids,
+                    &stretch,
+                    &gen_latents,
+                    &frozen,
+                    &x.narrow(0, k as i64, 1),
+                    lq,
+                    lo,
+                );
+                let got = fast.double_value(&[k as i64]);
+                assert!(
+                    (got - reference).abs() <= 1e-5 * reference.abs().max(1.0),
+                    "{mode:?} point {k}, lambda {l}: {got} vs {reference}"
+                );
+            }
         }
-    }
-    // Direct occupancy blending mixes the two probabilities.
-    let occ = blended.logits(&x, &lt, BlendMode::Occupancy);
-    for (k, &l) in lambda.iter().enumerate() {
-        let xk = x.narrow(0, k as i64, 1);
-        let s = |lq: f64| 1.0 / (1.0 + (-naive(&gvs, ovs, nearest, &parts.cuboids, &stretch, &gen_latents, &frozen, &xk, lq, lq)).exp());
-        let p = (1.0 - l) * s(0.0) + l * s(1.0);
-        let got = 1.0 / (1.0 + (-occ.double_value(&[k as i64])).exp());
-        assert!((got - p).abs() < 1e-5, "occupancy blend at point {k}: {got} vs {p}");
-    }
+        // Direct occupancy blending mixes the two probabilities.
+        let occ = blended.logits(&x, &lt, BlendMode::Occupancy);
+        for (k, &l) in lambda.iter().enumerate() {
+            let xk = x.narrow(0, k as i64, 1);
+            let s = |lq: f64| {
+                1.0 / (1.0
+                    + (-naive(&gvs, ovs, nearest, &parts.cuboids, &stretch, &gen_latents, &frozen, &xk, lq, lq)).exp())
+            };
+            let p = (1.0 - l) * s(0.0) + l * s(1.0);
+            let got = 1.0 / (1.0 + (-occ.double_value(&[k as i64])).exp());
+            assert!((got - p).abs() < 1e-5, "occupancy blend at point {k}: {got} vs {p}");
+        }
     }
 }
 
@@ -121,7 +166,17 @@ fn mixing_uses_the_overfitted_network_of_the_nearest_part() {
     let sources = [0, 1, 1, 0];
     let stretch = Tensor::rand([4, 3], (Kind::Float, Device::Cpu)) * 0.7 + 0.7;
     let modes = vec![NearestWeights::Kernel, NearestWeights::OneHot];
-    let blended = Blended::new(&general, overfits.iter().map(|(_, n)| n).collect(), modes.clone(), &parts.cuboids, &gen_latents, &frozen, &sources, &stretch).unwrap();
+    let blended = Blended::new(
+        &general,
+        overfits.iter().map(|(_, n)| n).collect(),
+        modes.clone(),
+        &parts.cuboids,
+        &gen_latents,
+        &frozen,
+        &sources,
+        &stretch,
+    )
+    .unwrap();
     let (x, lambda) = points_and_factors(30);
     let lt = Tensor::from_slice(&lambda).to_kind(Kind::Float);
     let fast = blended.logits(&x, &lt, BlendMode::Parameters);
@@ -129,9 +184,36 @@ fn mixing_uses_the_overfitted_network_of_the_nearest_part() {
     let nearest = frames.signed_distance(&frames.local(&x)).argmin(1, false);
     for (k, &l) in lambda.iter().enumerate() {
         let src = sources[nearest.int64_value(&[k as i64]) as usize];
-        let reference = naive(&gvs, &overfits[src].0, modes[src], &parts.cuboids, &stretch, &gen_latents, &frozen, &x.narrow(0, k as i64, 1), l, l);
+        let reference = naive(
+            &gvs,
+            &overfits[src].0,
+            modes[src],
+            &parts.cuboids,
+            &stretch,
+            &gen_latents,
+            &frozen,
+            &x.narrow(0, k as i64, 1),
+            l,
+            l,
+        );
         let got = fast.double_value(&[k as i64]);
-        assert!((got - reference).abs() <= 1e-5 * reference.abs().max(1.0), "point {k}, lambda {l}, source {src}: {got} vs {reference}");
+        assert!(
+            (got - reference).abs() <= 1e-5 * reference.abs().max(1.0),
+            "point {k}, lambda {l}, source {src}: {got} vs {reference}"
+        );
     }
-    assert!(Blended::new(&general, vec![&overfits[0].1], vec![NearestWeights::Kernel], &parts.cuboids, &gen_latents, &frozen, &sources, &stretch).is_err(), "a source without a network must be refused");
+    assert!(
+        Blended::new(
+            &general,
+            vec![&overfits[0].1],
+            vec![NearestWeights::Kernel],
+            &parts.cuboids,
+            &gen_latents,
+            &frozen,
+            &sources,
+            &stretch
+        )
+        .is_err(),
+        "a source without a network must be refused"
+    );
 }

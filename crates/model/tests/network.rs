@@ -3,8 +3,8 @@
 mod common;
 use common::{random_parts, serial, tiny};
 
-use neuform_data::prepare::{prepare_shape, PrepareOptions};
 use neuform_data::partnet::read_shape;
+use neuform_data::prepare::{prepare_shape, PrepareOptions};
 use neuform_data::synth::synth_shape;
 use neuform_model::checkpoint::{self, Checkpoint};
 use neuform_model::dataset::TrainShape;
@@ -12,7 +12,6 @@ use neuform_model::network::{NeuFormNet, PartSet};
 use neuform_model::train::{self, batch_loss, Adam};
 use neuform_model::{Config, ModelConfig, TrainConfig};
 use tch::{nn, Device, Kind, Tensor};
-
 
 fn net(seed: i64) -> (nn::VarStore, NeuFormNet) {
     tch::manual_seed(seed);
@@ -61,7 +60,8 @@ fn permuting_parts_changes_nothing() {
     let (_vs, net) = net(2);
     let parts = random_parts(6, 40);
     let perm = Tensor::from_slice(&[3i64, 0, 5, 1, 4, 2]);
-    let permuted = PartSet { cuboids: parts.cuboids.index_select(0, &perm), points: parts.points.index_select(0, &perm) };
+    let permuted =
+        PartSet { cuboids: parts.cuboids.index_select(0, &perm), points: parts.points.index_select(0, &perm) };
     let x = Tensor::rand([500, 3], (Kind::Float, Device::Cpu)) * 2.0 - 1.0;
     let a = net.logits(&net.context(&parts), &x);
     let b = net.logits(&net.context(&permuted), &x);
@@ -84,7 +84,18 @@ fn tiny_dataset(n: u64) -> Vec<TrainShape> {
 fn tiny_train_config() -> Config {
     Config {
         model: tiny(),
-        train: TrainConfig { learning_rate: 1e-3, epochs: 2, batch_shapes: 2, query_points: 512, encoder_points: 128, validation_shapes: 1, validation_points: 1000, checkpoint_every: 0, threads: 0, ..Default::default() },
+        train: TrainConfig {
+            learning_rate: 1e-3,
+            epochs: 2,
+            batch_shapes: 2,
+            query_points: 512,
+            encoder_points: 128,
+            validation_shapes: 1,
+            validation_points: 1000,
+            checkpoint_every: 0,
+            threads: 0,
+            ..Default::default()
+        },
     }
 }
 
@@ -102,7 +113,12 @@ fn one_training_step_lowers_the_loss() {
     // Adam's first step moves every weight by about the learning rate.
     adam.step(1e-4);
     let after = tch::no_grad(|| batch_loss(&net, &shapes, &config, 0));
-    assert!(after.double_value(&[]) < before.double_value(&[]), "{} -> {}", before.double_value(&[]), after.double_value(&[]));
+    assert!(
+        after.double_value(&[]) < before.double_value(&[]),
+        "{} -> {}",
+        before.double_value(&[]),
+        after.double_value(&[])
+    );
 }
 
 #[test]
@@ -146,7 +162,19 @@ fn save_load_round_trip_and_bad_checkpoints() {
 fn resume_equals_uninterrupted_training() {
     let _serial = serial();
     let data = tiny_dataset(3);
-    let clone = |d: &[TrainShape]| d.iter().map(|s| TrainShape { id: s.id.clone(), cuboids: s.cuboids.copy(), part_points: s.part_points.copy(), uniform: s.uniform.copy(), uniform_occupancy: s.uniform_occupancy.copy(), near: s.near.copy(), near_occupancy: s.near_occupancy.copy() }).collect::<Vec<_>>();
+    let clone = |d: &[TrainShape]| {
+        d.iter()
+            .map(|s| TrainShape {
+                id: s.id.clone(),
+                cuboids: s.cuboids.copy(),
+                part_points: s.part_points.copy(),
+                uniform: s.uniform.copy(),
+                uniform_occupancy: s.uniform_occupancy.copy(),
+                near: s.near.copy(),
+                near_occupancy: s.near_occupancy.copy(),
+            })
+            .collect::<Vec<_>>()
+    };
     let mut config = tiny_train_config();
     config.train.batch_shapes = 1;
     config.train.epochs = 2;

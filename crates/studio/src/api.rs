@@ -190,7 +190,9 @@ async fn shapes(State(s): Shared) -> Result<Json<Vec<GalleryEntry>>, ApiError> {
             .shapes()
             .into_iter()
             .map(|shape| {
-                let meta: Option<serde_json::Value> = std::fs::read(root.path().join(&shape).join("meta.json")).ok().and_then(|b| serde_json::from_slice(&b).ok());
+                let meta: Option<serde_json::Value> = std::fs::read(root.path().join(&shape).join("meta.json"))
+                    .ok()
+                    .and_then(|b| serde_json::from_slice(&b).ok());
                 let category = meta.and_then(|m| m["model_cat"].as_str().map(str::to_lowercase)).unwrap_or_default();
                 GalleryEntry { shape, category }
             })
@@ -212,7 +214,8 @@ async fn thumbnail(State(s): Shared, Query(q): Query<ShapeQuery>) -> Result<Resp
         let dir = root.shape_dir(&q.shape)?;
         let bad = |e: String| ApiError::unprocessable(format!("{}: {e}", q.shape));
         let hash = neuform_data::prepare::source_hash(&dir, &Default::default()).map_err(|e| bad(e.to_string()))?;
-        let path = root.cache_dir().join("thumbs").join(format!("{}-{hash:016x}.png", crate::paths::file_stem(&q.shape)));
+        let path =
+            root.cache_dir().join("thumbs").join(format!("{}-{hash:016x}.png", crate::paths::file_stem(&q.shape)));
         if let Ok(bytes) = std::fs::read(&path) {
             return Ok(bytes);
         }
@@ -240,7 +243,11 @@ struct ProceduralSpec {
 async fn procedural(State(s): Shared, body: Bytes) -> Result<Json<serde_json::Value>, ApiError> {
     let spec: ProceduralSpec = parse(&body)?;
     if !s.config.categories.contains(&spec.category) {
-        return Err(ApiError::unprocessable(format!("unknown category {:?}: expected one of {}", spec.category, s.config.categories.join(", "))));
+        return Err(ApiError::unprocessable(format!(
+            "unknown category {:?}: expected one of {}",
+            spec.category,
+            s.config.categories.join(", ")
+        )));
     }
     if spec.seed > 1_000_000_000 {
         return Err(ApiError::unprocessable(format!("seed {} is too large (at most 1000000000)", spec.seed)));
@@ -249,7 +256,8 @@ async fn procedural(State(s): Shared, body: Bytes) -> Result<Json<serde_json::Va
     let shape = blocking(move || {
         let name = neuform_data::synth::shape_name(&spec.category, spec.seed);
         if !root.path().join(&name).join("meta.json").is_file() {
-            neuform_data::synth::synth_shape(&spec.category, spec.seed, root.path(), 160).map_err(|e| ApiError::unprocessable(e.to_string()))?;
+            neuform_data::synth::synth_shape(&spec.category, spec.seed, root.path(), 160)
+                .map_err(|e| ApiError::unprocessable(e.to_string()))?;
         }
         Ok(name)
     })
@@ -327,7 +335,11 @@ fn check_composition(s: &AppState, c: &CompositionSpec) -> Result<(), ApiError> 
         s.root.shape_dir(&w.donor)?;
     }
     if c.edits.len() > 1000 || c.swaps.len() > 16 {
-        return Err(ApiError::unprocessable(format!("{} edits and {} swaps: at most 1000 and 16", c.edits.len(), c.swaps.len())));
+        return Err(ApiError::unprocessable(format!(
+            "{} edits and {} swaps: at most 1000 and 16",
+            c.edits.len(),
+            c.swaps.len()
+        )));
     }
     Ok(())
 }
@@ -345,9 +357,17 @@ async fn file(State(s): Shared, Query(q): Query<FileQuery>) -> Result<Response, 
     }
     let bytes = tokio::fs::read(&path).await.map_err(|e| ApiError::internal(e.to_string()))?;
     let name = path.file_name().map(|n| n.to_string_lossy().into_owned()).unwrap_or_default();
-    let safe: String = name.chars().map(|c| if c.is_ascii_alphanumeric() || "-_.".contains(c) { c } else { '_' }).collect();
+    let safe: String =
+        name.chars().map(|c| if c.is_ascii_alphanumeric() || "-_.".contains(c) { c } else { '_' }).collect();
     let disposition = HeaderValue::from_str(&format!("attachment; filename=\"{safe}\"")).expect("a header-safe name");
-    Ok(([(header::CONTENT_TYPE, HeaderValue::from_static(crate::assets::mime(&name))), (header::CONTENT_DISPOSITION, disposition)], bytes).into_response())
+    Ok((
+        [
+            (header::CONTENT_TYPE, HeaderValue::from_static(crate::assets::mime(&name))),
+            (header::CONTENT_DISPOSITION, disposition),
+        ],
+        bytes,
+    )
+        .into_response())
 }
 
 async fn blocking<T: Send + 'static>(f: impl FnOnce() -> Result<T, ApiError> + Send + 'static) -> Result<T, ApiError> {

@@ -13,7 +13,7 @@
 use crate::api::{ApiError, CompositionSpec, ExtractSpec, PartInfo, SaveSpec, ShapeInfo};
 use crate::paths::DataRoot;
 use glam::DVec3;
-use neuform_data::prepare::{PreparedShape, PrepareOptions};
+use neuform_data::prepare::{PrepareOptions, PreparedShape};
 use neuform_geometry::marching::BatchField;
 use neuform_geometry::TriMesh;
 use neuform_method::compose::{Swap, Variant};
@@ -173,7 +173,10 @@ impl Engine {
                 pending2.fetch_sub(1, Ordering::Relaxed);
             }
         })?;
-        ready_rx.recv().map_err(|_| anyhow::anyhow!("the engine thread died while loading the model"))?.map_err(anyhow::Error::msg)?;
+        ready_rx
+            .recv()
+            .map_err(|_| anyhow::anyhow!("the engine thread died while loading the model"))?
+            .map_err(anyhow::Error::msg)?;
         Ok(Self { sender, jobs, pending })
     }
 
@@ -184,7 +187,9 @@ impl Engine {
             self.pending.fetch_sub(1, Ordering::Relaxed);
             return Err(ApiError::internal("the engine has stopped".into()));
         }
-        rx.await.unwrap_or_else(|_| Err(ApiError::internal("the request failed inside the engine (see the server's log)".into())))
+        rx.await.unwrap_or_else(|_| {
+            Err(ApiError::internal("the request failed inside the engine (see the server's log)".into()))
+        })
     }
 
     pub async fn open(&self, shape: String) -> Result<ShapeInfo, ApiError> {
@@ -254,7 +259,8 @@ impl EngineState {
     /// pool size is the calling thread's setting, so this leaves the
     /// overfitting thread at its one.
     fn use_idle_cores(&self) {
-        let busy = self.jobs.lock().unwrap().values().any(|j| matches!(j, JobStatus::Queued | JobStatus::Running { .. }));
+        let busy =
+            self.jobs.lock().unwrap().values().any(|j| matches!(j, JobStatus::Queued | JobStatus::Running { .. }));
         let threads = if busy { 1 } else { self.options.threads };
         if tch::get_num_threads() != threads as i32 {
             tch::set_num_threads(threads as i32);
@@ -269,7 +275,11 @@ impl EngineState {
             let prepare_options = PrepareOptions::default();
             let bad = |e: neuform_data::DataError| ApiError::unprocessable(format!("{shape}: {e}"));
             let source_hash = neuform_data::prepare::source_hash(&dir, &prepare_options).map_err(bad)?;
-            let cache = self.root.cache_dir().join("prepared").join(format!("{}-{source_hash:016x}", crate::paths::file_stem(shape)));
+            let cache = self
+                .root
+                .cache_dir()
+                .join("prepared")
+                .join(format!("{}-{source_hash:016x}", crate::paths::file_stem(shape)));
             let prepared = match neuform_data::prepare::load(&cache) {
                 Ok(p) => p,
                 Err(_) => {
@@ -282,20 +292,35 @@ impl EngineState {
                 }
             };
             let target = OverfitTarget::from_prepared(&prepared, self.general.vs.device());
-            let untrained = untrained(&self.general, &target, &self.options.overfit).map_err(ApiError::unprocessable)?;
+            let untrained =
+                untrained(&self.general, &target, &self.options.overfit).map_err(ApiError::unprocessable)?;
             drop(target);
-            let key = neuform_data::prepare::fnv1a(format!("{}/{source_hash:016x}/{:?}", self.general.hash, self.options.overfit).as_bytes());
-            let overfit_path = self.root.cache_dir().join("overfits").join(format!("{}-{key:016x}.safetensors", crate::paths::file_stem(shape)));
+            let key = neuform_data::prepare::fnv1a(
+                format!("{}/{source_hash:016x}/{:?}", self.general.hash, self.options.overfit).as_bytes(),
+            );
+            let overfit_path = self
+                .root
+                .cache_dir()
+                .join("overfits")
+                .join(format!("{}-{key:016x}.safetensors", crate::paths::file_stem(shape)));
             let cuboids = &prepared.cuboids;
             let info = ShapeInfo {
                 shape: shape.to_string(),
                 id: prepared.id.clone(),
                 category: prepared.category.clone(),
-                parts: parts_info(cuboids, &prepared.part_names, &(0..cuboids.len()).map(|j| (shape.to_string(), j)).collect::<Vec<_>>(), &vec![false; cuboids.len()]),
+                parts: parts_info(
+                    cuboids,
+                    &prepared.part_names,
+                    &(0..cuboids.len()).map(|j| (shape.to_string(), j)).collect::<Vec<_>>(),
+                    &vec![false; cuboids.len()],
+                ),
             };
             let prepared = Arc::new(prepared);
-            let fitted = Overfitted::load(&overfit_path, &self.general).ok().filter(|o| o.record.options == self.options.overfit && o.check_shape(&prepared.id, &prepared.cuboids).is_ok());
-            let status = if let Some(o) = &fitted { JobStatus::Done { seconds: o.record.seconds } } else { JobStatus::Queued };
+            let fitted = Overfitted::load(&overfit_path, &self.general).ok().filter(|o| {
+                o.record.options == self.options.overfit && o.check_shape(&prepared.id, &prepared.cuboids).is_ok()
+            });
+            let status =
+                if let Some(o) = &fitted { JobStatus::Done { seconds: o.record.seconds } } else { JobStatus::Queued };
             let mut jobs = self.jobs.lock().unwrap();
             let known = jobs.get(shape).is_some_and(|s| !matches!(s, JobStatus::Failed { .. }));
             if fitted.is_some() || !known {
@@ -328,7 +353,10 @@ impl EngineState {
                 Some(JobStatus::Failed { error }) => format!("not overfitted: {error}"),
                 _ => "waiting to be overfitted".into(),
             };
-            return Err(ApiError::conflict("not_ready", format!("{shape} is {what}; the generalizable view works meanwhile")));
+            return Err(ApiError::conflict(
+                "not_ready",
+                format!("{shape} is {what}; the generalizable view works meanwhile"),
+            ));
         }
         Ok(())
     }
@@ -347,8 +375,23 @@ impl EngineState {
         let composition = if spec.swaps.is_empty() {
             Composition::edit(&self.general, recipient, &edits, Policy::All).map(|(c, _)| c)
         } else {
-            let swaps: Vec<Swap> = spec.swaps.iter().map(|s| Swap { donor: pick(&s.donor), parts: s.parts.clone(), replace: s.replace.clone(), placement: s.placement }).collect();
-            Composition::mix(&self.general, recipient, &swaps, Policy::All).and_then(|m| if edits.edits.is_empty() { Ok(m) } else { m.edited(&edits, Policy::All).map(|(c, _)| c) })
+            let swaps: Vec<Swap> = spec
+                .swaps
+                .iter()
+                .map(|s| Swap {
+                    donor: pick(&s.donor),
+                    parts: s.parts.clone(),
+                    replace: s.replace.clone(),
+                    placement: s.placement,
+                })
+                .collect();
+            Composition::mix(&self.general, recipient, &swaps, Policy::All).and_then(|m| {
+                if edits.edits.is_empty() {
+                    Ok(m)
+                } else {
+                    m.edited(&edits, Policy::All).map(|(c, _)| c)
+                }
+            })
         };
         composition.map_err(ApiError::unprocessable)
     }
@@ -368,7 +411,10 @@ impl EngineState {
     fn extract(&mut self, spec: &ExtractSpec, cancel: &Cancel) -> Result<MeshPayload, ApiError> {
         let variant = parse_variant(&spec.variant)?;
         if !(8..=self.options.max_resolution).contains(&spec.resolution) {
-            return Err(ApiError::unprocessable(format!("resolution {} must lie in 8..={}", spec.resolution, self.options.max_resolution)));
+            return Err(ApiError::unprocessable(format!(
+                "resolution {} must lie in 8..={}",
+                spec.resolution, self.options.max_resolution
+            )));
         }
         let fitted = self.prepare_request(&spec.composition, variant)?;
         let comp = self.composition(&spec.composition, fitted)?;
@@ -392,12 +438,20 @@ impl EngineState {
             parts: self.composition_parts(&spec.composition, &comp),
             fitted,
         };
-        tracing::info!("{} {} at {}^3: {} faces in {:.2} s", spec.composition.shape, header.variant, spec.resolution, header.faces, header.seconds);
+        tracing::info!(
+            "{} {} at {}^3: {} faces in {:.2} s",
+            spec.composition.shape,
+            header.variant,
+            spec.resolution,
+            header.faces,
+            header.seconds
+        );
         Ok(MeshPayload { header, mesh, lambda, vertex_parts })
     }
 
     fn composition_parts(&self, spec: &CompositionSpec, comp: &Composition) -> Vec<PartInfo> {
-        let shapes: Vec<String> = std::iter::once(spec.shape.clone()).chain(spec.swaps.iter().map(|s| s.donor.clone())).collect();
+        let shapes: Vec<String> =
+            std::iter::once(spec.shape.clone()).chain(spec.swaps.iter().map(|s| s.donor.clone())).collect();
         let sources: Vec<(String, usize)> = comp.sources.iter().map(|&(k, j)| (shapes[k].clone(), j)).collect();
         parts_info(&comp.cuboids, &comp.names, &sources, &comp.changed)
     }
@@ -415,7 +469,8 @@ impl EngineState {
         std::fs::create_dir_all(&dir).map_err(io)?;
         let mut written = Vec::new();
         let edits = EditFile { edits: spec.composition.edits.clone() };
-        neuform_geometry::write_atomic(&dir.join("edit.toml"), edits.to_toml().as_bytes()).map_err(|e| ApiError::internal(e.to_string()))?;
+        neuform_geometry::write_atomic(&dir.join("edit.toml"), edits.to_toml().as_bytes())
+            .map_err(|e| ApiError::internal(e.to_string()))?;
         written.push(format!("{dir_rel}/edit.toml"));
         if !spec.composition.swaps.is_empty() {
             written.push(self.write_recipe(spec, &dir, &dir_rel)?);
@@ -424,7 +479,8 @@ impl EngineState {
         output::label_by_nearest(&mut mesh, &comp.cuboids);
         let stem = variant.name();
         for ext in ["glb", "obj"] {
-            neuform_geometry::io::write_mesh(&dir.join(format!("{stem}.{ext}")), &mesh).map_err(|e| ApiError::internal(e.to_string()))?;
+            neuform_geometry::io::write_mesh(&dir.join(format!("{stem}.{ext}")), &mesh)
+                .map_err(|e| ApiError::internal(e.to_string()))?;
             written.push(format!("{dir_rel}/{stem}.{ext}"));
         }
         tracing::info!("saved {}", written.join(", "));
@@ -437,9 +493,16 @@ impl EngineState {
         text += &format!("recipient = {:?}\n", self.shapes[&spec.composition.shape].overfit_path.display().to_string());
         for s in &spec.composition.swaps {
             let refs = |r: &[neuform_method::edit::PartRef]| serde_json::to_string(r).expect("part refs serialise");
-            text += &format!("\n[[swap]]\ndonor = {:?}\nparts = {}\nreplace = {}\nplacement = {:?}\n", self.shapes[&s.donor].overfit_path.display().to_string(), refs(&s.parts), refs(&s.replace), format!("{:?}", s.placement).to_lowercase());
+            text += &format!(
+                "\n[[swap]]\ndonor = {:?}\nparts = {}\nreplace = {}\nplacement = {:?}\n",
+                self.shapes[&s.donor].overfit_path.display().to_string(),
+                refs(&s.parts),
+                refs(&s.replace),
+                format!("{:?}", s.placement).to_lowercase()
+            );
         }
-        neuform_geometry::write_atomic(&dir.join("mix.toml"), text.as_bytes()).map_err(|e| ApiError::internal(e.to_string()))?;
+        neuform_geometry::write_atomic(&dir.join("mix.toml"), text.as_bytes())
+            .map_err(|e| ApiError::internal(e.to_string()))?;
         Ok(format!("{dir_rel}/mix.toml"))
     }
 }
@@ -449,11 +512,18 @@ fn parse_variant(name: &str) -> Result<Variant, ApiError> {
         "neuform" => Ok(Variant::NeuForm(BlendMode::Parameters)),
         "generalizable" => Ok(Variant::Generalizable),
         "overfitted" => Ok(Variant::Overfitted),
-        other => Err(ApiError::unprocessable(format!("unknown variant {other:?}: expected neuform, generalizable or overfitted"))),
+        other => Err(ApiError::unprocessable(format!(
+            "unknown variant {other:?}: expected neuform, generalizable or overfitted"
+        ))),
     }
 }
 
-fn parts_info(cuboids: &[neuform_geometry::Cuboid], names: &[String], sources: &[(String, usize)], changed: &[bool]) -> Vec<PartInfo> {
+fn parts_info(
+    cuboids: &[neuform_geometry::Cuboid],
+    names: &[String],
+    sources: &[(String, usize)],
+    changed: &[bool],
+) -> Vec<PartInfo> {
     cuboids
         .iter()
         .enumerate()
@@ -492,7 +562,10 @@ impl Overfitter {
                 let steps = options.overfit.steps;
                 set(JobStatus::Running { step: 0, steps });
                 let target = OverfitTarget::from_prepared(&prepared, general.vs.device());
-                let result = neuform_method::overfit(&general, &target, &options.overfit, |step, _| set(JobStatus::Running { step: step + 1, steps })).and_then(|o| {
+                let result = neuform_method::overfit(&general, &target, &options.overfit, |step, _| {
+                    set(JobStatus::Running { step: step + 1, steps })
+                })
+                .and_then(|o| {
                     if let Some(parent) = path.parent() {
                         std::fs::create_dir_all(parent).map_err(|e| e.to_string())?;
                     }

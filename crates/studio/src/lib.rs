@@ -50,7 +50,13 @@ pub fn app(options: &StudioOptions) -> Result<axum::Router> {
     let overfit = neuform_method::OverfitOptions { steps: options.overfit_steps, ..Default::default() };
     let engine = engine::Engine::start(
         root.clone(),
-        engine::EngineOptions { model_dir: options.model_dir.clone(), overfit, max_resolution: 256, save_resolution: options.refined_resolution, threads: options.threads.max(1) },
+        engine::EngineOptions {
+            model_dir: options.model_dir.clone(),
+            overfit,
+            max_resolution: 256,
+            save_resolution: options.refined_resolution,
+            threads: options.threads.max(1),
+        },
     )?;
     let config = api::PageConfig {
         preview_resolution: options.preview_resolution,
@@ -67,7 +73,11 @@ pub fn app(options: &StudioOptions) -> Result<axum::Router> {
 /// so that scripts can start the server on port 0 and read where it is.
 pub fn serve(options: StudioOptions) -> Result<()> {
     if !options.host.is_loopback() {
-        tracing::warn!("serving on {}: anyone who can reach this machine can read and write the data folder {} through the editor", options.host, options.data.display());
+        tracing::warn!(
+            "serving on {}: anyone who can reach this machine can read and write the data folder {} through the editor",
+            options.host,
+            options.data.display()
+        );
     }
     let app = app(&options)?;
     let runtime = tokio::runtime::Builder::new_multi_thread().worker_threads(2).enable_all().build()?;
@@ -78,10 +88,11 @@ pub fn serve(options: StudioOptions) -> Result<()> {
         use std::io::Write;
         std::io::stdout().flush()?;
         tracing::info!("data folder {}, model {}; Ctrl-C stops", options.data.display(), options.model_dir.display());
-        axum::serve(listener, app).with_graceful_shutdown(async {
-            let _ = tokio::signal::ctrl_c().await;
-        })
-        .await?;
+        axum::serve(listener, app)
+            .with_graceful_shutdown(async {
+                let _ = tokio::signal::ctrl_c().await;
+            })
+            .await?;
         Ok(())
     })
 }

@@ -22,7 +22,12 @@ impl DataRoot {
         std::fs::create_dir_all(dir)?;
         let root = dir.canonicalize()?;
         let cache = cache.map(Path::to_path_buf).unwrap_or_else(|| root.join(CACHE));
-        std::fs::create_dir_all(&cache).map_err(|e| anyhow::anyhow!("cannot make the cache folder {}: {e} (a read-only data folder needs --cache DIR)", cache.display()))?;
+        std::fs::create_dir_all(&cache).map_err(|e| {
+            anyhow::anyhow!(
+                "cannot make the cache folder {}: {e} (a read-only data folder needs --cache DIR)",
+                cache.display()
+            )
+        })?;
         Ok(Self(root, cache))
     }
 
@@ -46,7 +51,9 @@ impl DataRoot {
             return Err(forbidden());
         }
         let full = self.0.join(path);
-        let canonical = full.canonicalize().map_err(|_| ApiError::not_found(format!("{rel:?} does not exist in the data folder")))?;
+        let canonical = full
+            .canonicalize()
+            .map_err(|_| ApiError::not_found(format!("{rel:?} does not exist in the data folder")))?;
         if !canonical.starts_with(&self.0) {
             return Err(forbidden());
         }

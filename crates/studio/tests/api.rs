@@ -28,7 +28,12 @@ fn options(data: &Path) -> StudioOptions {
 }
 
 async fn call(app: &Router, method: &str, uri: &str, body: Option<Vec<u8>>) -> (StatusCode, Vec<u8>) {
-    let request = Request::builder().method(method).uri(uri).header("content-type", "application/json").body(body.map(Body::from).unwrap_or_else(Body::empty)).unwrap();
+    let request = Request::builder()
+        .method(method)
+        .uri(uri)
+        .header("content-type", "application/json")
+        .body(body.map(Body::from).unwrap_or_else(Body::empty))
+        .unwrap();
     let response = app.clone().oneshot(request).await.unwrap();
     let status = response.status();
     (status, response.into_body().collect().await.unwrap().to_bytes().to_vec())
@@ -138,7 +143,13 @@ async fn every_endpoint_answers_and_bad_input_gets_a_4xx_with_a_message() {
     assert_eq!(get(&app, "/api/thumbnail?shape=..%2Fsecret.txt").await.0, StatusCode::FORBIDDEN);
 
     // Opening: path traversal, a missing shape, a folder that is not a shape.
-    for (shape, code) in [("../secret.txt", 403), ("/etc", 403), ("chair-000003/../../secret.txt", 403), ("nothing-here", 404), (".neuform-studio", 404)] {
+    for (shape, code) in [
+        ("../secret.txt", 403),
+        ("/etc", 403),
+        ("chair-000003/../../secret.txt", 403),
+        ("nothing-here", 404),
+        (".neuform-studio", 404),
+    ] {
         let (s, b) = post(&app, "/api/open", json!({ "shape": shape })).await;
         error_of(s, &b, code);
     }
@@ -209,7 +220,8 @@ async fn every_endpoint_answers_and_bad_input_gets_a_4xx_with_a_message() {
     let (s, b) = post(&app, "/api/extract", mix(json!(["chair_back"]))).await;
     assert_eq!(s, StatusCode::OK, "{}", String::from_utf8_lossy(&b));
     let h = mesh_header(&b);
-    let donor_parts: Vec<&Value> = h["parts"].as_array().unwrap().iter().filter(|p| p["source"][0] == "chair-000023").collect();
+    let donor_parts: Vec<&Value> =
+        h["parts"].as_array().unwrap().iter().filter(|p| p["source"][0] == "chair-000023").collect();
     assert_eq!(donor_parts.len(), 1);
     assert_eq!(donor_parts[0]["name"], "chair_back");
     let (s, b) = post(&app, "/api/extract", mix(json!(["propeller"]))).await;
@@ -219,8 +231,12 @@ async fn every_endpoint_answers_and_bad_input_gets_a_4xx_with_a_message() {
     let save = |name: &str| json!({ "composition": { "shape": "chair-000003", "edits": longer_legs, "swaps": [{ "donor": "chair-000023", "parts": ["chair_back"], "replace": ["chair_back"] }] }, "variant": "neuform", "name": name });
     let (s, b) = post(&app, "/api/save", save("longer-legs")).await;
     assert_eq!(s, StatusCode::OK, "{}", String::from_utf8_lossy(&b));
-    let files: Vec<String> = json_of(&b)["files"].as_array().unwrap().iter().map(|f| f.as_str().unwrap().to_string()).collect();
-    assert_eq!(files, ["edit.toml", "mix.toml", "neuform.glb", "neuform.obj"].map(|f| format!("chair-000003/studio/longer-legs/{f}")));
+    let files: Vec<String> =
+        json_of(&b)["files"].as_array().unwrap().iter().map(|f| f.as_str().unwrap().to_string()).collect();
+    assert_eq!(
+        files,
+        ["edit.toml", "mix.toml", "neuform.glb", "neuform.obj"].map(|f| format!("chair-000003/studio/longer-legs/{f}"))
+    );
     let edit = neuform_method::EditFile::read(&data.join(&files[0])).unwrap();
     assert_eq!(serde_json::to_value(&edit.edits).unwrap()[0]["scale"], json!([1.0, 1.4, 1.0]));
     let recipe = std::fs::read_to_string(data.join(&files[1])).unwrap();
@@ -259,7 +275,8 @@ async fn a_newer_request_cancels_a_stale_one_and_a_burst_leaves_the_server_respo
     post(&app, "/api/open", json!({ "shape": "chair-000003" })).await;
     wait_overfitted(&app, "chair-000003").await;
     let on_channel = |resolution: usize, dx: f64| {
-        let mut r = extract("chair-000003", json!([{ "parts": [0], "translate": [dx, 0.0, 0.0] }]), "neuform", resolution);
+        let mut r =
+            extract("chair-000003", json!([{ "parts": [0], "translate": [dx, 0.0, 0.0] }]), "neuform", resolution);
         r["channel"] = json!("view");
         r
     };

@@ -85,7 +85,12 @@ impl Gen {
                 let a = self.pick(axes);
                 let b = *axes.iter().find(|&&x| x != a).unwrap();
                 let f2 = TAU / self.u(0.025, 0.07);
-                Detail::Carving { axes: [a, b], amplitude, frequency: [frequency, f2], phase: [self.phase(), self.phase()] }
+                Detail::Carving {
+                    axes: [a, b],
+                    amplitude,
+                    frequency: [frequency, f2],
+                    phase: [self.phase(), self.phase()],
+                }
             }
             _ => Detail::Beads { amplitude, frequency, phase: self.phase() },
         }
@@ -106,7 +111,16 @@ impl Gen {
             _ => {
                 let amp = thick * 0.12;
                 let freq = TAU / self.u(0.08, 0.16);
-                (Primitive::Cylinder { half_height: half, radius_bottom: thick * 0.42, radius_top: thick * 0.42, turn_amplitude: amp, turn_frequency: freq }, true)
+                (
+                    Primitive::Cylinder {
+                        half_height: half,
+                        radius_bottom: thick * 0.42,
+                        radius_top: thick * 0.42,
+                        turn_amplitude: amp,
+                        turn_frequency: freq,
+                    },
+                    true,
+                )
             }
         };
         let detail = if turned { self.detail(&[1], true, thick) } else { self.detail(&[0, 1, 2], false, thick) };
@@ -125,19 +139,37 @@ impl Gen {
         let axis = d / len;
         // Local y along the bar.
         let rot = DMat3::from_quat(glam::DQuat::from_rotation_arc(DVec3::Y, axis));
-        let prim = if round { cyl(len * 0.5, thick * 0.5, thick * 0.5) } else { rbox(DVec3::new(thick * 0.5, len * 0.5, thick * 0.5), thick * 0.2) };
+        let prim = if round {
+            cyl(len * 0.5, thick * 0.5, thick * 0.5)
+        } else {
+            rbox(DVec3::new(thick * 0.5, len * 0.5, thick * 0.5), thick * 0.2)
+        };
         let detail = self.detail(&[1], round, thick);
-        self.push(hierarchy, vec![Element::at(prim, DVec3::ZERO)], detail, at((a + b) * 0.5) * DAffine3::from_mat3(rot));
+        self.push(
+            hierarchy,
+            vec![Element::at(prim, DVec3::ZERO)],
+            detail,
+            at((a + b) * 0.5) * DAffine3::from_mat3(rot),
+        );
     }
 
     fn chair(&mut self) {
         let seat_h = self.u(0.40, 0.50);
         let (w, d, t) = (self.u(0.40, 0.56), self.u(0.38, 0.52), self.u(0.03, 0.07));
         let round_seat = self.chance(0.2);
-        let seat = if round_seat { cyl(t * 0.5, w.min(d) * 0.5, w.min(d) * 0.5) } else { rbox(DVec3::new(w * 0.5, t * 0.5, d * 0.5), self.u(0.004, 0.02)) };
+        let seat = if round_seat {
+            cyl(t * 0.5, w.min(d) * 0.5, w.min(d) * 0.5)
+        } else {
+            rbox(DVec3::new(w * 0.5, t * 0.5, d * 0.5), self.u(0.004, 0.02))
+        };
         let (w, d) = if round_seat { (w.min(d), w.min(d)) } else { (w, d) };
         let detail = self.detail(&[0, 2], false, t);
-        self.push(&["chair_seat", "seat_surface", "seat_hard_surface"], vec![Element::at(seat, DVec3::ZERO)], detail, at(DVec3::new(0.0, seat_h - t * 0.5, 0.0)));
+        self.push(
+            &["chair_seat", "seat_surface", "seat_hard_surface"],
+            vec![Element::at(seat, DVec3::ZERO)],
+            detail,
+            at(DVec3::new(0.0, seat_h - t * 0.5, 0.0)),
+        );
 
         let under = seat_h - t;
         let base = self.pick(&["legs", "legs", "legs", "pedestal", "sled"]);
@@ -146,7 +178,11 @@ impl Gen {
                 let thick = self.u(0.025, 0.05);
                 let style = self.rng.random_range(0..4);
                 let splay = if self.chance(0.3) { self.u(0.03, 0.12) } else { 0.0 };
-                let inset = if round_seat { w * 0.5 * (1.0 - std::f64::consts::FRAC_1_SQRT_2) + thick } else { self.u(0.01, 0.04) + thick * 0.5 };
+                let inset = if round_seat {
+                    w * 0.5 * (1.0 - std::f64::consts::FRAC_1_SQRT_2) + thick
+                } else {
+                    self.u(0.01, 0.04) + thick * 0.5
+                };
                 let (x, z) = (w * 0.5 - inset, d * 0.5 - inset);
                 let leg = ["chair_base", "regular_leg_base", "leg"];
                 for (sx, sz) in [(-1.0, -1.0), (1.0, -1.0), (-1.0, 1.0), (1.0, 1.0)] {
@@ -170,7 +206,13 @@ impl Gen {
                             self.bar(&bar, DVec3::new(sx * xs, y, -zs), DVec3::new(sx * xs, y, zs), bt, round);
                         }
                         for sz in [-1.0, 1.0] {
-                            self.bar(&bar, DVec3::new(-xs, y + bt, sz * zs), DVec3::new(xs, y + bt, sz * zs), bt, round);
+                            self.bar(
+                                &bar,
+                                DVec3::new(-xs, y + bt, sz * zs),
+                                DVec3::new(xs, y + bt, sz * zs),
+                                bt,
+                                round,
+                            );
                         }
                     }
                     "h" => {
@@ -187,7 +229,12 @@ impl Gen {
                 let foot_h = self.u(0.03, 0.06);
                 let column = cyl((under - foot_h) * 0.5, r * self.u(1.0, 1.4), r);
                 let detail = self.detail(&[1], true, 2.0 * r);
-                self.push(&["chair_base", "pedestal_base", "central_support"], vec![Element::at(column, DVec3::ZERO)], detail, at(DVec3::new(0.0, foot_h + (under - foot_h) * 0.5, 0.0)));
+                self.push(
+                    &["chair_base", "pedestal_base", "central_support"],
+                    vec![Element::at(column, DVec3::ZERO)],
+                    detail,
+                    at(DVec3::new(0.0, foot_h + (under - foot_h) * 0.5, 0.0)),
+                );
                 let spread = self.u(0.22, 0.32);
                 let foot = if self.chance(0.5) {
                     vec![Element::at(cyl(foot_h * 0.5, spread, spread * self.u(0.6, 0.9)), DVec3::ZERO)]
@@ -197,12 +244,21 @@ impl Gen {
                         .map(|k| {
                             let a = k as f64 * TAU / n as f64;
                             let dir = DVec3::new(a.cos(), 0.0, a.sin());
-                            Element { primitive: rbox(DVec3::new(spread * 0.5, foot_h * 0.5, 0.025), 0.01), offset: dir * spread * 0.5, rotation: DMat3::from_rotation_y(-a) }
+                            Element {
+                                primitive: rbox(DVec3::new(spread * 0.5, foot_h * 0.5, 0.025), 0.01),
+                                offset: dir * spread * 0.5,
+                                rotation: DMat3::from_rotation_y(-a),
+                            }
                         })
                         .collect()
                 };
                 let detail = self.detail(&[0, 2], false, foot_h);
-                self.push(&["chair_base", "pedestal_base", "pedestal"], foot, detail, at(DVec3::new(0.0, foot_h * 0.5, 0.0)));
+                self.push(
+                    &["chair_base", "pedestal_base", "pedestal"],
+                    foot,
+                    detail,
+                    at(DVec3::new(0.0, foot_h * 0.5, 0.0)),
+                );
             }
             _ => {
                 // Sled: on each side a runner on the floor with two posts.
@@ -212,7 +268,10 @@ impl Gen {
                 for sx in [-1.0, 1.0] {
                     let h = under * 0.5;
                     let elements = vec![
-                        Element::at(rbox(DVec3::new(thick * 0.5, thick * 0.5, z + thick), thick * 0.4), DVec3::new(0.0, thick * 0.5 - h, 0.0)),
+                        Element::at(
+                            rbox(DVec3::new(thick * 0.5, thick * 0.5, z + thick), thick * 0.4),
+                            DVec3::new(0.0, thick * 0.5 - h, 0.0),
+                        ),
                         Element::at(cyl(h, thick * 0.5, thick * 0.5), DVec3::new(0.0, 0.0, -z)),
                         Element::at(cyl(h, thick * 0.5, thick * 0.5), DVec3::new(0.0, 0.0, z)),
                     ];
@@ -235,7 +294,10 @@ impl Gen {
                 let n = self.rng.random_range(3..7);
                 let rail = self.u(0.04, 0.08);
                 let slat_w = (bw * self.u(0.3, 0.55)) / n as f64;
-                let mut e = vec![Element::at(rbox(DVec3::new(bw * 0.5, rail * 0.5, bt * 0.5), 0.006), DVec3::new(0.0, hh - rail * 0.5, 0.0))];
+                let mut e = vec![Element::at(
+                    rbox(DVec3::new(bw * 0.5, rail * 0.5, bt * 0.5), 0.006),
+                    DVec3::new(0.0, hh - rail * 0.5, 0.0),
+                )];
                 for k in 0..n {
                     let x = -bw * 0.5 + slat_w + (bw - 2.0 * slat_w) * k as f64 / (n - 1) as f64;
                     e.push(Element::at(rbox(DVec3::new(slat_w * 0.5, hh, bt * 0.35), 0.004), DVec3::new(x, 0.0, 0.0)));
@@ -247,12 +309,20 @@ impl Gen {
                 let n = self.rng.random_range(2..5);
                 let mut e: Vec<Element> = [-1.0, 1.0]
                     .iter()
-                    .map(|s| Element::at(rbox(DVec3::new(post * 0.5, hh, bt * 0.5), post * 0.2), DVec3::new(s * (bw - post) * 0.5, 0.0, 0.0)))
+                    .map(|s| {
+                        Element::at(
+                            rbox(DVec3::new(post * 0.5, hh, bt * 0.5), post * 0.2),
+                            DVec3::new(s * (bw - post) * 0.5, 0.0, 0.0),
+                        )
+                    })
                     .collect();
                 let rail = self.u(0.03, 0.06);
                 for k in 0..n {
                     let y = hh - rail * 0.5 - k as f64 * (bh * 0.75) / n as f64;
-                    e.push(Element::at(rbox(DVec3::new(bw * 0.5 - post, rail * 0.5, bt * 0.35), 0.005), DVec3::new(0.0, y, 0.0)));
+                    e.push(Element::at(
+                        rbox(DVec3::new(bw * 0.5 - post, rail * 0.5, bt * 0.35), 0.005),
+                        DVec3::new(0.0, y, 0.0),
+                    ));
                 }
                 e
             }
@@ -271,11 +341,22 @@ impl Gen {
                 let x = sx * (w * 0.5 - thick * 0.5);
                 let post_h = at_h - seat_h;
                 let elements = vec![
-                    Element::at(rbox(DVec3::new(thick * 0.5, thick * 0.4, len * 0.5), thick * 0.3), DVec3::new(0.0, post_h, 0.0)),
-                    Element::at(cyl(post_h * 0.5, thick * 0.35, thick * 0.35), DVec3::new(0.0, post_h * 0.5, len * 0.5 - thick)),
+                    Element::at(
+                        rbox(DVec3::new(thick * 0.5, thick * 0.4, len * 0.5), thick * 0.3),
+                        DVec3::new(0.0, post_h, 0.0),
+                    ),
+                    Element::at(
+                        cyl(post_h * 0.5, thick * 0.35, thick * 0.35),
+                        DVec3::new(0.0, post_h * 0.5, len * 0.5 - thick),
+                    ),
                 ];
                 let detail = self.detail(&[2], false, thick);
-                self.push(&["chair_arm", "arm_horizontal_bar"], elements, detail, at(DVec3::new(x, seat_h, -d * 0.5 + len * 0.5)));
+                self.push(
+                    &["chair_arm", "arm_horizontal_bar"],
+                    elements,
+                    detail,
+                    at(DVec3::new(x, seat_h, -d * 0.5 + len * 0.5)),
+                );
             }
         }
     }
@@ -284,16 +365,34 @@ impl Gen {
         let top_h = self.u(0.65, 0.78);
         let t = self.u(0.025, 0.06);
         let round_top = self.chance(0.3);
-        let (w, d) = if round_top { let r = self.u(0.4, 0.6); (2.0 * r, 2.0 * r) } else { (self.u(0.8, 1.4), self.u(0.5, 0.9)) };
-        let top = if round_top { cyl(t * 0.5, w * 0.5, w * 0.5) } else { rbox(DVec3::new(w * 0.5, t * 0.5, d * 0.5), self.u(0.004, 0.02)) };
+        let (w, d) = if round_top {
+            let r = self.u(0.4, 0.6);
+            (2.0 * r, 2.0 * r)
+        } else {
+            (self.u(0.8, 1.4), self.u(0.5, 0.9))
+        };
+        let top = if round_top {
+            cyl(t * 0.5, w * 0.5, w * 0.5)
+        } else {
+            rbox(DVec3::new(w * 0.5, t * 0.5, d * 0.5), self.u(0.004, 0.02))
+        };
         let detail = self.detail(&[0, 2], false, t);
-        self.push(&["table_top", "tabletop_surface", "board"], vec![Element::at(top, DVec3::ZERO)], detail, at(DVec3::new(0.0, top_h - t * 0.5, 0.0)));
+        self.push(
+            &["table_top", "tabletop_surface", "board"],
+            vec![Element::at(top, DVec3::ZERO)],
+            detail,
+            at(DVec3::new(0.0, top_h - t * 0.5, 0.0)),
+        );
         let under = top_h - t;
         match self.pick(&["legs", "legs", "legs", "pedestal", "trestle"]) {
             "legs" => {
                 let thick = self.u(0.035, 0.07);
                 let style = self.rng.random_range(0..4);
-                let inset = if round_top { w * 0.5 * (1.0 - std::f64::consts::FRAC_1_SQRT_2) + thick } else { self.u(0.02, 0.08) + thick * 0.5 };
+                let inset = if round_top {
+                    w * 0.5 * (1.0 - std::f64::consts::FRAC_1_SQRT_2) + thick
+                } else {
+                    self.u(0.02, 0.08) + thick * 0.5
+                };
                 let (x, z) = (w * 0.5 - inset, d * 0.5 - inset);
                 let leg = ["table_base", "regular_leg_base", "leg"];
                 for (sx, sz) in [(-1.0, -1.0), (1.0, -1.0), (-1.0, 1.0), (1.0, 1.0)] {
@@ -307,11 +406,21 @@ impl Gen {
                     let hier = ["table_base", "regular_leg_base", "apron"];
                     for sz in [-1.0, 1.0] {
                         let detail = self.detail(&[0], false, at_);
-                        self.push(&hier, vec![Element::at(rbox(DVec3::new(x, ah * 0.5, at_ * 0.5), 0.004), DVec3::ZERO)], detail, at(DVec3::new(0.0, y, sz * z)));
+                        self.push(
+                            &hier,
+                            vec![Element::at(rbox(DVec3::new(x, ah * 0.5, at_ * 0.5), 0.004), DVec3::ZERO)],
+                            detail,
+                            at(DVec3::new(0.0, y, sz * z)),
+                        );
                     }
                     for sx in [-1.0, 1.0] {
                         let detail = self.detail(&[2], false, at_);
-                        self.push(&hier, vec![Element::at(rbox(DVec3::new(at_ * 0.5, ah * 0.5, z), 0.004), DVec3::ZERO)], detail, at(DVec3::new(sx * x, y, 0.0)));
+                        self.push(
+                            &hier,
+                            vec![Element::at(rbox(DVec3::new(at_ * 0.5, ah * 0.5, z), 0.004), DVec3::ZERO)],
+                            detail,
+                            at(DVec3::new(sx * x, y, 0.0)),
+                        );
                     }
                 } else if self.chance(0.5) {
                     let y = self.u(0.1, 0.25);
@@ -326,9 +435,20 @@ impl Gen {
             "pedestal" => {
                 let r = self.u(0.04, 0.08);
                 let foot_h = self.u(0.03, 0.06);
-                let column = Primitive::Cylinder { half_height: (under - foot_h) * 0.5, radius_bottom: r * self.u(1.0, 1.5), radius_top: r, turn_amplitude: if self.chance(0.5) { r * 0.15 } else { 0.0 }, turn_frequency: TAU / self.u(0.1, 0.2) };
+                let column = Primitive::Cylinder {
+                    half_height: (under - foot_h) * 0.5,
+                    radius_bottom: r * self.u(1.0, 1.5),
+                    radius_top: r,
+                    turn_amplitude: if self.chance(0.5) { r * 0.15 } else { 0.0 },
+                    turn_frequency: TAU / self.u(0.1, 0.2),
+                };
                 let detail = self.detail(&[1], true, 2.0 * r);
-                self.push(&["table_base", "pedestal_base", "central_support"], vec![Element::at(column, DVec3::ZERO)], detail, at(DVec3::new(0.0, foot_h + (under - foot_h) * 0.5, 0.0)));
+                self.push(
+                    &["table_base", "pedestal_base", "central_support"],
+                    vec![Element::at(column, DVec3::ZERO)],
+                    detail,
+                    at(DVec3::new(0.0, foot_h + (under - foot_h) * 0.5, 0.0)),
+                );
                 let spread = (w.min(d) * 0.5 * self.u(0.5, 0.8)).max(0.2);
                 let foot = if self.chance(0.5) {
                     vec![Element::at(cyl(foot_h * 0.5, spread, spread * 0.8), DVec3::ZERO)]
@@ -336,12 +456,21 @@ impl Gen {
                     (0..4)
                         .map(|k| {
                             let a = k as f64 * TAU / 4.0 + TAU / 8.0;
-                            Element { primitive: rbox(DVec3::new(spread * 0.5, foot_h * 0.5, 0.03), 0.01), offset: DVec3::new(a.cos(), 0.0, a.sin()) * spread * 0.5, rotation: DMat3::from_rotation_y(-a) }
+                            Element {
+                                primitive: rbox(DVec3::new(spread * 0.5, foot_h * 0.5, 0.03), 0.01),
+                                offset: DVec3::new(a.cos(), 0.0, a.sin()) * spread * 0.5,
+                                rotation: DMat3::from_rotation_y(-a),
+                            }
                         })
                         .collect()
                 };
                 let detail = self.detail(&[0, 2], false, foot_h);
-                self.push(&["table_base", "pedestal_base", "pedestal"], foot, detail, at(DVec3::new(0.0, foot_h * 0.5, 0.0)));
+                self.push(
+                    &["table_base", "pedestal_base", "pedestal"],
+                    foot,
+                    detail,
+                    at(DVec3::new(0.0, foot_h * 0.5, 0.0)),
+                );
             }
             _ => {
                 // Trestle: two end panels and a stretcher between them.
@@ -351,14 +480,28 @@ impl Gen {
                 for sx in [-1.0, 1.0] {
                     let elements = vec![
                         Element::at(rbox(DVec3::new(pt * 0.5, under * 0.5, pd * 0.25), 0.008), DVec3::ZERO),
-                        Element::at(rbox(DVec3::new(pt * 0.7, 0.025, pd * 0.5), 0.01), DVec3::new(0.0, -under * 0.5 + 0.025, 0.0)),
+                        Element::at(
+                            rbox(DVec3::new(pt * 0.7, 0.025, pd * 0.5), 0.01),
+                            DVec3::new(0.0, -under * 0.5 + 0.025, 0.0),
+                        ),
                     ];
                     let detail = self.detail(&[1, 2], false, pt);
-                    self.push(&["table_base", "drawer_base", "vertical_side_panel"], elements, detail, at(DVec3::new(sx * x, under * 0.5, 0.0)));
+                    self.push(
+                        &["table_base", "drawer_base", "vertical_side_panel"],
+                        elements,
+                        detail,
+                        at(DVec3::new(sx * x, under * 0.5, 0.0)),
+                    );
                 }
                 let y = self.u(0.15, 0.35);
                 let bt = self.u(0.03, 0.05);
-                self.bar(&["table_base", "drawer_base", "bar_stretcher"], DVec3::new(-x, y, 0.0), DVec3::new(x, y, 0.0), bt, false);
+                self.bar(
+                    &["table_base", "drawer_base", "bar_stretcher"],
+                    DVec3::new(-x, y, 0.0),
+                    DVec3::new(x, y, 0.0),
+                    bt,
+                    false,
+                );
             }
         }
     }
@@ -372,13 +515,29 @@ impl Gen {
             _ => cyl(base_h * 0.5 + 0.01, base_r, base_r * 0.45),
         };
         let detail = self.detail(&[0, 2], false, base_h);
-        self.push(&["lamp_base", "lamp_base_part"], vec![Element::at(base, DVec3::ZERO)], detail, at(DVec3::new(0.0, base_h * 0.5, 0.0)));
+        self.push(
+            &["lamp_base", "lamp_base_part"],
+            vec![Element::at(base, DVec3::ZERO)],
+            detail,
+            at(DVec3::new(0.0, base_h * 0.5, 0.0)),
+        );
         let pole_h = self.u(0.3, 0.65);
         let pr = self.u(0.008, 0.02);
         let turned = self.chance(0.4);
-        let pole = Primitive::Cylinder { half_height: pole_h * 0.5, radius_bottom: pr * self.u(1.0, 1.6), radius_top: pr, turn_amplitude: if turned { pr * 0.3 } else { 0.0 }, turn_frequency: TAU / self.u(0.05, 0.12) };
+        let pole = Primitive::Cylinder {
+            half_height: pole_h * 0.5,
+            radius_bottom: pr * self.u(1.0, 1.6),
+            radius_top: pr,
+            turn_amplitude: if turned { pr * 0.3 } else { 0.0 },
+            turn_frequency: TAU / self.u(0.05, 0.12),
+        };
         let detail = self.detail(&[1], true, 2.0 * pr);
-        self.push(&["lamp_body", "lamp_pole"], vec![Element::at(pole, DVec3::ZERO)], detail, at(DVec3::new(0.0, base_h + pole_h * 0.5, 0.0)));
+        self.push(
+            &["lamp_body", "lamp_pole"],
+            vec![Element::at(pole, DVec3::ZERO)],
+            detail,
+            at(DVec3::new(0.0, base_h + pole_h * 0.5, 0.0)),
+        );
         let mut head = DVec3::new(0.0, base_h + pole_h, 0.0);
         if self.chance(0.5) {
             // An arm reaching forward and up from the pole's top.

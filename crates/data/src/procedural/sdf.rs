@@ -56,7 +56,9 @@ impl Primitive {
                 // The swelling tilts the wall by at most amplitude x frequency.
                 d / (1.0 + (turn_amplitude * turn_frequency).abs())
             }
-            Primitive::Torus { major, minor } => DVec2::new(DVec2::new(p.x, p.z).length() - major, p.y).length() - minor,
+            Primitive::Torus { major, minor } => {
+                DVec2::new(DVec2::new(p.x, p.z).length() - major, p.y).length() - minor
+            }
             Primitive::Shell { half_height, radius_bottom, radius_top, thickness } => {
                 let wall = capped_cone_open(p, half_height, radius_bottom, radius_top).abs() - thickness * 0.5;
                 wall
@@ -129,11 +131,25 @@ impl Element {
 pub enum Detail {
     None,
     /// Parallel grooves across `axis` (0, 1, 2): `amplitude * sin(freq * p[axis] + phase)`.
-    Grooves { axis: usize, amplitude: f64, frequency: f64, phase: f64 },
+    Grooves {
+        axis: usize,
+        amplitude: f64,
+        frequency: f64,
+        phase: f64,
+    },
     /// A carved relief, a product of sines over two axes.
-    Carving { axes: [usize; 2], amplitude: f64, frequency: [f64; 2], phase: [f64; 2] },
+    Carving {
+        axes: [usize; 2],
+        amplitude: f64,
+        frequency: [f64; 2],
+        phase: [f64; 2],
+    },
     /// Rings around a turned part (y axis), sharpened so they read as beads.
-    Beads { amplitude: f64, frequency: f64, phase: f64 },
+    Beads {
+        amplitude: f64,
+        frequency: f64,
+        phase: f64,
+    },
 }
 
 impl Detail {
@@ -186,7 +202,13 @@ mod tests {
         let b = Primitive::RoundBox { half: DVec3::new(0.5, 0.2, 0.1), radius: 0.02 };
         assert!((b.distance(DVec3::new(0.5, 0.0, 0.0))).abs() < 1e-12);
         assert!((b.distance(DVec3::new(0.7, 0.0, 0.0)) - 0.2).abs() < 1e-12);
-        let c = Primitive::Cylinder { half_height: 0.5, radius_bottom: 0.1, radius_top: 0.1, turn_amplitude: 0.0, turn_frequency: 0.0 };
+        let c = Primitive::Cylinder {
+            half_height: 0.5,
+            radius_bottom: 0.1,
+            radius_top: 0.1,
+            turn_amplitude: 0.0,
+            turn_frequency: 0.0,
+        };
         assert!((c.distance(DVec3::new(0.3, 0.0, 0.0)) - 0.2).abs() < 1e-12);
         assert!((c.distance(DVec3::new(0.0, 0.7, 0.0)) - 0.2).abs() < 1e-12);
         assert!(c.distance(DVec3::ZERO) < 0.0);

@@ -189,13 +189,16 @@ mod tests {
         let (mut da, mut db) = (Vec::new(), Vec::new());
         for _ in 0..4000 {
             // Points near the top half of the back, where no other part is near.
-            let local = DVec3::new(rng.random_range(-0.12..0.12), rng.random_range(0.0..0.3), rng.random_range(-0.05..0.05));
+            let local =
+                DVec3::new(rng.random_range(-0.12..0.12), rng.random_range(0.0..0.3), rng.random_range(-0.05..0.05));
             let p = part.transform.transform_point3(local);
             a.part_distances(p, &mut da);
             b.part_distances(p + t, &mut db);
             // The part's own distance moved exactly with it, detail included.
             assert!((da[back] - db[back]).abs() < 1e-12);
-            let others = |d: &[f64]| d.iter().enumerate().filter(|(i, _)| *i != back).map(|(_, d)| *d).fold(f64::INFINITY, f64::min);
+            let others = |d: &[f64]| {
+                d.iter().enumerate().filter(|(i, _)| *i != back).map(|(_, d)| *d).fold(f64::INFINITY, f64::min)
+            };
             if others(&da).min(others(&db)) > 12.0 * s.blend && da[back].abs() < 0.01 {
                 // Away from joints (before and after), the union's surface
                 // moved with it too, up to the blend's exp(-12) tail.

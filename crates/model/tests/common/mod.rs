@@ -8,14 +8,28 @@ use neuform_model::ModelConfig;
 use tch::{Device, Kind, Tensor};
 
 pub fn tiny() -> ModelConfig {
-    ModelConfig { width: 32, encoder_layers: vec![16, 32], mixing_blocks: 2, query_blocks: 2, heads: 4, ffn_ratio: 2, occupancy_hidden: 32, positional_w0: 10.0, rho: 0.35, max_parts: 16 }
+    ModelConfig {
+        width: 32,
+        encoder_layers: vec![16, 32],
+        mixing_blocks: 2,
+        query_blocks: 2,
+        heads: 4,
+        ffn_ratio: 2,
+        occupancy_hidden: 32,
+        positional_w0: 10.0,
+        rho: 0.35,
+        max_parts: 16,
+    }
 }
 
 pub fn random_parts(n: i64, m: i64) -> PartSet {
     let centers = Tensor::rand([n, 3], (Kind::Float, Device::Cpu)) * 1.2 - 0.6;
     let sizes = Tensor::rand([n, 3], (Kind::Float, Device::Cpu)) * 0.4 + 0.1;
     let rot = Tensor::randn([n, 6], (Kind::Float, Device::Cpu));
-    PartSet { cuboids: Tensor::cat(&[centers, sizes, rot], 1), points: Tensor::randn([n, m, 6], (Kind::Float, Device::Cpu)) }
+    PartSet {
+        cuboids: Tensor::cat(&[centers, sizes, rot], 1),
+        points: Tensor::randn([n, m, 6], (Kind::Float, Device::Cpu)),
+    }
 }
 
 /// Serialises the tests of one binary that seed libtorch's global generator
