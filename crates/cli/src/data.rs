@@ -18,7 +18,7 @@ pub enum DataCommand {
     /// Each shape is a smooth union of parts with shape-specific fine detail;
     /// its generator parameters are stored in procedural.json beside the
     /// PartNet files, so that its exact SDF (and that of any edit of it) can
-    /// be evaluated. Shapes are named <category>-<seed>; existing ones are kept.
+    /// be evaluated. Shapes are named `<category>-<seed>`; existing ones are kept.
     Synth(SynthArgs),
     /// Prepare shape folders (PartNet layout, real or procedural) into training samples.
     Prepare(PrepareArgs),

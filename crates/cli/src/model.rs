@@ -19,7 +19,7 @@ pub struct TrainArgs {
     /// A folder of prepared shapes (`neuform data prepare`).
     #[arg(long)]
     data: PathBuf,
-    /// A TOML file with [model] and [train] sections. Without it, --preset
+    /// A TOML file with `[model]` and `[train]` sections. Without it, --preset
     /// and the training defaults (the paper's) are used; the config used is
     /// written beside the checkpoint either way.
     #[arg(long)]
@@ -132,7 +132,7 @@ pub struct ReconstructArgs {
     #[arg(long)]
     shape: PathBuf,
     /// A model folder (model.safetensors + config.toml). Default: the shipped
-    /// model for the shape's category, models/<category>.
+    /// model for the shape's category, `models/<category>`.
     #[arg(long)]
     model: Option<PathBuf>,
     /// Output folder: reconstruction.obj / .ply / .glb and reconstruction.png.

@@ -270,7 +270,7 @@ pub fn glb_from_bytes(bytes: &[u8], path: &Path) -> Result<TriMesh> {
                 Some(i) => i.into_u32().collect(),
                 None => (0..positions.len() as u32).collect(),
             };
-            if indices.len() % 3 != 0 {
+            if !indices.len().is_multiple_of(3) {
                 return Err(format_err(path, "malformed GLB: index count is not a multiple of 3"));
             }
             let faces = indices.chunks(3).map(|c| [c[0], c[1], c[2]]).collect();
@@ -336,10 +336,10 @@ pub fn glb_to_bytes(mesh: &TriMesh) -> Vec<u8> {
         "buffers": [{"byteLength": bin.len()}],
     });
     let mut json_bytes = serde_json::to_vec(&doc).expect("JSON of plain values");
-    while json_bytes.len() % 4 != 0 {
+    while !json_bytes.len().is_multiple_of(4) {
         json_bytes.push(b' ');
     }
-    while bin.len() % 4 != 0 {
+    while !bin.len().is_multiple_of(4) {
         bin.push(0);
     }
     let total = 12 + 8 + json_bytes.len() + 8 + bin.len();

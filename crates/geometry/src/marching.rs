@@ -110,7 +110,7 @@ pub fn extract_hierarchical(
 ) -> (TriMesh, ExtractionStats) {
     let fine = grid.resolution;
     let mut coarse = h.coarse_resolution.clamp(1, fine);
-    while fine % coarse != 0 || !(fine / coarse).is_power_of_two() {
+    while !fine.is_multiple_of(coarse) || !(fine / coarse).is_power_of_two() {
         coarse += 1;
     }
     let n = fine as u64 + 1;

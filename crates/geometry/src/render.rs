@@ -150,12 +150,11 @@ pub fn render_view_in(scene: &Scene, view: View, size: usize, bounds: Aabb) -> R
     let mut color = vec![background; w * h];
     let light_dirs = [DVec3::new(-0.4, 0.8, 0.6).normalize(), (cam.rot.transpose() * DVec3::Z).normalize()];
     for (mesh, colors) in &scene.meshes {
-        for f in 0..mesh.faces.len() {
+        for (f, &base) in colors.iter().enumerate().take(mesh.faces.len()) {
             let tri = mesh.triangle(f);
             let n = mesh.face_area_normal(f).normalize_or_zero();
             // Two-sided: soups from PartNet are not consistently oriented.
             let shade = 0.25 + 0.45 * n.dot(light_dirs[0]).abs() + 0.35 * n.dot(light_dirs[1]).abs();
-            let base = colors[f];
             let c = base.map(|v| (v as f64 * shade).min(255.0) as u8);
             let p = tri.map(|v| cam.project(v));
             if p.iter().any(|q| q.2 <= 1e-9) {

@@ -22,7 +22,7 @@ pub fn sample_surface(mesh: &TriMesh, count: usize, rng: &mut impl rand::Rng) ->
         total += mesh.face_area(f);
         cumulative.push(total);
     }
-    if !(total > 0.0) {
+    if total.is_nan() || total <= 0.0 {
         return Vec::new();
     }
     (0..count)

@@ -1,5 +1,5 @@
 //! The NeuForm method on top of the networks: overfitting one shape
-//! ([`overfit`]), the blending field ([`blending_field`]), edits ([`edit`]),
+//! ([`mod@overfit`]), the blending field ([`blending_field`]), edits ([`edit`]),
 //! compositions of edited or mixed parts evaluated blended or by either
 //! network alone ([`compose`]), and the meshes and pictures of the results
 //! ([`output`]).

@@ -203,7 +203,8 @@ pub fn overfit(
     options: &OverfitOptions,
     mut on_step: impl FnMut(usize, f64),
 ) -> Result<Overfitted, String> {
-    if options.steps == 0 || options.query_points == 0 || !(options.learning_rate > 0.0) {
+    if options.steps == 0 || options.query_points == 0 || options.learning_rate.is_nan() || options.learning_rate <= 0.0
+    {
         return Err("overfitting needs steps > 0, query points > 0 and a positive learning rate".into());
     }
     let start = std::time::Instant::now();
@@ -293,7 +294,9 @@ impl Overfitted {
 
     /// Writes the file atomically.
     pub fn save(&self, path: &Path) -> Result<(), String> {
-        let mut named: Vec<(String, (Vec<usize>, Vec<u8>))> = self
+        // Per tensor: its name, shape and little-endian f32 bytes.
+        type Named = Vec<(String, (Vec<usize>, Vec<u8>))>;
+        let mut named: Named = self
             .vs
             .variables()
             .into_iter()

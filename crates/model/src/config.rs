@@ -74,7 +74,12 @@ impl ModelConfig {
         if self.encoder_layers.is_empty() || self.encoder_layers.iter().any(|&w| w <= 0) {
             return Err("encoder_layers must be a non-empty list of positive widths".into());
         }
-        if !(self.rho > 0.0) || self.max_parts < 2 || self.ffn_ratio <= 0 || self.occupancy_hidden <= 0 {
+        if self.rho.is_nan()
+            || self.rho <= 0.0
+            || self.max_parts < 2
+            || self.ffn_ratio <= 0
+            || self.occupancy_hidden <= 0
+        {
             return Err("rho, ffn_ratio and occupancy_hidden must be positive and max_parts at least 2".into());
         }
         Ok(())

@@ -200,7 +200,7 @@ pub fn train(
     let steps_per_epoch = train_set.len().div_ceil(batch);
     let start = std::time::Instant::now();
     let base_seconds = state.seconds;
-    let deadline = (t.time_limit_minutes > 0.0).then(|| t.time_limit_minutes * 60.0);
+    let deadline = (t.time_limit_minutes > 0.0).then_some(t.time_limit_minutes * 60.0);
     while state.epoch < t.epochs {
         let lr = t.learning_rate * t.decay_per_epoch.powi(state.epoch as i32);
         let order = epoch_order(train_set.len(), t.seed, state.epoch);

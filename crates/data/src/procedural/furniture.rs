@@ -100,9 +100,9 @@ impl Gen {
         self.parts.push(ProceduralPart::new(hierarchy, elements, detail, transform));
     }
 
-    /// A leg from the floor (y = 0) to `height`, centred at (x, z): square,
+    /// A leg from the floor (y = 0) to `height`, centred at `(x, z)`: square,
     /// round, tapered or turned, optionally splayed outwards.
-    fn leg(&mut self, hierarchy: &[&str], x: f64, z: f64, height: f64, thick: f64, style: usize, splay: f64) {
+    fn leg(&mut self, hierarchy: &[&str], (x, z): (f64, f64), height: f64, thick: f64, style: usize, splay: f64) {
         let half = height * 0.5;
         let (prim, turned) = match style {
             0 => (rbox(DVec3::new(thick * 0.5, half, thick * 0.5), thick * 0.15), false),
@@ -186,7 +186,7 @@ impl Gen {
                 let (x, z) = (w * 0.5 - inset, d * 0.5 - inset);
                 let leg = ["chair_base", "regular_leg_base", "leg"];
                 for (sx, sz) in [(-1.0, -1.0), (1.0, -1.0), (-1.0, 1.0), (1.0, 1.0)] {
-                    self.leg(&leg, sx * x, sz * z, under, thick, style, splay);
+                    self.leg(&leg, (sx * x, sz * z), under, thick, style, splay);
                 }
                 let bar = ["chair_base", "regular_leg_base", "bar_stretcher"];
                 let y = self.u(0.1, 0.2);
@@ -396,7 +396,7 @@ impl Gen {
                 let (x, z) = (w * 0.5 - inset, d * 0.5 - inset);
                 let leg = ["table_base", "regular_leg_base", "leg"];
                 for (sx, sz) in [(-1.0, -1.0), (1.0, -1.0), (-1.0, 1.0), (1.0, 1.0)] {
-                    self.leg(&leg, sx * x, sz * z, under, thick, style, 0.0);
+                    self.leg(&leg, (sx * x, sz * z), under, thick, style, 0.0);
                 }
                 let apron = !round_top && self.chance(0.6);
                 if apron {

@@ -60,8 +60,7 @@ impl Primitive {
                 DVec2::new(DVec2::new(p.x, p.z).length() - major, p.y).length() - minor
             }
             Primitive::Shell { half_height, radius_bottom, radius_top, thickness } => {
-                let wall = capped_cone_open(p, half_height, radius_bottom, radius_top).abs() - thickness * 0.5;
-                wall
+                capped_cone_open(p, half_height, radius_bottom, radius_top).abs() - thickness * 0.5
             }
         }
     }

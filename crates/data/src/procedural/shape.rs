@@ -175,7 +175,7 @@ mod tests {
             .filter_map(|seed| {
                 let s = generate("chair", seed).unwrap();
                 let back = s.parts.iter().position(|p| p.hierarchy[0] == "chair_back")?;
-                (!matches!(s.parts[back].detail, crate::procedural::sdf::Detail::None)).then_some((s, back))
+                (!matches!(s.parts[back].detail, Detail::None)).then_some((s, back))
             })
             .next()
             .unwrap();
@@ -185,7 +185,7 @@ mod tests {
         let part = &s.parts[back];
         let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(2);
         let (mut checked, mut varied) = (0, 0.0f64);
-        let mut last = None;
+        let mut last: Option<f64> = None;
         let (mut da, mut db) = (Vec::new(), Vec::new());
         for _ in 0..4000 {
             // Points near the top half of the back, where no other part is near.
@@ -205,7 +205,7 @@ mod tests {
                 assert!((a.sdf(p) - b.sdf(p + t)).abs() < 1e-6);
                 checked += 1;
                 if let Some(l) = last {
-                    varied = varied.max((da[back] - l as f64).abs());
+                    varied = varied.max((da[back] - l).abs());
                 }
                 last = Some(da[back]);
             }
