@@ -11,6 +11,7 @@ use neuform_data::synth::{labelled_surface, synth_shape};
 use neuform_geometry::marching::{extract_dense, extract_hierarchical, Grid, Hierarchy};
 use neuform_geometry::sampling::uniform_in_box;
 use neuform_geometry::winding::WindingNumber;
+use neuform_model::precision::Precision;
 use rand::SeedableRng;
 use serde_json::json;
 use std::path::PathBuf;
@@ -19,7 +20,8 @@ use std::time::Instant;
 #[derive(Args)]
 pub struct BenchArgs {
     /// Which benchmark: winding, marching, pipeline, model, blend (overfitting time and
-    /// blended evaluation with the shipped chair model), or all.
+    /// blended evaluation with the shipped chair model), profile (where the network's,
+    /// the blend's and the extraction's time goes, stage by stage), or all.
     #[arg(long, default_value = "all")]
     which: String,
     /// Marching-cubes resolution of the hierarchical-vs-dense comparison.
@@ -31,6 +33,10 @@ pub struct BenchArgs {
     /// Overfitting steps of the blend benchmark.
     #[arg(long, default_value_t = neuform_method::OverfitOptions::default().steps)]
     steps: usize,
+    /// Precisions of the network, blend and profile benchmarks' matrix products, each figure
+    /// at each: f32, bf16, or both (the blend also reports how far bf16's logits are from f32's).
+    #[arg(long, default_value = "both")]
+    precisions: String,
     /// Also write the figures as JSON.
     #[arg(long)]
     json: Option<PathBuf>,
@@ -38,8 +44,8 @@ pub struct BenchArgs {
 
 pub fn run(a: BenchArgs) -> Result<()> {
     let all = a.which == "all";
-    if !all && !["winding", "marching", "pipeline", "model", "blend"].contains(&a.which.as_str()) {
-        bail!("unknown benchmark {:?}: expected winding, marching, pipeline, model, blend or all", a.which);
+    if !all && !["winding", "marching", "pipeline", "model", "blend", "profile"].contains(&a.which.as_str()) {
+        bail!("unknown benchmark {:?}: expected winding, marching, pipeline, model, blend, profile or all", a.which);
     }
     println!("threads: {}\n", rayon::current_num_threads());
     let mut out = serde_json::Map::new();
@@ -52,11 +58,18 @@ pub fn run(a: BenchArgs) -> Result<()> {
     if all || a.which == "pipeline" {
         out.insert("pipeline".into(), pipeline(a.shapes)?);
     }
+    let precisions: Vec<Precision> = match a.precisions.as_str() {
+        "both" => Precision::ALL.to_vec(),
+        p => vec![Precision::parse(p).ok_or_else(|| anyhow::anyhow!("unknown --precisions {p:?}: f32, bf16 or both"))?],
+    };
     if all || a.which == "model" {
-        out.insert("model".into(), model()?);
+        out.insert("model".into(), model(&precisions)?);
     }
     if all || a.which == "blend" {
-        out.insert("blend".into(), blend(a.steps)?);
+        out.insert("blend".into(), blend(a.steps, &precisions)?);
+    }
+    if all || a.which == "profile" {
+        out.insert("profile".into(), profile(a.steps, &precisions)?);
     }
     if let Some(p) = a.json {
         neuform_geometry::write_atomic(&p, &serde_json::to_vec_pretty(&out)?)?;
@@ -171,13 +184,39 @@ fn tempfile_dir() -> Result<PathBuf> {
     Ok(dir)
 }
 
+/// The network benchmarks' case: a `preset` network with seeded weights,
+/// eight boxes in a chair-like layout with random part points, and 65,536
+/// random query points in [-1, 1]^3.
+fn bench_network(
+    preset: &str,
+) -> Result<(tch::nn::VarStore, neuform_model::NeuFormNet, neuform_model::network::PartSet, tch::Tensor)> {
+    use neuform_model::network::PartSet;
+    use neuform_model::ModelConfig;
+    use tch::{Device, Kind, Tensor};
+    let opts = (Kind::Float, Device::Cpu);
+    let Some(c) = ModelConfig::preset(preset) else { bail!("no preset {preset:?}") };
+    tch::manual_seed(0);
+    let vs = tch::nn::VarStore::new(Device::Cpu);
+    let net = neuform_model::NeuFormNet::new(&vs.root(), &c);
+    let codes: Vec<f32> = (0..8)
+        .flat_map(|i| {
+            let x = if i % 2 == 0 { -0.5 } else { 0.5 };
+            let z = if (i / 2) % 2 == 0 { -0.5 } else { 0.5 };
+            let y = if i < 4 { -0.5 } else { 0.3 };
+            [x, y, z, 0.3, 0.8, 0.3, 1.0, 0.0, 0.0, 0.0, 1.0, 0.0]
+        })
+        .collect();
+    let parts =
+        PartSet { cuboids: Tensor::from_slice(&codes).view([8, 12]), points: Tensor::randn([8, 4096, 6], opts) };
+    let x = Tensor::rand([65536, 3], opts) * 2.0 - 1.0;
+    Ok((vs, net, parts, x))
+}
+
 /// Training and inference points per second of the network for the small
 /// and paper presets, and the share of the machine's matrix-multiply
 /// FLOP/s that inference reaches.
-fn model() -> Result<serde_json::Value> {
-    use neuform_model::network::{NeuFormNet, PartSet};
-    use neuform_model::ModelConfig;
-    use tch::{nn, Device, Kind, Tensor};
+fn model(precisions: &[Precision]) -> Result<serde_json::Value> {
+    use tch::{Device, Kind, Tensor};
     let opts = (Kind::Float, Device::Cpu);
     // The machine's matmul rate: 1024^2 x 1024^2, best of 5.
     let a = Tensor::randn([1024, 1024], opts);
@@ -193,27 +232,14 @@ fn model() -> Result<serde_json::Value> {
     let matmul_flops = 2.0 * 1024f64.powi(3) / best;
     println!("## Network (8 parts, 4096 encoder points per part, {} threads)\n", tch::get_num_threads());
     println!("matrix multiply (1024^3, f32): {:.1} GFLOP/s\n", matmul_flops / 1e9);
-    println!("| preset | parameters | (point, part) pairs per point | inference points/s | inference GFLOP/s (share of matmul) | training points/s |");
-    println!("|---|---|---|---|---|---|");
+    println!("| preset | precision | parameters | (point, part) pairs per point | inference points/s | inference GFLOP/s (share of f32 matmul) | training points/s |");
+    println!("|---|---|---|---|---|---|---|");
     let mut rows = Vec::new();
-    for name in ["small", "paper"] {
-        let c = ModelConfig::preset(name).unwrap();
-        tch::manual_seed(0);
-        let vs = nn::VarStore::new(Device::Cpu);
-        let net = NeuFormNet::new(&vs.root(), &c);
+    for (name, precision) in ["small", "paper"].into_iter().flat_map(|n| precisions.iter().map(move |&p| (n, p))) {
+        let _precision = neuform_model::precision::scoped(precision);
+        let (vs, net, parts, x) = bench_network(name)?;
+        let c = net.config.clone();
         let params: i64 = vs.trainable_variables().iter().map(|t| t.numel() as i64).sum();
-        // Eight boxes in a chair-like layout, random part points.
-        let codes: Vec<f32> = (0..8)
-            .flat_map(|i| {
-                let x = if i % 2 == 0 { -0.5 } else { 0.5 };
-                let z = if (i / 2) % 2 == 0 { -0.5 } else { 0.5 };
-                let y = if i < 4 { -0.5 } else { 0.3 };
-                [x, y, z, 0.3, 0.8, 0.3, 1.0, 0.0, 0.0, 0.0, 1.0, 0.0]
-            })
-            .collect();
-        let parts =
-            PartSet { cuboids: Tensor::from_slice(&codes).view([8, 12]), points: Tensor::randn([8, 4096, 6], opts) };
-        let x = Tensor::rand([65536, 3], opts) * 2.0 - 1.0;
         let (secs, pairs) = tch::no_grad(|| {
             let t = Instant::now();
             let ctx = net.context(&parts);
@@ -228,7 +254,8 @@ fn model() -> Result<serde_json::Value> {
         let infer_pps = 65536.0 / secs;
         // Multiply-adds per (point, part) pair in f^x, and per point in f^o.
         let (d, h) = (c.width as f64, c.occupancy_hidden as f64);
-        let per_block = 2.0 * (2.0 * d * d + 2.0 * 8.0 * d + 2.0 * c.ffn_ratio as f64 * d * d);
+        // The folded attention (d → heads·n → d, n = 8 parts) and the FFN.
+        let per_block = 2.0 * (2.0 * d * c.heads as f64 * 8.0 + 2.0 * c.ffn_ratio as f64 * d * d);
         let per_pair = 2.0 * (3.0 * d + d * d) + c.query_blocks as f64 * per_block;
         let per_point = pairs * per_pair + 2.0 * (d * h + h);
         let flops = per_point * infer_pps;
@@ -244,15 +271,78 @@ fn model() -> Result<serde_json::Value> {
         }
         let train_pps = 3.0 * 4096.0 / t.elapsed().as_secs_f64();
         println!(
-            "| {name} (width {}) | {params} | {pairs:.2} | {infer_pps:.0} | {:.1} ({:.0}%) | {train_pps:.0} |",
+            "| {name} (width {}) | {} | {params} | {pairs:.2} | {infer_pps:.0} | {:.1} ({:.0}%) | {train_pps:.0} |",
             c.width,
+            precision.name(),
             flops / 1e9,
             100.0 * flops / matmul_flops
         );
-        rows.push(json!({"preset": name, "parameters": params, "pairs_per_point": pairs, "inference_points_per_s": infer_pps, "inference_flops": flops, "matmul_flops": matmul_flops, "training_points_per_s": train_pps}));
+        rows.push(json!({"preset": name, "precision": precision.name(), "parameters": params, "pairs_per_point": pairs, "inference_points_per_s": infer_pps, "inference_flops": flops, "matmul_flops": matmul_flops, "training_points_per_s": train_pps}));
     }
     println!();
     Ok(json!(rows))
+}
+
+/// The blend and profile benchmarks' case: procedural chair seed 3,
+/// prepared, overfitted for `steps` with the shipped chair model, and the
+/// demo's edit of it (longer legs, a taller back).
+struct BlendCase {
+    dir: PathBuf,
+    prepared: neuform_data::prepare::PreparedShape,
+    general: neuform_model::checkpoint::LoadedModel,
+    overfitted: neuform_method::overfit::Overfitted,
+    overfit_seconds: f64,
+    query_points: usize,
+}
+
+impl BlendCase {
+    fn new(steps: usize) -> Result<Self> {
+        use neuform_method::overfit::{overfit, OverfitOptions, OverfitTarget};
+        let dir = tempfile_dir()?;
+        let shape_dir = synth_shape("chair", 3, &dir, 128)?;
+        let prepared = neuform_data::prepare::prepare_shape(
+            &neuform_data::partnet::read_shape(&shape_dir)?,
+            &PrepareOptions::default(),
+        )?;
+        let general = neuform_model::checkpoint::load_model(&crate::model::shipped_model("chair"), tch::Device::Cpu)
+            .map_err(anyhow::Error::msg)?;
+        let options = OverfitOptions { steps, ..Default::default() };
+        let t = Instant::now();
+        let overfitted =
+            overfit(&general, &OverfitTarget::from_prepared(&prepared, tch::Device::Cpu), &options, |_, _| {})
+                .map_err(anyhow::Error::msg)?;
+        let overfit_seconds = t.elapsed().as_secs_f64();
+        Ok(Self { dir, prepared, general, overfitted, overfit_seconds, query_points: options.query_points })
+    }
+
+    fn edited(&self) -> Result<neuform_method::compose::Composition<'_>> {
+        let edits: neuform_method::EditFile = toml::from_str(crate::method::DEMO_EDIT)?;
+        let (c, _) = neuform_method::compose::Composition::edit(
+            &self.general,
+            &self.overfitted,
+            &edits,
+            neuform_method::Policy::All,
+        )
+        .map_err(anyhow::Error::msg)?;
+        Ok(c)
+    }
+
+    /// The shape's own query points: 50k uniform, 50k near the surface.
+    fn points(&self) -> Vec<DVec3> {
+        let p = &self.prepared;
+        p.uniform
+            .points
+            .iter()
+            .chain(&p.near.points)
+            .map(|p| DVec3::new(p[0] as f64, p[1] as f64, p[2] as f64))
+            .collect()
+    }
+}
+
+impl Drop for BlendCase {
+    fn drop(&mut self) {
+        let _ = std::fs::remove_dir_all(&self.dir);
+    }
 }
 
 /// Overfitting time for one procedural chair with the shipped model, and
@@ -260,32 +350,12 @@ fn model() -> Result<serde_json::Value> {
 /// network alone and NeuForm's blend on the demo's edit (longer legs, a
 /// taller back), at the shape's own query points (50k uniform, 50k near
 /// the surface).
-fn blend(steps: usize) -> Result<serde_json::Value> {
-    use neuform_method::compose::{Composition, Variant};
-    use neuform_method::overfit::{overfit, OverfitOptions, OverfitTarget};
-    use neuform_method::{BlendMode, EditFile, Policy};
-    let dir = tempfile_dir()?;
-    let shape_dir = synth_shape("chair", 3, &dir, 128)?;
-    let prepared = neuform_data::prepare::prepare_shape(
-        &neuform_data::partnet::read_shape(&shape_dir)?,
-        &PrepareOptions::default(),
-    )?;
-    let general = neuform_model::checkpoint::load_model(&crate::model::shipped_model("chair"), tch::Device::Cpu)
-        .map_err(anyhow::Error::msg)?;
-    let options = OverfitOptions { steps, ..Default::default() };
-    let t = Instant::now();
-    let o = overfit(&general, &OverfitTarget::from_prepared(&prepared, tch::Device::Cpu), &options, |_, _| {})
-        .map_err(anyhow::Error::msg)?;
-    let overfit_secs = t.elapsed().as_secs_f64();
-    let edits: EditFile = toml::from_str(crate::method::DEMO_EDIT)?;
-    let (c, _) = Composition::edit(&general, &o, &edits, Policy::All).map_err(anyhow::Error::msg)?;
-    let points: Vec<DVec3> = prepared
-        .uniform
-        .points
-        .iter()
-        .chain(&prepared.near.points)
-        .map(|p| DVec3::new(p[0] as f64, p[1] as f64, p[2] as f64))
-        .collect();
+fn blend(steps: usize, precisions: &[Precision]) -> Result<serde_json::Value> {
+    use neuform_method::compose::Variant;
+    use neuform_method::BlendMode;
+    let case = BlendCase::new(steps)?;
+    let c = case.edited()?;
+    let points = case.points();
     let lambdas: Vec<f64> = points.iter().map(|&p| c.lambda(p)).collect();
     let share = |f: &dyn Fn(f64) -> bool| lambdas.iter().filter(|&&l| f(l)).count() as f64 / lambdas.len() as f64;
     println!(
@@ -293,9 +363,10 @@ fn blend(steps: usize) -> Result<serde_json::Value> {
         tch::get_num_threads()
     );
     println!(
-        "overfitting: {steps} steps of {} points in {overfit_secs:.1} s ({:.0} ms per step)\n",
-        options.query_points,
-        1000.0 * overfit_secs / steps as f64
+        "overfitting: {steps} steps of {} points in {:.1} s ({:.0} ms per step)\n",
+        case.query_points,
+        case.overfit_seconds,
+        1000.0 * case.overfit_seconds / steps as f64
     );
     println!(
         "points: {} (lambda = 0: {:.1}%, between: {:.1}%, = 1: {:.1}%)\n",
@@ -304,29 +375,135 @@ fn blend(steps: usize) -> Result<serde_json::Value> {
         100.0 * share(&|l| l > 0.0 && l < 1.0),
         100.0 * share(&|l| l == 1.0)
     );
-    println!("| variant | points/s | relative to the generalizable network |\n|---|---|---|");
+    println!("| variant | precision | points/s | relative to the generalizable network at f32 | max abs logit difference to f32 | inside/outside that differ from f32 |\n|---|---|---|---|---|---|");
     let mut rows = Vec::new();
     let mut base = f64::NAN;
-    for v in [
+    let variants = [
         Variant::Generalizable,
         Variant::Overfitted,
         Variant::NeuForm(BlendMode::Parameters),
         Variant::NeuForm(BlendMode::Occupancy),
-    ] {
-        let t = Instant::now();
-        for chunk in points.chunks(16384) {
-            let _ = c.logits(chunk, v);
+    ];
+    let exact: Vec<Vec<f64>> = {
+        let _p = neuform_model::precision::scoped(Precision::F32);
+        variants
+            .iter()
+            .map(|&v| points.chunks(neuform_method::compose::BATCH).flat_map(|chunk| c.logits(chunk, v)).collect())
+            .collect()
+    };
+    for &precision in precisions {
+        let _p = neuform_model::precision::scoped(precision);
+        for (v, exact) in variants.iter().zip(&exact) {
+            let t = Instant::now();
+            let logits: Vec<f64> =
+                points.chunks(neuform_method::compose::BATCH).flat_map(|chunk| c.logits(chunk, *v)).collect();
+            let pps = points.len() as f64 / t.elapsed().as_secs_f64();
+            if base.is_nan() {
+                base = pps;
+            }
+            let max_diff = logits.iter().zip(exact).map(|(a, b)| (a - b).abs()).fold(0.0, f64::max);
+            let flips = logits.iter().zip(exact).filter(|(a, b)| (**a > 0.0) != (**b > 0.0)).count();
+            println!(
+                "| {} | {} | {pps:.0} | {:.2} | {max_diff:.2e} | {flips} of {} |",
+                v.name(),
+                precision.name(),
+                pps / base,
+                points.len()
+            );
+            rows.push(json!({"variant": v.name(), "precision": precision.name(), "points_per_s": pps, "max_abs_logit_difference": max_diff, "sign_flips": flips}));
         }
-        let pps = points.len() as f64 / t.elapsed().as_secs_f64();
-        if base.is_nan() {
-            base = pps;
-        }
-        println!("| {} | {pps:.0} | {:.2} |", v.name(), pps / base);
-        rows.push(json!({"variant": v.name(), "points_per_s": pps}));
     }
     println!("\n(NeuForm's figure includes computing lambda for every point.)\n");
-    let _ = std::fs::remove_dir_all(&dir);
     Ok(
-        json!({"overfit_steps": steps, "overfit_seconds": overfit_secs, "lambda_zero": share(&|l| l == 0.0), "lambda_between": share(&|l| l > 0.0 && l < 1.0), "variants": rows}),
+        json!({"overfit_steps": steps, "overfit_seconds": case.overfit_seconds, "lambda_zero": share(&|l| l == 0.0), "lambda_between": share(&|l| l > 0.0 && l < 1.0), "variants": rows}),
     )
+}
+
+/// Where the time goes (`neuform_model::profile` stage timers on the real
+/// forward passes): the small preset's inference and training step, and on
+/// the blend benchmark's case NeuForm's blended evaluation of its 100k query
+/// points and the refined extraction at 128^3 (as the demo and the Studio's
+/// refined mesh do it).
+fn profile(steps: usize, precisions: &[Precision]) -> Result<serde_json::Value> {
+    use neuform_method::compose::Variant;
+    use neuform_method::BlendMode;
+    use neuform_model::profile::{record, span, Stage};
+    let mut out = serde_json::Map::new();
+    let mut table = |title: &str, total: f64, stages: &[Stage], unit: &str| {
+        println!("### {title}: {total:.3} s{unit}\n\n| stage | seconds | share | spans |\n|---|---|---|---|");
+        let mut covered = 0.0;
+        for st in stages {
+            covered += st.seconds;
+            println!("| {} | {:.3} | {:.1}% | {} |", st.name, st.seconds, 100.0 * st.seconds / total, st.calls);
+        }
+        println!("| (outside the stages) | {:.3} | {:.1}% | |\n", total - covered, 100.0 * (total - covered) / total);
+        out.insert(
+            title.to_string(),
+            json!({"seconds": total, "stages": stages.iter().map(|s| json!({"stage": s.name, "seconds": s.seconds, "spans": s.calls})).collect::<Vec<_>>()}),
+        );
+    };
+    println!("## Profile ({} threads)\n", tch::get_num_threads());
+    {
+        let (_vs, net, parts, x) = bench_network("small")?;
+        let ((), total, stages) = record(|| {
+            tch::no_grad(|| {
+                let ctx = {
+                    let _s = span("per-shape context");
+                    net.context(&parts)
+                };
+                for chunk in x.split(16384, 0) {
+                    let _ = net.logits(&ctx, &chunk);
+                }
+            })
+        });
+        table("small preset, inference of 65,536 points", total, &stages, "");
+        let y = tch::Tensor::rand([4096], (tch::Kind::Float, tch::Device::Cpu)).gt(0.5).to_kind(tch::Kind::Float);
+        let xt = x.narrow(0, 0, 4096);
+        let ((), total, stages) = record(|| {
+            for _ in 0..3 {
+                let ctx = {
+                    let _s = span("per-shape context");
+                    net.context(&parts)
+                };
+                let loss = net.logits(&ctx, &xt).binary_cross_entropy_with_logits::<tch::Tensor>(
+                    &y,
+                    None,
+                    None,
+                    tch::Reduction::Mean,
+                );
+                let _s = span("backward");
+                loss.backward();
+            }
+        });
+        table("small preset, 3 training steps of 4,096 points (forward + backward)", total, &stages, "");
+    }
+    let case = BlendCase::new(steps)?;
+    let c = case.edited()?;
+    let points = case.points();
+    for &precision in precisions {
+        let _p = neuform_model::precision::scoped(precision);
+        let ((), total, stages) = record(|| {
+            for chunk in points.chunks(neuform_method::compose::BATCH) {
+                let _ = c.logits(chunk, Variant::NeuForm(BlendMode::Parameters));
+            }
+        });
+        table(
+            &format!(
+                "NeuForm's blended evaluation ({}), 100k query points of chair 3 under the demo's edit",
+                precision.name()
+            ),
+            total,
+            &stages,
+            &format!(" ({:.0} points/s)", points.len() as f64 / total),
+        );
+    }
+    let field = c.field(Variant::NeuForm(BlendMode::Parameters));
+    let ((mesh, st), total, stages) = record(|| neuform_method::output::extract(&field, c.extent(), 128));
+    table(
+        "NeuForm's refined extraction at 128^3 (same case)",
+        total,
+        &stages,
+        &format!(" ({} evaluations, {} triangles)", st.evaluations, mesh.faces.len()),
+    );
+    Ok(serde_json::Value::Object(out))
 }

@@ -23,8 +23,19 @@ neuform data prepare work/chairs --out work/chairs-prepared\n\n\
 Set RUST_LOG=debug for more detail in the logs."
 )]
 struct Cli {
+    /// Precision of the networks' matrix products: f32, or bf16 on the CPU's
+    /// matrix units (float32 weights, norms and sums; mixed precision). bf16
+    /// doubles the paper preset's inference and makes the small preset's
+    /// blended evaluation up to 1.25x faster, with logits within about 0.7
+    /// of f32's (BENCHMARKS.md); f32 is exact and the default.
+    #[arg(long, global = true, default_value = "f32", value_parser = parse_precision)]
+    precision: neuform_model::precision::Precision,
     #[command(subcommand)]
     command: Command,
+}
+
+fn parse_precision(s: &str) -> Result<neuform_model::precision::Precision, String> {
+    neuform_model::precision::Precision::parse(s).ok_or_else(|| format!("{s:?}: expected f32 or bf16"))
 }
 
 #[derive(Subcommand)]
@@ -61,6 +72,7 @@ fn main() {
         .with_target(false)
         .init();
     let cli = Cli::parse();
+    neuform_model::precision::set(cli.precision);
     let result = match cli.command {
         Command::Data(c) => data::run(c),
         Command::Bench(b) => bench::run(b),

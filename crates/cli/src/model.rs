@@ -114,7 +114,8 @@ pub struct NetworkField<'a> {
 impl BatchField for NetworkField<'_> {
     fn evaluate(&self, points: &[glam::DVec3], out: &mut [f64]) {
         let dev = self.ctx.latents.device();
-        for (p, o) in points.chunks(16384).zip(out.chunks_mut(16384)) {
+        for (p, o) in points.chunks(neuform_method::compose::BATCH).zip(out.chunks_mut(neuform_method::compose::BATCH))
+        {
             let flat: Vec<f32> = p.iter().flat_map(|v| [v.x as f32, v.y as f32, v.z as f32]).collect();
             let x = Tensor::from_slice(&flat).view([-1, 3]).to(dev);
             let logits = tch::no_grad(|| self.net.logits(self.ctx, &x)).to_kind(Kind::Double).to(tch::Device::Cpu);

@@ -16,10 +16,14 @@
 //!   variance is the quadratic `nu^2 A + 2 nu mu B + mu^2 C` (nu = 1 - lambda,
 //!   mu = lambda) of three per-row constants; and `W~ (gamma~ * c~)` is a
 //!   cubic in lambda whose four vector coefficients are per-shape constants
-//!   ([`BlockTerms`]). The shift `W~ beta~ + b~` is the same for every memory
+//!   (`BlockTerms`). The shift `W~ beta~ + b~` is the same for every memory
 //!   row, so it leaves the softmax unchanged and adds its own quadratic to
 //!   the values. Per point this costs a few (n, d) contractions per block,
-//!   not the d x d products of building keys.
+//!   not the d x d products of building keys. (Folding these contractions
+//!   into the query and output projections, as [`AttentionMemory`] does for
+//!   one network, would cost more here: the memory has 4n rows per side, so
+//!   the folded products are d → 2·heads·4n = 512 wide at width 128, where
+//!   the projections are 2 x (d → d).)
 //!
 //! Points whose factor is exactly 0 or 1 take one network (the fast path);
 //! only the parts whose interpolated weight is non-zero are evaluated.
@@ -29,9 +33,12 @@
 //! came from.
 
 use crate::network::{
-    box_signed_distance, nearest_weights, triweight, CrossBlock, CuboidFrames, NearestWeights, NeuFormNet,
+    box_signed_distance, nearest_weights, softmax_last, triweight, AttentionMemory, CrossBlock, CuboidFrames,
+    NearestWeights, NeuFormNet,
 };
-use tch::nn::{self, Module};
+use crate::precision::{self, Precision};
+use crate::profile;
+use tch::nn;
 use tch::{Kind, Tensor};
 
 /// What follows the blending factor; the rest stays the generalizable
@@ -127,9 +134,72 @@ impl BlockTerms {
     }
 }
 
-/// `(1 - lambda) lo(x) + lambda lg(x)` for per-point `nu = 1 - lambda`, `mu = lambda` (P, 1).
-fn mix_linear(lo: &nn::Linear, lg: &nn::Linear, x: &Tensor, nu: &Tensor, mu: &Tensor) -> Tensor {
-    nu * lo.forward(x) + mu * lg.forward(x)
+/// A linear layer of the overfitted network and the same layer of the
+/// generalizable one, applied together: `(1 - lambda) lo(x) + lambda lg(x)`
+/// with one matrix product of the two weight matrices side by side (one
+/// pass over `x`, one cast under bf16), then `lg(x) + nu (lo(x) - lg(x))`.
+struct PairLinear {
+    /// (in, 2 out): `[W_o^T | W_g^T]`, and its bfloat16 copy.
+    weights: Tensor,
+    weights_bf16: Tensor,
+    /// (2 out).
+    bias: Tensor,
+    out: i64,
+}
+
+impl PairLinear {
+    fn new(lo: &nn::Linear, lg: &nn::Linear) -> Self {
+        let weights = Tensor::cat(&[&lo.ws, &lg.ws], 0).tr().contiguous();
+        let bias = Tensor::cat(&[lo.bs.as_ref().expect("biases"), lg.bs.as_ref().expect("biases")], 0);
+        Self { weights_bf16: weights.to_kind(Kind::BFloat16), out: lo.ws.size()[0], weights, bias }
+    }
+
+    /// For per-point `nu = 1 - lambda` (P, 1).
+    fn forward(&self, x: &Tensor, nu: &Tensor) -> Tensor {
+        let y = match precision::current() {
+            Precision::F32 => self.bias.addmm(x, &self.weights),
+            Precision::Bf16 => x.to_kind(Kind::BFloat16).matmul(&self.weights_bf16).to_kind(Kind::Float) + &self.bias,
+        };
+        let (yo, yg) = (y.narrow(1, 0, self.out), y.narrow(1, self.out, self.out));
+        &yg + nu * (&yo - &yg)
+    }
+}
+
+/// The layers of `f^x` and `f^o` of one overfitted network paired with the
+/// generalizable network's (per shape, built once).
+struct PairedLayers {
+    encode: PairLinear,
+    mix: PairLinear,
+    /// Per block: query, output, FFN first and second layer.
+    blocks: Vec<[PairLinear; 4]>,
+    occupancy: [PairLinear; 2],
+}
+
+impl PairedLayers {
+    fn new(over: &NeuFormNet, general: &NeuFormNet) -> Self {
+        let (qo, qg) = (&over.query, &general.query);
+        Self {
+            encode: PairLinear::new(&qo.encode, &qg.encode),
+            mix: PairLinear::new(&qo.mix, &qg.mix),
+            blocks: qo
+                .blocks
+                .iter()
+                .zip(&qg.blocks)
+                .map(|(bo, bg)| {
+                    [
+                        PairLinear::new(&bo.attention.q, &bg.attention.q),
+                        PairLinear::new(&bo.attention.o, &bg.attention.o),
+                        PairLinear::new(&bo.ffn.a, &bg.ffn.a),
+                        PairLinear::new(&bo.ffn.b, &bg.ffn.b),
+                    ]
+                })
+                .collect(),
+            occupancy: [
+                PairLinear::new(&over.occupancy.a, &general.occupancy.a),
+                PairLinear::new(&over.occupancy.b, &general.occupancy.b),
+            ],
+        }
+    }
 }
 
 fn mix_layer_norm(no: &nn::LayerNorm, ng: &nn::LayerNorm, x: &Tensor, nu: &Tensor, mu: &Tensor) -> Tensor {
@@ -159,12 +229,14 @@ pub struct Blended<'a> {
     stretch: Tensor,
     /// The nearest-part weights each overfitted network was trained with.
     nearest_modes: Vec<NearestWeights>,
-    general_kv: Vec<(Tensor, Tensor)>,
-    /// Per overfitted network, the keys and values of its memory of the
-    /// frozen latents.
-    overfit_kv: Vec<Vec<(Tensor, Tensor)>>,
+    general_kv: Vec<AttentionMemory>,
+    /// Per overfitted network, its attention to its memory of the frozen
+    /// latents.
+    overfit_kv: Vec<Vec<AttentionMemory>>,
     /// Per overfitted network, per block.
     terms: Vec<Vec<BlockTerms>>,
+    /// Per overfitted network, its layers paired with the generalizable network's.
+    paired: Vec<PairedLayers>,
 }
 
 impl<'a> Blended<'a> {
@@ -216,12 +288,12 @@ impl<'a> Blended<'a> {
         }
         tch::no_grad(|| {
             let memory = general.query.memories(general_latents);
-            let general_kv = general.query.keys_values(general_latents);
+            let general_kv = general.query.attention_memories(general_latents);
             let mut overfit_kv = Vec::new();
             let mut terms = Vec::new();
             for o in &overfits {
                 let memory_hat = o.query.memories(frozen_latents);
-                overfit_kv.push(o.query.keys_values(frozen_latents));
+                overfit_kv.push(o.query.attention_memories(frozen_latents));
                 terms.push(
                     o.query
                         .blocks
@@ -232,6 +304,7 @@ impl<'a> Blended<'a> {
                 );
             }
             let idx: Vec<i64> = sources.iter().map(|&s| s as i64).collect();
+            let paired = overfits.iter().map(|o| PairedLayers::new(o, general)).collect();
             Ok(Self {
                 general,
                 overfits,
@@ -243,6 +316,7 @@ impl<'a> Blended<'a> {
                 general_kv,
                 overfit_kv,
                 terms,
+                paired,
             })
         })
     }
@@ -272,6 +346,7 @@ impl<'a> Blended<'a> {
 
     /// Logits with separate factors for f^x (with weights and latents) and for f^o.
     fn logits_split(&self, x: &Tensor, lambda_query: &Tensor, lambda_occupancy: &Tensor) -> Tensor {
+        let frames_span = profile::span("frames and weights");
         let local = self.frames.local(x);
         let local_hat = &local * self.stretch.unsqueeze(0);
         let sd = self.frames.signed_distance(&local);
@@ -292,12 +367,16 @@ impl<'a> Blended<'a> {
         let mut aggregated = Tensor::zeros([x.size()[0], width], (Kind::Float, x.device()));
         let pure_general = lambda_query.ge(1.0);
         let pure_overfit = lambda_query.le(0.0);
+        drop(frames_span);
         for i in 0..n {
+            let gather = profile::span("gather (point, part) pairs");
             let wi = weights.select(1, i);
             let active = wi.gt(0.0);
             let li = local.select(1, i);
             let li_hat = local_hat.select(1, i);
+            drop(gather);
             let mut add = |idx: Tensor, q: Tensor| {
+                let _s = profile::span("scatter (weighted sum)");
                 aggregated = aggregated.index_add(0, &idx, &(q * wi.index_select(0, &idx).unsqueeze(-1)));
             };
             let idx = where_(&active.logical_and(&pure_general));
@@ -315,13 +394,16 @@ impl<'a> Blended<'a> {
                 }
                 let idx = where_(&mine.logical_and(&pure_overfit.logical_not()));
                 if idx.size()[0] > 0 {
+                    let gather = profile::span("gather (point, part) pairs");
                     let l = lambda_query.index_select(0, &idx).unsqueeze(-1);
                     let mixed: Tensor = (1.0 - &l) * li_hat.index_select(0, &idx) + &l * li.index_select(0, &idx);
+                    drop(gather);
                     let q = self.query_blended(k, i, &mixed, &l.squeeze_dim(-1));
                     add(idx.shallow_clone(), q);
                 }
             }
         }
+        let _s = profile::span("f^o (blended and gathers)");
         let mut logits = Tensor::zeros([x.size()[0]], (Kind::Float, x.device()));
         let gen_idx = where_(&lambda_occupancy.ge(1.0));
         if gen_idx.size()[0] > 0 {
@@ -339,9 +421,9 @@ impl<'a> Blended<'a> {
             if idx.size()[0] > 0 {
                 let mu = lambda_occupancy.index_select(0, &idx).unsqueeze(-1);
                 let nu: Tensor = 1.0 - &mu;
-                let g = &self.general.occupancy;
-                let h = mix_linear(&o.a, &g.a, &aggregated.index_select(0, &idx), &nu, &mu).relu();
-                logits = logits.index_copy(0, &idx, &mix_linear(&o.b, &g.b, &h, &nu, &mu).squeeze_dim(-1));
+                let [a, b] = &self.paired[k].occupancy;
+                let h = a.forward(&aggregated.index_select(0, &idx), &nu).relu();
+                logits = logits.index_copy(0, &idx, &b.forward(&h, &nu).squeeze_dim(-1));
             }
         }
         logits
@@ -354,14 +436,18 @@ impl<'a> Blended<'a> {
         let p = local.size()[0];
         let mu = lambda.unsqueeze(-1);
         let nu: Tensor = 1.0 - &mu;
-        let e = mix_linear(&go.encode, &gg.encode, local, &nu, &mu) * gg.w0;
-        let mut h = mix_linear(&go.mix, &gg.mix, &e.sin(), &nu, &mu);
+        let positional = profile::span("f^x blended: positional encoding");
+        let paired = &self.paired[k];
+        let e = paired.encode.forward(local, &nu) * gg.w0;
+        let mut h = paired.mix.forward(&e.sin(), &nu);
         let (nu1, mu1) = (nu.squeeze_dim(-1), lambda.shallow_clone());
         // Polynomial bases: the cubic of the keys/values, the quadratic of the shift.
         let cubic = Tensor::stack(&[&nu1 * &nu1 * &nu1, &nu1 * &nu1 * &mu1, &nu1 * &mu1 * &mu1, &mu1 * &mu1 * &mu1], 1); // (P, 4)
         let quadratic = Tensor::stack(&[&nu1 * &nu1, &nu1 * &mu1, &mu1 * &mu1], 1); // (P, 3)
         let variance_basis = Tensor::stack(&[&nu1 * &nu1, &nu1 * &mu1 * 2.0, &mu1 * &mu1], 1); // (P, 3)
+        drop(positional);
         for (b, (bo, bg)) in go.blocks.iter().zip(&gg.blocks).enumerate() {
+            let attention = profile::span("f^x blended: attention");
             let t = &self.terms[k][b];
             let heads = bg.attention.heads;
             let d = h.size()[1];
@@ -372,21 +458,25 @@ impl<'a> Blended<'a> {
             // Coefficient of term t for memory row j: cubic_t / std_j, (P, 4, n).
             let coef = cubic.unsqueeze(-1) * inv_std.unsqueeze(1);
             let hn = mix_layer_norm(&bo.norm_query, &bg.norm_query, &h, &nu, &mu);
-            let q = mix_linear(&bo.attention.q, &bg.attention.q, &hn, &nu, &mu).view([p, heads, dh]);
+            let [pq, po, pa, pb] = &paired.blocks[b];
+            let q = pq.forward(&hn, &nu).view([p, heads, dh]);
             let keys = t.keys.select(1, i).reshape([4 * n, heads, dh]);
             let values = t.values.select(1, i).reshape([4 * n, heads, dh]);
             let raw = Tensor::einsum("phd,mhd->phm", &[q, keys], None::<i64>).reshape([p, heads, 4, n]);
             let scores =
                 (raw * coef.unsqueeze(1)).sum_dim_intlist([2i64].as_slice(), false, Kind::Float) / (dh as f64).sqrt();
-            let att = scores.softmax(-1, Kind::Float); // (P, heads, n)
+            let att = softmax_last(&scores); // (P, heads, n)
             let weighted = (att.unsqueeze(2) * coef.unsqueeze(1)).reshape([p, heads, 4 * n]);
             let out = Tensor::einsum("phm,mhd->phd", &[weighted, values], None::<i64>).reshape([p, d])
                 + quadratic.matmul(&t.value_shift);
-            h = &h + mix_linear(&bo.attention.o, &bg.attention.o, &out, &nu, &mu);
+            h = &h + po.forward(&out, &nu);
+            drop(attention);
+            let _s = profile::span("f^x blended: feed-forward");
             let hn = mix_layer_norm(&bo.ffn.norm, &bg.ffn.norm, &h, &nu, &mu);
-            let a = mix_linear(&bo.ffn.a, &bg.ffn.a, &hn, &nu, &mu).gelu("none");
-            h = &h + mix_linear(&bo.ffn.b, &bg.ffn.b, &a, &nu, &mu);
+            let a = pa.forward(&hn, &nu).gelu("none");
+            h = &h + pb.forward(&a, &nu);
         }
+        let _s = profile::span("f^x blended: output norm");
         mix_layer_norm(&go.norm_out, &gg.norm_out, &h, &nu, &mu)
     }
 }

@@ -6,6 +6,8 @@ pub mod checkpoint;
 pub mod config;
 pub mod dataset;
 pub mod network;
+pub mod precision;
+pub mod profile;
 pub mod train;
 
 pub use config::{Config, ModelConfig, TrainConfig};

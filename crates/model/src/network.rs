@@ -18,8 +18,21 @@
 //! `occupancy`, so that a copy of `query` and `occupancy` can be overfitted.
 
 use crate::config::ModelConfig;
+use crate::precision::{addmm, linear};
+use crate::profile;
 use tch::nn::{self, Module};
 use tch::{Device, Kind, Tensor};
+
+/// Softmax over the last dimension, written out (`exp(s - max) / sum`):
+/// libtorch 2.11's CPU softmax is slow when that dimension is as short as
+/// a part set (8 parts): on (2270, 8, 8) scores it took 1.5-1.9 ms where
+/// these three operations take 0.31 ms (2 threads), which made it the
+/// largest single cost of the query network's attention.
+pub fn softmax_last(scores: &Tensor) -> Tensor {
+    let e = (scores - scores.amax([-1i64].as_slice(), true)).exp();
+    let sum = e.sum_dim_intlist([-1i64].as_slice(), true, Kind::Float);
+    e / sum
+}
 
 /// The last layer of every residual branch starts at zero, so that each
 /// block starts as the identity: measured here, with default initialisation
@@ -62,7 +75,7 @@ impl Attention {
         let k = keys.view([n, self.heads, dh]);
         let v = values.view([n, self.heads, dh]);
         let scores = Tensor::einsum("phd,nhd->phn", &[q, k], None::<i64>) / (dh as f64).sqrt();
-        let att = scores.softmax(-1, Kind::Float);
+        let att = softmax_last(&scores);
         let out = Tensor::einsum("phn,nhd->phd", &[att, v], None::<i64>).reshape([p, d]);
         self.o.forward(&out)
     }
@@ -85,7 +98,7 @@ impl FeedForward {
     }
 
     fn residual(&self, x: &Tensor) -> Tensor {
-        x + self.b.forward(&self.a.forward(&self.norm.forward(x)).gelu("none"))
+        x + linear(&self.b, &linear(&self.a, &self.norm.forward(x)).gelu("none"))
     }
 }
 
@@ -134,15 +147,77 @@ impl CrossBlock {
         }
     }
 
-    /// Keys and values of memories (m, n, d): per-shape constants.
-    fn keys_values(&self, memory: &Tensor) -> (Tensor, Tensor) {
-        let h = self.norm_memory.forward(memory);
-        (self.attention.k.forward(&h), self.attention.v.forward(&h))
+    /// The block's attention to memories (m, n, d), folded into its query
+    /// and output projections: per-shape constants (see [`AttentionMemory`]).
+    fn memory(&self, memories: &Tensor) -> AttentionMemory {
+        let h = self.norm_memory.forward(memories);
+        let a = &self.attention;
+        let (keys, values) = (a.k.forward(&h), a.v.forward(&h));
+        let (m, n, d) = keys.size3().unwrap();
+        let heads = a.heads;
+        let dh = d / heads;
+        let scale = 1.0 / (dh as f64).sqrt();
+        let keys = keys.view([m, n, heads, dh]);
+        let values = values.view([m, n, heads, dh]);
+        let wq = a.q.ws.view([heads, dh, d]);
+        let bq = a.q.bs.as_ref().expect("attention projections have biases").view([heads, dh]);
+        let wo = a.o.ws.view([d, heads, dh]);
+        let scores = Tensor::einsum("mnhe,hec->mchn", &[&keys, &wq], None::<i64>).reshape([m, d, heads * n]) * scale;
+        let score_bias = Tensor::einsum("mnhe,he->mhn", &[&keys, &bq], None::<i64>).reshape([m, heads * n]) * scale;
+        let readout = Tensor::einsum("mnhe,che->mhnc", &[&values, &wo], None::<i64>).reshape([m, heads * n, d]);
+        AttentionMemory { scores, score_bias, readout, heads }
     }
 
-    fn forward(&self, x: &Tensor, keys: &Tensor, values: &Tensor) -> Tensor {
-        let x = x + self.attention.attend(&self.norm_query.forward(x), keys, values);
+    /// Points (P, d) through the block, attending to memory `part` of `memory`.
+    fn forward(&self, x: &Tensor, memory: &AttentionMemory, part: i64) -> Tensor {
+        let x = {
+            let _s = profile::span("f^x attention");
+            x + memory.attend(&self.norm_query.forward(x), part, &self.attention.o)
+        };
+        let _s = profile::span("f^x feed-forward");
         self.ffn.residual(&x)
+    }
+
+    /// The plain form of [`CrossBlock::forward`] (keys and values projected
+    /// per memory, then multi-head attention): the reference the folded
+    /// form must equal.
+    #[cfg(test)]
+    fn forward_unfolded(&self, x: &Tensor, memory: &Tensor) -> Tensor {
+        let h = self.norm_memory.forward(memory);
+        let (k, v) = (self.attention.k.forward(&h), self.attention.v.forward(&h));
+        let x = x + self.attention.attend(&self.norm_query.forward(x), &k, &v);
+        self.ffn.residual(&x)
+    }
+}
+
+/// One cross-attention block's view of a part set's memories, folded into
+/// the block's projections. Attention of points `h` (P, d) to memory `i`
+/// is `softmax_heads(h W_q^T K_i^T / sqrt(d_h) + b_q K_i^T / sqrt(d_h)) V_i W_o^T + b_o`
+/// with the keys `K_i` and values `V_i` of one head in each head's block;
+/// both products with the memory are per-shape constants, so per point a
+/// block costs one (d → heads·n) and one (heads·n → d) matrix product
+/// instead of the query and output projections (d → d each) and two small
+/// batched products per head. Exact up to rounding (tested against the
+/// plain form).
+pub struct AttentionMemory {
+    /// (m, d, heads·n): `W_q^T` times each memory's keys, over `sqrt(d_h)`.
+    pub scores: Tensor,
+    /// (m, heads·n): `b_q` times the keys, over `sqrt(d_h)`.
+    pub score_bias: Tensor,
+    /// (m, heads·n, d): each memory's values times `W_o^T`.
+    pub readout: Tensor,
+    pub heads: i64,
+}
+
+impl AttentionMemory {
+    /// The attention output (P, d) of normalised points `h` (P, d) to memory `part`.
+    fn attend(&self, h: &Tensor, part: i64, output: &nn::Linear) -> Tensor {
+        let p = h.size()[0];
+        let hn = self.score_bias.size()[1];
+        let scores = addmm(&self.score_bias.get(part), h, &self.scores.get(part));
+        let att = softmax_last(&scores.view([p, self.heads, hn / self.heads])).view([p, hn]);
+        let bias = output.bs.as_ref().expect("attention projections have biases");
+        addmm(bias, &att, &self.readout.get(part))
     }
 }
 
@@ -182,7 +257,7 @@ impl QueryNetwork {
 
     /// `pi(x)`: the learned positional encoding of local points (P, 3).
     fn positional(&self, local: &Tensor) -> Tensor {
-        self.mix.forward(&(self.encode.forward(local) * self.w0).sin())
+        linear(&self.mix, &(self.encode.forward(local) * self.w0).sin())
     }
 
     /// The memories of every part: memory `i` is the latents plus `b_0`,
@@ -194,18 +269,22 @@ impl QueryNetwork {
         base + eye * (&self.b1 - &self.b0)
     }
 
-    /// Per block, the keys and values of every part's memory: (n, n, d) each.
-    pub fn keys_values(&self, latents: &Tensor) -> Vec<(Tensor, Tensor)> {
+    /// Per block, the attention to every part's memory, folded (per shape).
+    pub fn attention_memories(&self, latents: &Tensor) -> Vec<AttentionMemory> {
         let memories = self.memories(latents);
-        self.blocks.iter().map(|b| b.keys_values(&memories)).collect()
+        self.blocks.iter().map(|b| b.memory(&memories)).collect()
     }
 
     /// `q_i(x)` for local points (P, 3) of part `part`.
-    pub fn forward(&self, local: &Tensor, part: i64, kv: &[(Tensor, Tensor)]) -> Tensor {
-        let mut h = self.positional(local);
-        for (block, (k, v)) in self.blocks.iter().zip(kv) {
-            h = block.forward(&h, &k.get(part), &v.get(part));
+    pub fn forward(&self, local: &Tensor, part: i64, memories: &[AttentionMemory]) -> Tensor {
+        let mut h = {
+            let _s = profile::span("f^x positional encoding");
+            self.positional(local)
+        };
+        for (block, memory) in self.blocks.iter().zip(memories) {
+            h = block.forward(&h, memory, part);
         }
+        let _s = profile::span("f^x output norm");
         self.norm_out.forward(&h)
     }
 }
@@ -227,7 +306,8 @@ impl OccupancyNetwork {
 
     /// Logits (N) of aggregated features (N, d).
     pub fn forward(&self, aggregated: &Tensor) -> Tensor {
-        self.b.forward(&self.a.forward(aggregated).relu()).squeeze_dim(-1)
+        let _s = profile::span("f^o");
+        self.b.forward(&linear(&self.a, aggregated).relu()).squeeze_dim(-1)
     }
 }
 
@@ -322,11 +402,11 @@ pub fn triweight(signed_distance: &Tensor, rho: f64) -> Tensor {
     &u * &u * &u
 }
 
-/// Per-shape constants: part latents `p_i`, the keys and values of every
-/// part's memory, and the cuboid frames.
+/// Per-shape constants: part latents `p_i`, every block's attention to
+/// every part's memory, and the cuboid frames.
 pub struct ShapeContext {
     pub latents: Tensor,
-    pub keys_values: Vec<(Tensor, Tensor)>,
+    pub attention: Vec<AttentionMemory>,
     pub frames: CuboidFrames,
 }
 
@@ -376,7 +456,7 @@ impl NeuFormNet {
     }
 
     /// The device the weights live on.
-    pub fn query_device(&self) -> tch::Device {
+    pub fn query_device(&self) -> Device {
         self.query.b0.device()
     }
 
@@ -384,10 +464,10 @@ impl NeuFormNet {
     pub fn encode_parts(&self, points: &Tensor) -> Tensor {
         let mut h = points.shallow_clone();
         for l in &self.encoder_points {
-            h = l.forward(&h).relu();
+            h = linear(l, &h).relu();
         }
         let pooled = h.amax([1i64].as_slice(), false);
-        self.encoder_head[1].forward(&self.encoder_head[0].forward(&pooled).relu())
+        linear(&self.encoder_head[1], &linear(&self.encoder_head[0], &pooled).relu())
     }
 
     /// `p_i = f^m(P_i | P)`: latents (n, d) from `g` (n, d) and cuboid codes (n, 12).
@@ -409,16 +489,20 @@ impl NeuFormNet {
 
     /// A context from given latents (frozen ones, for overfitting).
     pub fn context_from_latents(&self, latents: Tensor, cuboids: &Tensor) -> ShapeContext {
-        let keys_values = self.query.keys_values(&latents);
-        ShapeContext { latents, keys_values, frames: CuboidFrames::from_codes(cuboids) }
+        let attention = self.query.attention_memories(&latents);
+        ShapeContext { latents, attention, frames: CuboidFrames::from_codes(cuboids) }
     }
 
     /// Occupancy logits (N) at world points (N, 3), evaluating f^x only for
     /// the (point, part) pairs whose triweight weight is non-zero. Exact:
     /// the other pairs add zero to the sum.
     pub fn logits(&self, ctx: &ShapeContext, x: &Tensor) -> Tensor {
-        let local = ctx.frames.local(x);
-        let w = triweight(&ctx.frames.signed_distance(&local), self.config.rho);
+        let (local, w) = {
+            let _s = profile::span("frames and weights");
+            let local = ctx.frames.local(x);
+            let w = triweight(&ctx.frames.signed_distance(&local), self.config.rho);
+            (local, w)
+        };
         self.logits_with_weights(ctx, &local, &w)
     }
 
@@ -427,13 +511,16 @@ impl NeuFormNet {
         let (npts, nparts) = weights.size2().unwrap();
         let mut aggregated = Tensor::zeros([npts, self.config.width], (Kind::Float, local.device()));
         for i in 0..nparts {
+            let gather = profile::span("gather (point, part) pairs");
             let wi = weights.select(1, i);
             let idx = wi.gt(0.0).nonzero().squeeze_dim(-1);
             if idx.size()[0] == 0 {
                 continue;
             }
             let li = local.select(1, i).index_select(0, &idx);
-            let qi = self.query.forward(&li, i, &ctx.keys_values);
+            drop(gather);
+            let qi = self.query.forward(&li, i, &ctx.attention);
+            let _s = profile::span("scatter (weighted sum)");
             aggregated = aggregated.index_add(0, &idx, &(qi * wi.index_select(0, &idx).unsqueeze(-1)));
         }
         self.occupancy.forward(&aggregated)
@@ -447,7 +534,7 @@ impl NeuFormNet {
         let nparts = w.size()[1];
         let mut aggregated = Tensor::zeros([x.size()[0], self.config.width], (Kind::Float, x.device()));
         for i in 0..nparts {
-            let qi = self.query.forward(&local.select(1, i), i, &ctx.keys_values);
+            let qi = self.query.forward(&local.select(1, i), i, &ctx.attention);
             aggregated += qi * w.select(1, i).unsqueeze(-1);
         }
         self.occupancy.forward(&aggregated)
@@ -460,5 +547,35 @@ pub fn device(cuda: bool) -> Device {
         Device::Cuda(0)
     } else {
         Device::Cpu
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn folded_attention_equals_the_plain_form() {
+        let c = ModelConfig { width: 32, heads: 4, query_blocks: 1, ..ModelConfig::small() };
+        tch::manual_seed(3);
+        let vs = nn::VarStore::new(Device::Cpu);
+        let net = NeuFormNet::new(&vs.root(), &c);
+        // Zero-initialised output projections would hide a wrong fold.
+        tch::no_grad(|| {
+            for (_, mut t) in vs.variables() {
+                t.copy_(&(Tensor::randn_like(&t) * 0.3));
+            }
+        });
+        let latents = Tensor::randn([5, 32], (Kind::Float, Device::Cpu));
+        let memories = net.query.memories(&latents);
+        let block = &net.query.blocks[0];
+        let folded = block.memory(&memories);
+        let x = Tensor::randn([200, 32], (Kind::Float, Device::Cpu));
+        for part in [0, 3] {
+            let a = block.forward(&x, &folded, part);
+            let b = block.forward_unfolded(&x, &memories.get(part));
+            let diff = (&a - &b).abs().max().double_value(&[]);
+            assert!(diff < 1e-4 * (1.0 + b.abs().max().double_value(&[])), "part {part}: {diff}");
+        }
     }
 }

@@ -217,3 +217,47 @@ fn mixing_uses_the_overfitted_network_of_the_nearest_part() {
         "a source without a network must be refused"
     );
 }
+
+/// Mixed precision keeps the answer: bf16 products (float32 weights, norms,
+/// softmax and sums) against float32, on every path of the blend (lambda 0,
+/// between, 1) and on the generalizable network alone. bfloat16 keeps 8
+/// bits of mantissa, so the bound is relative to the logits' scale.
+#[test]
+fn bf16_logits_stay_close_to_f32() {
+    use neuform_model::precision::{scoped, Precision};
+    let (_gvs, general, overfits) = networks(1);
+    let (_ovs, over) = &overfits[0];
+    let parts = random_parts(5, 40);
+    let ctx = tch::no_grad(|| general.context(&parts));
+    let frozen = tch::no_grad(|| general.context(&random_parts(5, 40)).latents);
+    let stretch = Tensor::ones([5, 3], (Kind::Float, Device::Cpu));
+    let blended = Blended::new(
+        &general,
+        vec![over],
+        vec![NearestWeights::Kernel],
+        &parts.cuboids,
+        &ctx.latents,
+        &frozen,
+        &[0; 5],
+        &stretch,
+    )
+    .unwrap();
+    let (x, lambda) = points_and_factors(300);
+    let lt = Tensor::from_slice(&lambda).to_kind(Kind::Float);
+    let pairs = [
+        (blended.logits(&x, &lt, BlendMode::Parameters), {
+            let _p = scoped(Precision::Bf16);
+            blended.logits(&x, &lt, BlendMode::Parameters)
+        }),
+        (tch::no_grad(|| general.logits(&ctx, &x)), {
+            let _p = scoped(Precision::Bf16);
+            tch::no_grad(|| general.logits(&ctx, &x))
+        }),
+    ];
+    for (exact, half) in pairs {
+        let scale = exact.abs().max().double_value(&[]).max(1.0);
+        let diff = (&half - &exact).abs().max().double_value(&[]);
+        assert!(diff > 0.0, "bf16 must actually run in bf16");
+        assert!(diff < 0.05 * scale, "max logit difference {diff} at scale {scale}");
+    }
+}

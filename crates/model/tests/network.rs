@@ -28,8 +28,8 @@ fn tensor_shapes_for_1_to_12_parts() {
         let parts = random_parts(n, 50);
         let ctx = net.context(&parts);
         assert_eq!(ctx.latents.size(), [n, 32]);
-        assert_eq!(ctx.keys_values.len(), 2);
-        assert_eq!(ctx.keys_values[0].0.size(), [n, n, 32]);
+        assert_eq!(ctx.attention.len(), 2);
+        assert_eq!(ctx.attention[0].readout.size(), [n, ctx.attention[0].heads * n, 32]);
         let x = Tensor::rand([300, 3], (Kind::Float, Device::Cpu)) * 2.0 - 1.0;
         let logits = net.logits(&ctx, &x);
         assert_eq!(logits.size(), [300]);

@@ -154,7 +154,10 @@ impl Engine {
         let (ready_tx, ready_rx) = mpsc::channel::<Result<(), String>>();
         let pending = Arc::new(AtomicUsize::new(0));
         let (jobs2, pending2) = (jobs.clone(), pending.clone());
+        let precision = neuform_model::precision::current();
         std::thread::Builder::new().name("neuform-engine".into()).spawn(move || {
+            // The caller's precision (`neuform --precision`): it is per thread.
+            neuform_model::precision::set(precision);
             let general = match load_model(&options.model_dir, tch::Device::Cpu) {
                 Ok(g) => {
                     let _ = ready_tx.send(Ok(()));
@@ -547,7 +550,10 @@ pub struct Overfitter {
 impl Overfitter {
     fn start(options: EngineOptions, jobs: Jobs) -> anyhow::Result<Self> {
         let (sender, receiver) = mpsc::channel::<(String, Arc<PreparedShape>, PathBuf)>();
+        let precision = neuform_model::precision::current();
         std::thread::Builder::new().name("neuform-overfit".into()).spawn(move || {
+            // The caller's precision (`neuform --precision`): it is per thread.
+            neuform_model::precision::set(precision);
             let general = match load_model(&options.model_dir, tch::Device::Cpu) {
                 Ok(g) => g,
                 Err(e) => {
