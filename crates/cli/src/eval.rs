@@ -12,9 +12,10 @@ use neuform_data::procedural::ProceduralShape;
 use neuform_geometry::render::write_png;
 use neuform_geometry::TriMesh;
 use neuform_method::compose::Variant;
+use neuform_method::edit::EditCases;
 use neuform_method::evaluate::{
-    edited_target, pick_edit, score_edit, score_reconstruction, score_undo, truth_mesh, CaseScores, EvalOptions,
-    Regions, VariantScores,
+    edited_target, hard_edits, pick_edit, score_edit, score_reconstruction, score_undo, truth_mesh, CaseScores,
+    EvalOptions, Regions, VariantScores,
 };
 use neuform_method::output;
 use neuform_method::overfit::{OverfitOptions, Overfitted};
@@ -71,8 +72,27 @@ pub struct EvalArgs {
     /// (OMP_NUM_THREADS=1) the numbers do not depend on it.
     #[arg(long, default_value_t = 1)]
     jobs: usize,
+    /// Edits and ablations: which built-in edits each shape gets. `mild`: one
+    /// per shape, cycling through the category's list (legs 1.3x, back 1.25x,
+    /// ...); `hard`: every applicable one of the harder list (legs 1.5x and
+    /// 1.7x, back 1.3x taller, back up 0.12 and tilted 12 degrees, seat 1.3x
+    /// wider, arms apart; table legs 1.5x, top 1.3x; lamp pole 1.5x, shade 1.3x).
+    #[arg(long, value_enum, default_value_t = EditSet::Mild)]
+    edit_set: EditSet,
+    /// Edits and ablations: a file of labelled edit cases instead of the
+    /// built-in ones; every case whose parts a shape has is scored on it.
+    /// `[[case]]` with `label = "..."` and `[[case.edit]]` entries in the
+    /// format of `neuform edit`'s files.
+    #[arg(long)]
+    edits: Option<PathBuf>,
     #[arg(long)]
     cuda: bool,
+}
+
+#[derive(Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
+pub enum EditSet {
+    Mild,
+    Hard,
 }
 
 #[derive(Args)]
@@ -129,6 +149,36 @@ struct Report {
     overfit_seconds: Vec<(String, f64)>,
     /// Per variant: mean IoU, CD, EMD, SDF.
     mean: Vec<(String, [Regions; 4])>,
+    /// Per variant: loose pieces and reach over the cases.
+    structure: Vec<(String, Structure)>,
+}
+
+/// Whether the parts hold together: over a variant's cases, how many have
+/// more pieces than their truth, and how far edited parts reach.
+#[derive(Serialize)]
+struct Structure {
+    cases: usize,
+    /// Cases whose mesh has more pieces than the truth's surface.
+    loose_cases: usize,
+    /// Cases with at least one edited part (reach is defined).
+    reach_cases: usize,
+    /// Mean and largest |worst reach| over those cases.
+    mean_abs_reach: f64,
+    max_abs_reach: f64,
+}
+
+impl Structure {
+    fn of(scores: &[(&CaseScores, &VariantScores)]) -> Self {
+        let reach: Vec<f64> =
+            scores.iter().filter(|(_, v)| !v.reach.is_empty()).map(|(_, v)| v.worst_reach().abs()).collect();
+        Structure {
+            cases: scores.len(),
+            loose_cases: scores.iter().filter(|(c, v)| v.pieces > c.truth_pieces).count(),
+            reach_cases: reach.len(),
+            mean_abs_reach: if reach.is_empty() { f64::NAN } else { reach.iter().sum::<f64>() / reach.len() as f64 },
+            max_abs_reach: reach.iter().copied().fold(f64::NAN, f64::max),
+        }
+    }
 }
 
 /// Loads the overfitted file at `path` when it was made with this model,
@@ -205,6 +255,11 @@ fn run_protocol(a: &EvalArgs, protocol: Protocol) -> Result<()> {
             Variant::NeuForm(BlendMode::OccupancyOnly),
         ]);
     }
+    let cases = match &a.edits {
+        Some(_) if protocol == Protocol::Reconstruct => bail!("--edits is for `eval edit` and `eval ablate`"),
+        Some(path) => Some(EditCases::read(path)?),
+        None => None,
+    };
     std::fs::create_dir_all(a.out.join("overfits"))?;
     if a.jobs == 0 {
         bail!("--jobs must be at least 1");
@@ -222,6 +277,7 @@ fn run_protocol(a: &EvalArgs, protocol: Protocol) -> Result<()> {
         overfit_options: &overfit_options,
         options: &options,
         variants: &variants,
+        cases: cases.as_ref(),
     };
     // libtorch tensors cannot be shared between threads, so each worker
     // loads its own copy of the model (megabytes) and takes the next shape.
@@ -231,11 +287,14 @@ fn run_protocol(a: &EvalArgs, protocol: Protocol) -> Result<()> {
     let results: Vec<std::sync::Mutex<Option<Result<Option<ShapeResult>>>>> =
         dirs.iter().map(|_| Default::default()).collect();
     let (model_dir, device) = (general.dir.clone(), general.vs.device());
+    // Precision is per thread (`neuform --precision`): the workers take the caller's.
+    let precision = neuform_model::precision::current();
     std::thread::scope(|scope| -> Result<()> {
         let workers: Vec<_> = (0..a.jobs.min(dirs.len()))
             .map(|_| {
                 let (ctx, next, results, bar, dirs, model_dir) = (&ctx, &next, &results, &bar, &dirs, &model_dir);
                 scope.spawn(move || -> Result<()> {
+                    neuform_model::precision::set(precision);
                     let general =
                         neuform_model::checkpoint::load_model(model_dir, device).map_err(anyhow::Error::msg)?;
                     loop {
@@ -285,6 +344,16 @@ fn run_protocol(a: &EvalArgs, protocol: Protocol) -> Result<()> {
             (name.clone(), [pick(&|s| s.iou), pick(&|s| s.chamfer_x100), pick(&|s| s.emd), pick(&|s| s.sdf_x100)])
         })
         .collect();
+    let structure = names
+        .iter()
+        .map(|name| {
+            let of: Vec<(&CaseScores, &VariantScores)> = cases
+                .iter()
+                .flat_map(|c| c.variants.iter().filter(|v| &v.variant == name).map(move |v| (c, v)))
+                .collect();
+            (name.clone(), Structure::of(&of))
+        })
+        .collect();
     let report = Report {
         protocol: protocol.title().into(),
         model: general.dir.display().to_string(),
@@ -295,6 +364,7 @@ fn run_protocol(a: &EvalArgs, protocol: Protocol) -> Result<()> {
         cases,
         overfit_seconds,
         mean,
+        structure,
     };
     neuform_geometry::write_atomic(&a.out.join("scores.json"), &serde_json::to_vec_pretty(&report)?)?;
     let md = markdown(&report, protocol);
@@ -311,6 +381,21 @@ struct ShapeContext<'a> {
     overfit_options: &'a OverfitOptions,
     options: &'a EvalOptions,
     variants: &'a [Variant],
+    cases: Option<&'a EditCases>,
+}
+
+impl ShapeContext<'_> {
+    /// The labelled edits a shape is scored on (see `--edit-set` and `--edits`).
+    fn edits_for(&self, k: usize, prepared: &PreparedShape) -> Vec<(String, neuform_method::EditFile)> {
+        let names = &prepared.part_names;
+        match (self.cases, self.a.edit_set) {
+            (Some(cases), _) => cases.applicable(names),
+            (None, EditSet::Hard) => hard_edits(self.category, names, &prepared.cuboids),
+            (None, EditSet::Mild) => {
+                pick_edit(self.category, names, k).map(|(l, e)| vec![(l.to_string(), e)]).unwrap_or_default()
+            }
+        }
+    }
 }
 
 struct ShapeResult {
@@ -320,8 +405,8 @@ struct ShapeResult {
 
 /// Overfits (or loads) and scores the `k`-th shape; `None` when it is skipped.
 fn eval_shape(ctx: &ShapeContext, general: &LoadedModel, k: usize, dir: &Path) -> Result<Option<ShapeResult>> {
-    let ShapeContext { a, protocol, category, overfit_options, options, variants } = *ctx;
-    let seconds;
+    let ShapeContext { a, protocol, category, overfit_options, options, variants, .. } = *ctx;
+    let mut seconds;
     let shape = neuform_data::partnet::read_shape(dir)?;
     if shape.category != category {
         bail!("{}: a {} among {}s; one category per run", dir.display(), shape.category, category);
@@ -358,66 +443,67 @@ fn eval_shape(ctx: &ShapeContext, general: &LoadedModel, k: usize, dir: &Path) -
             let Some(procedural) = shape.procedural.clone() else {
                 bail!("{}: not a procedural shape; use --protocol inverse for other shapes", dir.display())
             };
-            let Some((label, edit)) = pick_edit(category, &prepared.part_names, k) else {
-                bars().suspend(|| {
-                    tracing::warn!(
-                        "{}: none of the {category} edits applies (parts: {})",
-                        prepared.id,
-                        prepared.part_names.join(", ")
-                    )
-                });
+            let edits = ctx.edits_for(k, &prepared);
+            if edits.is_empty() {
+                no_edit_applies(&prepared, category);
                 return Ok(None);
-            };
+            }
             let o = cached_overfit(general, &prepared, overfit_options, &overfit_path(""))?;
             seconds = o.record.seconds;
-            scored.push(
-                score_edit(general, &o, &prepared, &procedural, label, &edit, variants, options)
-                    .map_err(anyhow::Error::msg)?,
-            );
-            if protocol == Protocol::Ablate {
-                scored.extend(ablations(general, &o, &prepared, &procedural, label, &edit, options)?);
+            for (j, (label, edit)) in edits.iter().enumerate() {
+                scored.push(
+                    score_edit(general, &o, &prepared, &procedural, label, edit, variants, options)
+                        .map_err(anyhow::Error::msg)?,
+                );
+                if protocol == Protocol::Ablate {
+                    scored.extend(ablations(general, &o, &prepared, &procedural, label, edit, options)?);
+                }
+                let (_, edited) = Composition::edit(general, &o, edit, Policy::All).map_err(anyhow::Error::msg)?;
+                picture(
+                    general,
+                    &o,
+                    Some(edit),
+                    Some(truth_mesh(&procedural, &prepared, &edited.maps, a.truth_resolution)),
+                    a.resolution,
+                    &a.out.join(picture_name(&prepared.id, j, edits.len())),
+                )?;
             }
-            let (_, edited) = Composition::edit(general, &o, &edit, Policy::All).map_err(anyhow::Error::msg)?;
-            picture(
-                general,
-                &o,
-                Some(&edit),
-                Some(truth_mesh(&procedural, &prepared, &edited.maps, a.truth_resolution)),
-                a.resolution,
-                &a.out.join(format!("{}.png", prepared.id)),
-            )?;
         }
         Protocol::Inverse => {
-            let Some((label, edit)) = pick_edit(category, &prepared.part_names, k) else {
-                bars().suspend(|| {
-                    tracing::warn!(
-                        "{}: none of the {category} edits applies (parts: {})",
-                        prepared.id,
-                        prepared.part_names.join(", ")
-                    )
-                });
+            let edits = ctx.edits_for(k, &prepared);
+            if edits.is_empty() {
+                no_edit_applies(&prepared, category);
                 return Ok(None);
-            };
-            let edited = edit.apply(&prepared.cuboids, &prepared.part_names)?;
-            let target_shape = edited_target(&prepared, &edited);
-            let o = cached_overfit(general, &target_shape, overfit_options, &overfit_path("-edited"))?;
-            seconds = o.record.seconds;
-            scored.push(
-                score_undo(general, &o, &prepared, &edited, &format!("undo {label}"), variants, options)
-                    .map_err(anyhow::Error::msg)?,
-            );
-            let n = prepared.cuboids.len();
-            let comp = Composition::new(
-                general,
-                vec![&o],
-                (0..n).map(|j| (0, j)).collect(),
-                prepared.cuboids.clone(),
-                (0..n).map(Some).collect(),
-                edited.changed.clone(),
-                Policy::All,
-            )
-            .map_err(anyhow::Error::msg)?;
-            sheet_of(&comp, Some(prepared.surface.clone()), a.resolution, &a.out.join(format!("{}.png", prepared.id)))?;
+            }
+            seconds = 0.0;
+            for (j, (label, edit)) in edits.iter().enumerate() {
+                let edited = edit.apply(&prepared.cuboids, &prepared.part_names)?;
+                let target_shape = edited_target(&prepared, &edited);
+                let suffix = if edits.len() == 1 { "-edited".to_string() } else { format!("-edited-{j}") };
+                let o = cached_overfit(general, &target_shape, overfit_options, &overfit_path(&suffix))?;
+                seconds += o.record.seconds;
+                scored.push(
+                    score_undo(general, &o, &prepared, &edited, &format!("undo {label}"), variants, options)
+                        .map_err(anyhow::Error::msg)?,
+                );
+                let n = prepared.cuboids.len();
+                let comp = Composition::new(
+                    general,
+                    vec![&o],
+                    (0..n).map(|j| (0, j)).collect(),
+                    prepared.cuboids.clone(),
+                    (0..n).map(Some).collect(),
+                    edited.changed.clone(),
+                    Policy::All,
+                )
+                .map_err(anyhow::Error::msg)?;
+                sheet_of(
+                    &comp,
+                    Some(prepared.surface.clone()),
+                    a.resolution,
+                    &a.out.join(picture_name(&prepared.id, j, edits.len())),
+                )?;
+            }
         }
     }
     bars().suspend(|| {
@@ -428,6 +514,25 @@ fn eval_shape(ctx: &ShapeContext, general: &LoadedModel, k: usize, dir: &Path) -
         }
     });
     Ok(Some(ShapeResult { cases: scored, overfit_seconds: (prepared.id.clone(), seconds) }))
+}
+
+fn no_edit_applies(prepared: &PreparedShape, category: &str) {
+    bars().suspend(|| {
+        tracing::warn!(
+            "{}: none of the {category} edits applies (parts: {})",
+            prepared.id,
+            prepared.part_names.join(", ")
+        )
+    });
+}
+
+/// `<shape>.png` for a shape's only case, `<shape>-<k>.png` for its k-th of several.
+fn picture_name(id: &str, k: usize, of: usize) -> String {
+    if of == 1 {
+        format!("{id}.png")
+    } else {
+        format!("{id}-{k}.png")
+    }
 }
 
 /// The ablations beyond blending modes: the `changed` policy, and the
@@ -481,6 +586,7 @@ fn ablations(
             edit: label.into(),
             changed_parts: Vec::new(),
             joint_fraction: f64::NAN,
+            truth_pieces: truth.surface.pieces(neuform_method::evaluate::PIECE_MIN_AREA_SHARE),
             variants: scores,
         });
     }
@@ -547,16 +653,28 @@ fn markdown(r: &Report, protocol: Protocol) -> String {
             iou.non_joint
         );
     }
+    let _ = writeln!(
+        s,
+        "\n## Do the parts hold?\n\nLoose: cases whose mesh has more connected pieces (each at least {:.1}% of the mesh's area) than the truth's surface. Reach: per edited part and axis of its edited cuboid, how far the output's extent falls short of the truth's (positive) or overshoots it (negative), at the worse end; per case the worst part and axis.\n\n| variant | cases | loose cases | cases with edited parts | mean abs reach | max abs reach |\n|---|---|---|---|---|---|",
+        100.0 * neuform_method::evaluate::PIECE_MIN_AREA_SHARE
+    );
+    for (v, st) in &r.structure {
+        let _ = writeln!(
+            s,
+            "| {v} | {} | {} | {} | {:.4} | {:.4} |",
+            st.cases, st.loose_cases, st.reach_cases, st.mean_abs_reach, st.max_abs_reach
+        );
+    }
     let _ = writeln!(s, "\nReference, not ours: the paper's figures on PartNet chairs ({}), trained at width 512 for 33 hours:\n\n| paper's row | joint CD | joint EMD | joint SDF | non-joint CD | non-joint EMD | non-joint SDF | all CD | all EMD | all SDF |\n|---|---|---|---|---|---|---|---|---|---|", if protocol == Protocol::Reconstruct { "Table 1" } else { "Table S1, edits by the inverse protocol" });
     for (name, v) in paper_rows(protocol) {
         let _ = writeln!(s, "| {name} | {} |", v.iter().map(|x| format!("{x}")).collect::<Vec<_>>().join(" | "));
     }
-    let _ = writeln!(s, "\n## Cases\n\n| shape | case | joint fraction | variant | CD joint | CD non-joint | EMD joint | EMD non-joint | SDF joint | SDF non-joint | IoU joint | IoU non-joint |\n|---|---|---|---|---|---|---|---|---|---|---|---|");
+    let _ = writeln!(s, "\n## Cases\n\n| shape | case | joint fraction | variant | CD joint | CD non-joint | EMD joint | EMD non-joint | SDF joint | SDF non-joint | IoU joint | IoU non-joint | pieces (truth) | worst reach |\n|---|---|---|---|---|---|---|---|---|---|---|---|---|---|");
     for c in &r.cases {
         for v in &c.variants {
             let _ = writeln!(
                 s,
-                "| {} | {} | {:.2} | {} | {:.3} | {:.3} | {:.1} | {:.1} | {:.3} | {:.3} | {:.3} | {:.3} |",
+                "| {} | {} | {:.2} | {} | {:.3} | {:.3} | {:.1} | {:.1} | {:.3} | {:.3} | {:.3} | {:.3} | {} ({}) | {:.4} |",
                 c.shape,
                 c.edit,
                 c.joint_fraction,
@@ -568,7 +686,10 @@ fn markdown(r: &Report, protocol: Protocol) -> String {
                 v.sdf_x100.joint,
                 v.sdf_x100.non_joint,
                 v.iou.joint,
-                v.iou.non_joint
+                v.iou.non_joint,
+                v.pieces,
+                c.truth_pieces,
+                v.worst_reach()
             );
         }
     }

@@ -183,6 +183,44 @@ impl TriMesh {
         self.filter_faces(|f| self.face_area_normal(f).length() > eps)
     }
 
+    /// The areas of the mesh's connected components (faces that share a
+    /// vertex index are connected; meshes from marching cubes and the
+    /// readers weld their vertices), largest first.
+    pub fn component_areas(&self) -> Vec<f64> {
+        let mut parent: Vec<u32> = (0..self.vertices.len() as u32).collect();
+        fn root(parent: &mut [u32], mut v: u32) -> u32 {
+            while parent[v as usize] != v {
+                parent[v as usize] = parent[parent[v as usize] as usize];
+                v = parent[v as usize];
+            }
+            v
+        }
+        for f in &self.faces {
+            let a = root(&mut parent, f[0]);
+            for &v in &f[1..] {
+                let b = root(&mut parent, v);
+                if a != b {
+                    parent[b as usize] = a;
+                }
+            }
+        }
+        let mut area = std::collections::HashMap::<u32, f64>::new();
+        for (k, f) in self.faces.iter().enumerate() {
+            *area.entry(root(&mut parent, f[0])).or_default() += self.face_area(k);
+        }
+        let mut areas: Vec<f64> = area.into_values().collect();
+        areas.sort_by(|a, b| b.total_cmp(a));
+        areas
+    }
+
+    /// Connected pieces whose area is at least `min_fraction` of the whole
+    /// mesh's: a leg stub or a floating back counts, a speck of noise does not.
+    pub fn pieces(&self, min_fraction: f64) -> usize {
+        let areas = self.component_areas();
+        let total: f64 = areas.iter().sum();
+        areas.iter().filter(|&&a| a >= min_fraction * total && a > 0.0).count()
+    }
+
     /// The signed volume enclosed (positive for a closed, outward-oriented mesh).
     pub fn signed_volume(&self) -> f64 {
         (0..self.faces.len())
@@ -209,6 +247,21 @@ pub(crate) mod tests {
         assert!((m.signed_volume() - 8.0).abs() < 1e-12);
         assert!((m.area() - 24.0).abs() < 1e-12);
         m.validate("box").unwrap();
+    }
+
+    #[test]
+    fn pieces_count_components_above_an_area_share() {
+        // Two separate boxes (areas 24 and 6) and a tiny one (area 6e-4).
+        let mut m = box_mesh(DVec3::splat(-1.0), DVec3::splat(1.0), 0);
+        m.append(&box_mesh(DVec3::splat(2.0), DVec3::splat(3.0), 1));
+        m.append(&box_mesh(DVec3::splat(5.0), DVec3::splat(5.01), 2));
+        let areas = m.component_areas();
+        assert_eq!(areas.len(), 3);
+        assert!((areas[0] - 24.0).abs() < 1e-9 && (areas[1] - 6.0).abs() < 1e-9);
+        assert_eq!(m.pieces(0.01), 2);
+        assert_eq!(m.pieces(0.5), 1);
+        assert_eq!(m.pieces(0.0), 3);
+        assert_eq!(TriMesh::default().pieces(0.01), 0);
     }
 
     #[test]

@@ -137,6 +137,73 @@ impl EditFile {
     }
 }
 
+/// A labelled list of edit cases (`neuform eval edit --edits FILE`): each
+/// case is an edit file of its own, scored separately on every shape that
+/// has the parts it names.
+///
+/// ```toml
+/// [[case]]
+/// label = "legs 1.5x"
+/// [[case.edit]]
+/// parts = ["leg"]
+/// scale = [1.0, 1.5, 1.0]
+/// pivot = "top"
+/// ```
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct EditCases {
+    #[serde(default, rename = "case")]
+    pub cases: Vec<EditCase>,
+}
+
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct EditCase {
+    pub label: String,
+    #[serde(default, rename = "edit")]
+    pub edits: Vec<Edit>,
+}
+
+impl EditCases {
+    /// Reads a `.toml` or `.json` file of cases, checking every edit's
+    /// values (not yet its parts, which depend on the shape): an error
+    /// names the file, the case and the edit.
+    pub fn read(path: &Path) -> Result<Self, EditError> {
+        let file = |message: String| EditError::File { path: path.display().to_string(), message };
+        let text = std::fs::read_to_string(path).map_err(|e| file(e.to_string()))?;
+        let parsed: Self = if path.extension().is_some_and(|e| e == "json") {
+            serde_json::from_str(&text).map_err(|e| file(format!("not a valid file of edit cases: {e}")))?
+        } else {
+            toml::from_str(&text).map_err(|e| file(format!("not a valid file of edit cases: {e}")))?
+        };
+        if parsed.cases.is_empty() {
+            return Err(file("no [[case]] in the file".into()));
+        }
+        for (k, c) in parsed.cases.iter().enumerate() {
+            let case = format!("case {} ({:?})", k + 1, c.label);
+            if c.label.trim().is_empty() {
+                return Err(file(format!("{case}: a case needs a label")));
+            }
+            if c.edits.is_empty() {
+                return Err(file(format!("{case}: no [[case.edit]]")));
+            }
+            for (j, e) in c.edits.iter().enumerate() {
+                e.validate().map_err(|m| file(format!("{case}, edit {}: {m}", j + 1)))?;
+            }
+        }
+        Ok(parsed)
+    }
+
+    /// The cases whose every part reference exists among `names`, as edit files.
+    pub fn applicable(&self, names: &[String]) -> Vec<(String, EditFile)> {
+        self.cases
+            .iter()
+            .filter(|c| c.edits.iter().all(|e| resolve(&e.parts, names).is_ok()))
+            .map(|c| (c.label.clone(), EditFile { edits: c.edits.clone() }))
+            .collect()
+    }
+}
+
 /// The result of edits: the new cuboids, which parts changed, and the map of each part's geometry (local
 /// frame to local frame), with which the exact edited ground truth of a
 /// procedural shape is made.
@@ -396,6 +463,40 @@ mod tests {
         assert_eq!(EditFile::read(&toml_path).unwrap(), a);
         std::fs::write(&json_path, "{ not json").unwrap();
         assert!(EditFile::read(&json_path).unwrap_err().to_string().contains("e.json"));
+    }
+
+    #[test]
+    fn edit_case_files_parse_and_bad_ones_name_the_file_and_the_edit() {
+        let tmp = tempfile::tempdir().unwrap();
+        let path = tmp.path().join("cases.toml");
+        std::fs::write(
+            &path,
+            "[[case]]\nlabel = \"legs 1.5x\"\n[[case.edit]]\nparts = [\"leg\"]\nscale = [1.0, 1.5, 1.0]\npivot = \"top\"\n\n\
+             [[case]]\nlabel = \"back up\"\n[[case.edit]]\nparts = [\"chair_back\"]\ntranslate = [0.0, 0.1, 0.0]\n",
+        )
+        .unwrap();
+        let cases = EditCases::read(&path).unwrap();
+        assert_eq!(cases.cases.len(), 2);
+        assert_eq!(cases.cases[0].label, "legs 1.5x");
+        // Only the cases whose parts the shape has.
+        let (_, names) = chair();
+        let applicable = cases.applicable(&names);
+        assert_eq!(applicable.len(), 1);
+        assert_eq!(applicable[0].0, "legs 1.5x");
+        for (text, wanted) in [
+            ("[[case]]\nlabel = \"x\"\n[[case.edit]]\nparts = [\"leg\"]\nscale = [1.0, -1.0, 1.0]\n", "case 1 (\"x\"), edit 1: scale"),
+            (
+                "[[case]]\nlabel = \"a\"\n[[case.edit]]\nparts = [0]\ntranslate = [0.1, 0, 0]\n[[case]]\nlabel = \"b\"\n[[case.edit]]\nparts = [0]\n",
+                "case 2 (\"b\"), edit 1: nothing to do",
+            ),
+            ("[[case]]\nlabel = \"y\"\n", "case 1 (\"y\"): no [[case.edit]]"),
+            ("", "no [[case]]"),
+            ("[[case]]\nlabel = \"z\"\nbogus = 1\n", "not a valid file of edit cases"),
+        ] {
+            std::fs::write(&path, text).unwrap();
+            let e = EditCases::read(&path).unwrap_err().to_string();
+            assert!(e.contains("cases.toml") && e.contains(wanted), "{e:?} lacks {wanted:?}");
+        }
     }
 
     #[test]

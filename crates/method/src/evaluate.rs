@@ -27,7 +27,7 @@ use neuform_data::procedural::ProceduralShape;
 use neuform_geometry::distance::SurfaceDistance;
 use neuform_geometry::metrics::{chamfer, earth_movers, iou};
 use neuform_geometry::sampling::{sample_surface, standard_normal, uniform_in_box};
-use neuform_geometry::TriMesh;
+use neuform_geometry::{Cuboid, TriMesh};
 use neuform_model::checkpoint::LoadedModel;
 use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
@@ -71,8 +71,109 @@ pub struct VariantScores {
     pub emd: Regions,
     /// Mean absolute signed-distance error, x10^2.
     pub sdf_x100: Regions,
+    /// Connected pieces of the extracted mesh with at least
+    /// [`PIECE_MIN_AREA_SHARE`] of its area (compare with the case's
+    /// `truth_pieces`: more means a part came loose or a stub floats).
+    #[serde(default)]
+    pub pieces: usize,
+    /// Per edited part and axis, how far the output falls short of the
+    /// truth's extent (see [`Reach`]).
+    #[serde(default)]
+    pub reach: Vec<Reach>,
     pub triangles: usize,
     pub seconds: f64,
+}
+
+impl VariantScores {
+    /// The largest shortfall or overshoot over every edited part and axis
+    /// (0 when nothing was edited).
+    pub fn worst_reach(&self) -> f64 {
+        self.reach.iter().map(Reach::worst).fold(0.0, |a, b| if b.abs() > a.abs() { b } else { a })
+    }
+}
+
+/// Pieces of a mesh smaller than this share of its area are not counted
+/// (marching-cubes specks); a chair leg is about 1-3% of a chair's area.
+pub const PIECE_MIN_AREA_SHARE: f64 = 0.002;
+
+/// How far the output of an edited part reaches along one local axis of its
+/// edited cuboid, against the truth: at each end, the truth's extremity
+/// minus the output's, measured outwards (positive: the output stops short,
+/// as a stretched leg that ends above the floor; negative: it overshoots).
+/// A part's points are the surface samples whose nearest cuboid it is.
+#[derive(Clone, Copy, Debug, Serialize, Deserialize, PartialEq)]
+pub struct Reach {
+    pub part: usize,
+    pub axis: usize,
+    pub short_low: f64,
+    pub short_high: f64,
+}
+
+impl Reach {
+    /// The end that is further off, signed.
+    pub fn worst(&self) -> f64 {
+        if self.short_low.abs() >= self.short_high.abs() {
+            self.short_low
+        } else {
+            self.short_high
+        }
+    }
+}
+
+/// The (part, local axis) pairs an edit changed: the axes of the edited
+/// cuboid along which its size changed or its centre moved, and every axis
+/// of a turned one.
+pub fn edited_axes(comp: &Composition) -> Vec<(usize, usize)> {
+    let mut out = Vec::new();
+    for (i, c) in comp.cuboids.iter().enumerate() {
+        let Some(o) = comp.origin[i].map(|j| &comp.original[j]) else { continue };
+        if !comp.changed[i] {
+            continue;
+        }
+        let turned = (c.rotation - o.rotation).abs().to_cols_array().iter().any(|v| *v > 1e-6);
+        let moved = c.world_dir_to_local(c.center - o.center);
+        for k in 0..3 {
+            if turned || (c.size[k] - o.size[k]).abs() > 1e-6 || moved[k].abs() > 1e-6 {
+                out.push((i, k));
+            }
+        }
+    }
+    out
+}
+
+/// The extent `[min, max]` along local axis `axis` of `cuboid` of the
+/// points whose nearest cuboid is `part`.
+fn part_extent(points: &[DVec3], nearest: &[u32], part: usize, cuboid: &Cuboid, axis: usize) -> Option<(f64, f64)> {
+    let along =
+        points.iter().zip(nearest).filter(|(_, &n)| n as usize == part).map(|(&p, _)| cuboid.world_to_local(p)[axis]);
+    along.fold(None, |acc, v| match acc {
+        None => Some((v, v)),
+        Some((lo, hi)) => Some((lo.min(v), hi.max(v))),
+    })
+}
+
+/// [`Reach`] of `output` surface points (with their nearest cuboids among
+/// `cuboids`) on each (part, axis) of `axes`, against the `truth` surface
+/// points (likewise), or where there is no truth (PartNet, the Studio)
+/// against the faces of the edited cuboid. A part the output lost entirely
+/// falls short by the whole extent.
+pub fn reach(
+    output: (&[DVec3], &[u32]),
+    truth: Option<(&[DVec3], &[u32])>,
+    cuboids: &[Cuboid],
+    axes: &[(usize, usize)],
+) -> Vec<Reach> {
+    axes.iter()
+        .filter_map(|&(part, axis)| {
+            let c = &cuboids[part];
+            let want = match truth {
+                Some((points, nearest)) => part_extent(points, nearest, part, c, axis)?,
+                None => (-0.5 * c.size[axis], 0.5 * c.size[axis]),
+            };
+            let got = part_extent(output.0, output.1, part, c, axis).unwrap_or((want.1, want.0));
+            Some(Reach { part, axis, short_low: got.0 - want.0, short_high: want.1 - got.1 })
+        })
+        .collect()
 }
 
 #[derive(Clone, Debug, Serialize, Deserialize)]
@@ -82,6 +183,9 @@ pub struct CaseScores {
     pub changed_parts: Vec<String>,
     /// Fraction of the IoU points in joint regions.
     pub joint_fraction: f64,
+    /// Connected pieces of the truth's surface (see [`VariantScores::pieces`]).
+    #[serde(default)]
+    pub truth_pieces: usize,
     pub variants: Vec<VariantScores>,
 }
 
@@ -208,6 +312,67 @@ pub fn generator_edits(category: &str) -> Vec<(&'static str, EditFile)> {
     }
 }
 
+/// The harder edits (stronger stretches, moves and turns, several per
+/// shape) that a user makes in the Studio: each applicable one is scored
+/// on every shape. `cuboids` and `names` are the shape's, so that a
+/// mirrored pair (arms) can be moved apart.
+pub fn hard_edits(category: &str, names: &[String], cuboids: &[Cuboid]) -> Vec<(String, EditFile)> {
+    let by_name = |parts: &[&str]| parts.iter().map(|p| PartRef::Name(p.to_string())).collect::<Vec<_>>();
+    let stretch = |parts: &[&str], scale: [f64; 3], pivot: &str| Edit {
+        parts: by_name(parts),
+        scale: Some(scale),
+        pivot: Pivot::Named(pivot.into()),
+        ..Default::default()
+    };
+    let one = |label: &str, e: Edit| (label.to_string(), EditFile { edits: vec![e] });
+    let mut out = match category {
+        "chair" => vec![
+            one("legs 1.5x", stretch(&["leg"], [1.0, 1.5, 1.0], "top")),
+            one("legs 1.7x", stretch(&["leg"], [1.0, 1.7, 1.0], "top")),
+            one("back 1.3x taller", stretch(&["chair_back"], [1.0, 1.3, 1.0], "bottom")),
+            one(
+                "back up 0.12, tilted 12 degrees",
+                Edit {
+                    parts: by_name(&["chair_back"]),
+                    translate: Some([0.0, 0.12, 0.0]),
+                    rotate: Some(crate::edit::Rotation { axis: [1.0, 0.0, 0.0], degrees: -12.0 }),
+                    pivot: Pivot::Named("bottom".into()),
+                    ..Default::default()
+                },
+            ),
+            one("seat 1.3x wider", stretch(&["chair_seat"], [1.3, 1.0, 1.0], "center")),
+        ],
+        "table" => vec![
+            one("legs 1.5x", stretch(&["leg"], [1.0, 1.5, 1.0], "top")),
+            one("top 1.3x", stretch(&["table_top"], [1.3, 1.0, 1.3], "center")),
+        ],
+        "lamp" => vec![
+            one("pole 1.5x", stretch(&["lamp_body"], [1.0, 1.5, 1.0], "bottom")),
+            one("shade 1.3x", stretch(&["lamp_unit"], [1.3, 1.3, 1.3], "center")),
+        ],
+        _ => Vec::new(),
+    };
+    // Arms moved apart: the arm on the +x side outwards, its mirror partner the mirrored way.
+    if category == "chair" {
+        let arm = (0..names.len())
+            .filter(|&i| names[i] == "chair_arm" && i < cuboids.len() && cuboids[i].center.x > 0.0)
+            .max_by(|&a, &b| cuboids[a].center.x.total_cmp(&cuboids[b].center.x));
+        if let Some(i) = arm.filter(|&i| crate::edit::mirror_partner(cuboids, i).is_some_and(|j| j != i)) {
+            out.push(one(
+                "arms 0.08 further apart",
+                Edit {
+                    parts: vec![PartRef::Index(i)],
+                    translate: Some([0.08, 0.0, 0.0]),
+                    symmetric: true,
+                    ..Default::default()
+                },
+            ));
+        }
+    }
+    out.retain(|(_, f)| f.edits.iter().all(|e| crate::edit::resolve(&e.parts, names).is_ok()));
+    out
+}
+
 /// The `k`-th applicable generator edit for a shape with parts `names`
 /// (cycling through the category's list).
 pub fn pick_edit(category: &str, names: &[String], k: usize) -> Option<(&'static str, EditFile)> {
@@ -322,10 +487,18 @@ pub fn score(
         sample_surface(&truth.surface, options.surface_points, rng).into_iter().map(|s| s.point).collect();
     truth_surface.shuffle(rng);
     let truth_joint: Vec<bool> = truth_surface.iter().map(|&p| mask.is_joint(p)).collect();
+    let axes = edited_axes(comp);
+    let nearest = |points: &[DVec3]| -> Vec<u32> {
+        if axes.is_empty() {
+            return Vec::new();
+        }
+        points.iter().map(|&p| output::nearest_cuboid(&comp.cuboids, p)).collect()
+    };
+    let truth_nearest = nearest(&truth_surface);
     let mut out = Vec::new();
     for &v in variants {
         let start = std::time::Instant::now();
-        let logits: Vec<f64> = points.chunks(16384).flat_map(|c| comp.logits(c, v)).collect();
+        let logits: Vec<f64> = points.chunks(crate::compose::BATCH).flat_map(|c| comp.logits(c, v)).collect();
         let inside: Vec<bool> = logits.iter().map(|&l| l > 0.0).collect();
         let region_iou = |want: bool| {
             iou(&split(&inside, &joint, want, usize::MAX), &split(&truth_inside, &joint, want, usize::MAX))
@@ -378,12 +551,15 @@ pub fn score(
         tracing::debug!("{}: emd {:.1} s", v.name(), start.elapsed().as_secs_f64());
         let sdf_x100 = Regions::new(region_sdf(true, options.sdf_joint), region_sdf(false, options.sdf_non_joint));
         tracing::debug!("{}: sdf {:.1} s", v.name(), start.elapsed().as_secs_f64());
+        let reach = reach((&surface, &nearest(&surface)), Some((&truth_surface, &truth_nearest)), &comp.cuboids, &axes);
         out.push(VariantScores {
             variant: v.name().into(),
             iou,
             chamfer_x100,
             emd,
             sdf_x100,
+            pieces: mesh.pieces(PIECE_MIN_AREA_SHARE),
+            reach,
             triangles: mesh.faces.len(),
             seconds: start.elapsed().as_secs_f64(),
         });
@@ -402,6 +578,7 @@ fn case(comp: &Composition, truth: &Truth, id: &str, label: &str, variants: Vec<
         changed_parts: comp.changed().iter().map(|&i| format!("{i} {}", comp.names[i])).collect(),
         joint_fraction: truth.volume.iter().filter(|v| comp.field.is_joint(v.0)).count() as f64
             / truth.volume.len().max(1) as f64,
+        truth_pieces: truth.surface.pieces(PIECE_MIN_AREA_SHARE),
         variants,
     }
 }
@@ -542,4 +719,36 @@ pub fn truth_mesh(
     resolution: usize,
 ) -> TriMesh {
     neuform_data::synth::labelled_surface(&edited_truth(procedural, prepared, maps), resolution)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A stretched leg (cuboid y in [0, 1]) whose output stops 0.1 above the
+    /// floor and overshoots the top by 0.02, against a truth that fills it.
+    #[test]
+    fn reach_measures_shortfall_and_overshoot() {
+        let leg = Cuboid::axis_aligned(DVec3::new(0.0, 0.5, 0.0), DVec3::new(0.1, 1.0, 0.1));
+        let seat = Cuboid::axis_aligned(DVec3::new(0.0, 1.5, 0.0), DVec3::new(1.0, 0.1, 1.0));
+        let cuboids = [leg, seat];
+        let column = |lo: f64, hi: f64| -> Vec<DVec3> {
+            (0..=100).map(|k| DVec3::new(0.05, lo + (hi - lo) * k as f64 / 100.0, 0.0)).collect()
+        };
+        let nearest = |p: &[DVec3]| -> Vec<u32> { p.iter().map(|&x| output::nearest_cuboid(&cuboids, x)).collect() };
+        let truth = column(0.0, 1.0);
+        let output = column(0.1, 1.02);
+        let (tn, on) = (nearest(&truth), nearest(&output));
+        let r = reach((&output, &on), Some((&truth, &tn)), &cuboids, &[(0, 1)]);
+        assert_eq!(r.len(), 1);
+        assert!((r[0].short_low - 0.1).abs() < 1e-9, "{r:?}");
+        assert!((r[0].short_high + 0.02).abs() < 1e-9, "{r:?}");
+        assert!((r[0].worst() - 0.1).abs() < 1e-9);
+        // Without a truth, against the cuboid's faces (y = 0 and y = 1).
+        let r = reach((&output, &on), None, &cuboids, &[(0, 1)]);
+        assert!((r[0].short_low - 0.1).abs() < 1e-9 && (r[0].short_high + 0.02).abs() < 1e-9, "{r:?}");
+        // A part the output lost falls short by its whole extent.
+        let r = reach((&[], &[]), None, &cuboids, &[(0, 1)]);
+        assert!((r[0].short_low - 1.0).abs() < 1e-9 && (r[0].short_high - 1.0).abs() < 1e-9, "{r:?}");
+    }
 }
