@@ -31,14 +31,31 @@ pub struct TrainArgs {
     #[arg(long)]
     out: PathBuf,
     /// Continue from the checkpoint in --out, bit for bit (optimizer state included).
-    #[arg(long)]
+    #[arg(long, conflicts_with = "overwrite")]
     resume: bool,
+    /// Start afresh even though --out holds a checkpoint, replacing it. Without
+    /// --resume or --overwrite an existing checkpoint is refused (pointed at
+    /// `models/chair`, training would otherwise replace the shipped model).
+    #[arg(long)]
+    overwrite: bool,
     /// Train on the GPU when one is available.
     #[arg(long)]
     cuda: bool,
 }
 
 pub fn run_train(a: TrainArgs) -> Result<()> {
+    if !a.resume && !a.overwrite {
+        if let Some(f) = ["model.safetensors", "state.json", "optimizer.safetensors", "config.toml"]
+            .iter()
+            .find(|f| a.out.join(f).exists())
+        {
+            bail!(
+                "{} already holds a checkpoint ({f}): pass --resume to continue it, --overwrite to replace it, \
+                 or another --out",
+                a.out.display()
+            );
+        }
+    }
     let config = match &a.config {
         Some(p) => Config::from_toml(&std::fs::read_to_string(p).with_context(|| format!("reading {}", p.display()))?)
             .map_err(|e| anyhow::anyhow!("{}: {e}", p.display()))?,

@@ -110,6 +110,16 @@ fn train_resume_and_reconstruct_a_tiny_model() {
     for f in ["model.safetensors", "config.toml", "optimizer.safetensors", "state.json"] {
         assert!(model.join(f).exists(), "{f}");
     }
+    // Training again into the same folder without --resume is refused and
+    // leaves the checkpoint as it was; --overwrite replaces it.
+    let before = std::fs::read(model.join("model.safetensors")).unwrap();
+    let (ok, log) = neuform(&args);
+    assert!(!ok && log.contains("already holds a checkpoint") && log.contains("--overwrite"), "{log}");
+    assert_eq!(std::fs::read(model.join("model.safetensors")).unwrap(), before);
+    let mut overwrite = args.to_vec();
+    overwrite.push("--overwrite");
+    let (ok, log) = neuform(&overwrite);
+    assert!(ok, "{log}");
     // Resuming a finished run trains no further and succeeds.
     let mut resume = args.to_vec();
     resume.push("--resume");

@@ -311,7 +311,11 @@ impl<'a> Composition<'a> {
     /// normalised cube's 1.05, grown to hold every cuboid with a margin when
     /// an edit takes parts out of it (longer legs would be cut off at its floor).
     pub fn extent(&self) -> f64 {
-        self.cuboids.iter().flat_map(|c| c.corners()).map(|p| p.abs().max_element() + 0.05).fold(1.05, f64::max)
+        self.cuboids
+            .iter()
+            .flat_map(|c| c.corners())
+            .map(|p| p.abs().max_element() + 0.05)
+            .fold(crate::output::NORMALISED_EXTENT, f64::max)
     }
 
     pub fn lambda(&self, x: DVec3) -> f64 {

@@ -129,7 +129,7 @@ pub fn lambda_surface(mesh: &TriMesh, composition: &Composition, size: usize) ->
 /// side, z = const from the front, y = const from above), heat-coloured,
 /// with the inside of `variant`'s shape darkened and its outline black.
 pub fn lambda_slices(composition: &Composition, variant: Variant, center: DVec3, size: usize) -> RgbImage {
-    let half = 1.05;
+    let half = NORMALISED_EXTENT;
     let coord = |k: usize| -half + 2.0 * half * (k as f64 + 0.5) / size as f64;
     let planes: [Box<dyn Fn(f64, f64) -> DVec3>; 3] = [
         Box::new(move |u, v| DVec3::new(center.x, v, u)),
