@@ -160,6 +160,13 @@ fn prepare(a: PrepareArgs) -> Result<()> {
         a.out.display(),
         summary.seconds
     );
+    if summary.prepared.is_empty() && summary.cached == 0 {
+        bail!(
+            "every one of the {} shapes was skipped (reasons above and in {}): nothing to train or evaluate on",
+            summary.skipped.len(),
+            a.out.join("summary.json").display()
+        );
+    }
     Ok(())
 }
 

@@ -69,6 +69,13 @@ fn bad_input_gives_clear_errors() {
     assert!(!ok && log.contains("nothing"), "{log}");
     let (ok, log) = neuform(&["data", "prepare", d, "--out", &format!("{d}/out")]);
     assert!(!ok && log.contains("no shape folders"), "{log}");
+    // A folder whose only shape is broken: skipped with its reason, and the command fails.
+    let broken = tmp.path().join("broken").join("shape-0");
+    std::fs::create_dir_all(&broken).unwrap();
+    std::fs::write(broken.join("meta.json"), r#"{"model_cat": "Chair"}"#).unwrap();
+    std::fs::write(broken.join("result.json"), "not json").unwrap();
+    let (ok, log) = neuform(&["data", "prepare", &format!("{d}/broken"), "--out", &format!("{d}/broken-out")]);
+    assert!(!ok && log.contains("skipped") && log.contains("every one of the 1 shapes was skipped"), "{log}");
     let (ok, log) = neuform(&["--help"]);
     assert!(ok && log.contains("neuform data synth"), "{log}");
 }
