@@ -89,14 +89,7 @@ pub struct EditFile {
 impl EditFile {
     /// Reads a `.toml` or `.json` edit file.
     pub fn read(path: &Path) -> Result<Self, EditError> {
-        let file = |message: String| EditError::File { path: path.display().to_string(), message };
-        let text = std::fs::read_to_string(path).map_err(|e| file(e.to_string()))?;
-        let parsed = if path.extension().is_some_and(|e| e == "json") {
-            serde_json::from_str(&text).map_err(|e| file(format!("not a valid edit file: {e}")))?
-        } else {
-            toml::from_str(&text).map_err(|e| file(format!("not a valid edit file: {e}")))?
-        };
-        Ok(parsed)
+        read_toml_or_json(path, "edit file")
     }
 
     pub fn to_toml(&self) -> String {
@@ -137,6 +130,18 @@ impl EditFile {
     }
 }
 
+/// `path` read as JSON (a `.json` extension) or TOML (anything else) into
+/// `T`; an error names the file and says it is not a valid `what`.
+fn read_toml_or_json<T: serde::de::DeserializeOwned>(path: &Path, what: &str) -> Result<T, EditError> {
+    let file = |message: String| EditError::File { path: path.display().to_string(), message };
+    let text = std::fs::read_to_string(path).map_err(|e| file(e.to_string()))?;
+    if path.extension().is_some_and(|e| e == "json") {
+        serde_json::from_str(&text).map_err(|e| file(format!("not a valid {what}: {e}")))
+    } else {
+        toml::from_str(&text).map_err(|e| file(format!("not a valid {what}: {e}")))
+    }
+}
+
 /// A labelled list of edit cases (`neuform eval edit --edits FILE`): each
 /// case is an edit file of its own, scored separately on every shape that
 /// has the parts it names.
@@ -170,12 +175,7 @@ impl EditCases {
     /// names the file, the case and the edit.
     pub fn read(path: &Path) -> Result<Self, EditError> {
         let file = |message: String| EditError::File { path: path.display().to_string(), message };
-        let text = std::fs::read_to_string(path).map_err(|e| file(e.to_string()))?;
-        let parsed: Self = if path.extension().is_some_and(|e| e == "json") {
-            serde_json::from_str(&text).map_err(|e| file(format!("not a valid file of edit cases: {e}")))?
-        } else {
-            toml::from_str(&text).map_err(|e| file(format!("not a valid file of edit cases: {e}")))?
-        };
+        let parsed: Self = read_toml_or_json(path, "file of edit cases")?;
         if parsed.cases.is_empty() {
             return Err(file("no [[case]] in the file".into()));
         }
