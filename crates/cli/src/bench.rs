@@ -164,7 +164,8 @@ fn pipeline(count: u64) -> Result<serde_json::Value> {
         };
         let synth_s = t.elapsed().as_secs_f64();
         let t = Instant::now();
-        let summary = prepare_all(&dirs, &tmp.join(format!("{cat}-prepared")), &PrepareOptions::default(), &|| ())?;
+        let summary =
+            prepare_all(&dirs, &tmp.join(format!("{cat}-prepared")), &PrepareOptions::default(), None, &|| ())?;
         let prep_s = t.elapsed().as_secs_f64();
         if !summary.skipped.is_empty() {
             bail!("{cat}: {} shapes skipped: {:?}", summary.skipped.len(), summary.skipped);

@@ -58,6 +58,14 @@ pub struct PrepareArgs {
     /// Base seed of the random sampling (per shape, mixed with its id).
     #[arg(long, default_value_t = 0)]
     seed: u64,
+    /// Also prepare this many randomly edited configurations of every
+    /// procedural shape (edit-supervised training): the original's part
+    /// points, the edited cuboids, queries labelled by the exact edited
+    /// shape. Each goes to `<out>/<shape>.edit-<k>/` with the edit that made
+    /// it (`edit.toml`); `neuform train` trains on them and validates on
+    /// those of its held-out shapes.
+    #[arg(long, default_value_t = 0)]
+    edited_per_shape: usize,
 }
 
 #[derive(Args)]
@@ -147,14 +155,18 @@ fn prepare(a: PrepareArgs) -> Result<()> {
     }
     let options = neuform_data::prepare::PrepareOptions { seed: a.seed, force: a.force, ..Default::default() };
     let bar = progress(dirs.len() as u64, "prepare");
-    let summary = neuform_data::prepare::prepare_all(&dirs, &a.out, &options, &|| bar.inc(1))?;
+    let sampler = neuform_method::edit::edited_configuration;
+    let edited = neuform_data::prepare::EditedVariants { per_shape: a.edited_per_shape, sample: &sampler };
+    let edited = (a.edited_per_shape > 0).then_some(&edited);
+    let summary = neuform_data::prepare::prepare_all(&dirs, &a.out, &options, edited, &|| bar.inc(1))?;
     bar.finish_and_clear();
     for s in &summary.skipped {
         tracing::warn!("skipped {}: {}", s.shape, s.reason);
     }
     tracing::info!(
-        "{} prepared ({} up to date, {} skipped) into {} in {:.1} s",
+        "{} prepared, {} edited configurations ({} up to date, {} skipped) into {} in {:.1} s",
         summary.prepared.len(),
+        summary.edited,
         summary.cached,
         summary.skipped.len(),
         a.out.display(),

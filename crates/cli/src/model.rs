@@ -9,7 +9,7 @@ use neuform_method::output;
 use neuform_model::checkpoint::LoadedModel;
 use neuform_model::dataset::{load_dir, TrainShape};
 use neuform_model::network::{device, NeuFormNet, ShapeContext};
-use neuform_model::train::{train, Event};
+use neuform_model::train::{train, Event, Start};
 use neuform_model::{Config, ModelConfig, TrainConfig};
 use std::path::PathBuf;
 use tch::{Kind, Tensor};
@@ -31,8 +31,14 @@ pub struct TrainArgs {
     #[arg(long)]
     out: PathBuf,
     /// Continue from the checkpoint in --out, bit for bit (optimizer state included).
-    #[arg(long, conflicts_with = "overwrite")]
+    #[arg(long, conflicts_with_all = ["overwrite", "init"])]
     resume: bool,
+    /// Start from another checkpoint's weights (e.g. `models/chair`; the
+    /// model config must be the same) with a fresh optimizer and learning
+    /// rate schedule: to continue a trained model on new or edited data.
+    /// The checkpoint is only read.
+    #[arg(long)]
+    init: Option<PathBuf>,
     /// Start afresh even though --out holds a checkpoint, replacing it. Without
     /// --resume or --overwrite an existing checkpoint is refused (pointed at
     /// `models/chair`, training would otherwise replace the shipped model).
@@ -81,7 +87,12 @@ pub fn run_train(a: TrainArgs) -> Result<()> {
             .progress_chars("=> "),
     );
     let mut last_iou = f64::NAN;
-    let state = train(shapes, &config, &a.out, a.resume, |e| match e {
+    let start = match (a.resume, a.init) {
+        (true, _) => Start::Resume,
+        (false, Some(dir)) => Start::Init(dir),
+        (false, None) => Start::Fresh,
+    };
+    let state = train(shapes, &config, &a.out, start, |e| match e {
         Event::Step(s) => {
             bar.set_position(s.epoch as u64);
             bar.set_message(format!(
@@ -93,12 +104,13 @@ pub fn run_train(a: TrainArgs) -> Result<()> {
             last_iou = r.validation_iou;
             bar.suspend(|| {
                 tracing::info!(
-                    "epoch {:>4}  step {:>6}  {:>7.0} s  loss {:.4}  validation IoU {:.4}  lr {:.2e}",
+                    "epoch {:>4}  step {:>6}  {:>7.0} s  loss {:.4}  validation IoU {:.4}{}  lr {:.2e}",
                     r.epoch,
                     r.step,
                     r.seconds,
                     r.train_loss,
                     r.validation_iou,
+                    r.edited_validation_iou.map(|v| format!(" (edited {v:.4})")).unwrap_or_default(),
                     r.learning_rate
                 )
             });

@@ -1,6 +1,7 @@
 //! Part-annotated shapes for neuform: read PartNet, generate procedural
 //! furniture, and prepare both into one training-sample format.
 
+pub mod edited;
 pub mod partnet;
 pub mod procedural;
 

@@ -98,6 +98,9 @@ pub struct PreparedShape {
     pub near: Queries,
     /// The watertight surface, a part label per face (`surface.ply`).
     pub surface: TriMesh,
+    /// For an edited training configuration ([`crate::edited`]): the id of
+    /// the shape whose part points it keeps.
+    pub edited_from: Option<String>,
 }
 
 /// What a preparation run did.
@@ -105,6 +108,8 @@ pub struct PreparedShape {
 pub struct Summary {
     pub prepared: Vec<String>,
     pub cached: usize,
+    /// Edited configurations prepared (not counting those up to date).
+    pub edited: usize,
     pub skipped: Vec<Skipped>,
     pub seconds: f64,
 }
@@ -176,7 +181,8 @@ pub fn normalisation(mesh: &TriMesh) -> (DVec3, f64) {
     (b.center(), 2.0 / b.extent().max_element())
 }
 
-fn normaliser(center: DVec3, scale: f64) -> DAffine3 {
+/// The normalisation as a map: `x_n = scale * (x - center)`.
+pub fn normaliser(center: DVec3, scale: f64) -> DAffine3 {
     DAffine3::from_scale(DVec3::splat(scale)) * DAffine3::from_translation(-center)
 }
 
@@ -308,22 +314,8 @@ pub fn prepare_shape(shape: &PartShape, options: &PrepareOptions) -> Result<Prep
     // Query points.
     let uniform_pts: Vec<DVec3> =
         (0..options.uniform_points).map(|_| uniform_in_box(DVec3::splat(-1.0), DVec3::splat(1.0), &mut rng)).collect();
-    let near_pts: Vec<DVec3> = sample_surface(&surface, options.near_points, &mut rng)
-        .into_iter()
-        .map(|s| {
-            s.point
-                + DVec3::new(standard_normal(&mut rng), standard_normal(&mut rng), standard_normal(&mut rng))
-                    * options.near_sigma
-        })
-        .collect();
-    let label = |pts: &[DVec3]| -> Queries {
-        let sdf: Vec<f64> = pts.par_iter().with_min_len(256).map(|p| oracle.sdf(*p)).collect();
-        Queries {
-            points: pts.iter().map(|p| [p.x as f32, p.y as f32, p.z as f32]).collect(),
-            occupancy: sdf.iter().map(|&d| (d < 0.0) as u8).collect(),
-            sdf: sdf.iter().map(|&d| d as f32).collect(),
-        }
-    };
+    let near_pts = near_surface_points(&surface, options.near_points, options.near_sigma, &mut rng);
+    let sdf = |p: DVec3| oracle.sdf(p);
     Ok(PreparedShape {
         id: shape.id.clone(),
         category: shape.category.clone(),
@@ -333,10 +325,30 @@ pub fn prepare_shape(shape: &PartShape, options: &PrepareOptions) -> Result<Prep
         scale,
         cuboids,
         part_points,
-        uniform: label(&uniform_pts),
-        near: label(&near_pts),
+        uniform: label_queries(&uniform_pts, &sdf),
+        near: label_queries(&near_pts, &sdf),
         surface,
+        edited_from: None,
     })
+}
+
+/// `count` points near `surface`: area-weighted surface samples moved by
+/// Gaussian offsets of standard deviation `sigma`.
+pub(crate) fn near_surface_points(surface: &TriMesh, count: usize, sigma: f64, rng: &mut ChaCha8Rng) -> Vec<DVec3> {
+    sample_surface(surface, count, rng)
+        .into_iter()
+        .map(|s| s.point + DVec3::new(standard_normal(rng), standard_normal(rng), standard_normal(rng)) * sigma)
+        .collect()
+}
+
+/// Query points with their signed distance and occupancy from `sdf`.
+pub(crate) fn label_queries(pts: &[DVec3], sdf: &(dyn Fn(DVec3) -> f64 + Sync)) -> Queries {
+    let d: Vec<f64> = pts.par_iter().with_min_len(256).map(|p| sdf(*p)).collect();
+    Queries {
+        points: pts.iter().map(|p| [p.x as f32, p.y as f32, p.z as f32]).collect(),
+        occupancy: d.iter().map(|&d| (d < 0.0) as u8).collect(),
+        sdf: d.iter().map(|&d| d as f32).collect(),
+    }
 }
 
 /// Up to `count` points inside the shape, in the part's (slightly grown)
@@ -402,50 +414,97 @@ pub fn source_hash(dir: &Path, options: &PrepareOptions) -> Result<u64, DataErro
 
 /// Prepares every shape folder in `dirs` into `out`, in parallel. A shape
 /// that fails is skipped with its reason (in the summary, and in
-/// `summary.json`); the others go on. `tick` is called once per shape.
+/// `summary.json`); the others go on. With `edited`, every procedural shape
+/// also gets that many edited configurations ([`crate::edited`]), each in a
+/// folder of its own beside it. `tick` is called once per shape.
 pub fn prepare_all(
     dirs: &[PathBuf],
     out: &Path,
     options: &PrepareOptions,
+    edited: Option<&EditedVariants>,
     tick: &(dyn Fn() + Sync),
 ) -> Result<Summary, DataError> {
     let start = std::time::Instant::now();
     std::fs::create_dir_all(out).map_err(|e| DataError::Other(format!("cannot create {}: {e}", out.display())))?;
-    enum Outcome {
-        Done(String),
-        Cached,
-        Failed(Skipped),
+    struct Outcome {
+        prepared: Option<String>,
+        cached: usize,
+        edited: usize,
     }
-    let outcomes: Vec<Outcome> = dirs
+    let results: Vec<Result<Outcome, Skipped>> = dirs
         .par_iter()
         .map(|dir| {
             let name = dir.file_name().map(|s| s.to_string_lossy().into_owned()).unwrap_or_default();
             let r = (|| -> Result<Outcome, DataError> {
                 let hash = source_hash(dir, options)?;
                 let target = out.join(&name);
-                if !options.force && stored_hash(&target.join("samples.safetensors")) == Some(hash) {
-                    return Ok(Outcome::Cached);
+                let mut outcome = Outcome { prepared: None, cached: 0, edited: 0 };
+                let is_procedural = dir.join("procedural.json").exists();
+                let variants: Vec<(PathBuf, u64)> = match edited {
+                    Some(e) if is_procedural => (0..e.per_shape)
+                        .map(|k| (out.join(crate::edited::variant_id(&name, k)), crate::edited::variant_hash(hash, k)))
+                        .collect(),
+                    _ => Vec::new(),
+                };
+                let up_to_date = |dir: &Path, hash: u64| {
+                    !options.force && stored_hash(&dir.join("samples.safetensors")) == Some(hash)
+                };
+                let original_cached = up_to_date(&target, hash);
+                if original_cached && variants.iter().all(|(d, h)| up_to_date(d, *h)) {
+                    outcome.cached = 1;
+                    return Ok(outcome);
                 }
                 let shape = read_shape(dir)?;
-                let prepared = prepare_shape(&shape, options)?;
-                save(&prepared, &target, hash)?;
-                Ok(Outcome::Done(shape.id))
+                let original = if original_cached {
+                    outcome.cached = 1;
+                    load(&target)?
+                } else {
+                    let p = prepare_shape(&shape, options)?;
+                    save(&p, &target, hash)?;
+                    outcome.prepared = Some(shape.id.clone());
+                    p
+                };
+                if let Some(e) = edited {
+                    for (k, (vdir, vhash)) in variants.iter().enumerate() {
+                        if up_to_date(vdir, *vhash) {
+                            continue;
+                        }
+                        let seed = crate::edited::variant_seed(options.seed, &original.id, k);
+                        let Some(config) = (e.sample)(&original, seed) else { continue };
+                        let v = crate::edited::prepare_edited(&shape, &original, &config.cuboids, k, options)?;
+                        save(&v, vdir, *vhash)?;
+                        write_atomic(&vdir.join("edit.toml"), config.description.as_bytes())?;
+                        outcome.edited += 1;
+                    }
+                }
+                Ok(outcome)
             })();
             tick();
-            r.unwrap_or_else(|e| Outcome::Failed(Skipped { shape: name, reason: e.to_string() }))
+            r.map_err(|e| Skipped { shape: name, reason: e.to_string() })
         })
         .collect();
     let mut summary = Summary::default();
-    for o in outcomes {
-        match o {
-            Outcome::Done(id) => summary.prepared.push(id),
-            Outcome::Cached => summary.cached += 1,
-            Outcome::Failed(s) => summary.skipped.push(s),
+    for r in results {
+        match r {
+            Ok(o) => {
+                summary.prepared.extend(o.prepared);
+                summary.cached += o.cached;
+                summary.edited += o.edited;
+            }
+            Err(s) => summary.skipped.push(s),
         }
     }
     summary.seconds = start.elapsed().as_secs_f64();
     write_atomic(&out.join("summary.json"), &serde_json::to_vec_pretty(&summary).unwrap())?;
     Ok(summary)
+}
+
+/// Edited configurations to prepare beside each procedural shape:
+/// `per_shape` of them, each drawn by `sample` from the prepared original
+/// and a seed.
+pub struct EditedVariants<'a> {
+    pub per_shape: usize,
+    pub sample: &'a crate::edited::EditSampler,
 }
 
 fn stored_hash(path: &Path) -> Option<u64> {
@@ -498,6 +557,7 @@ pub fn save(p: &PreparedShape, dir: &Path, source_hash: u64) -> Result<(), DataE
         ("center", serde_json::to_string(&p.center).unwrap()),
         ("scale", serde_json::to_string(&p.scale).unwrap()),
         ("source_hash", source_hash.to_string()),
+        ("edited_from", p.edited_from.clone().unwrap_or_default()),
         ("cuboid_layout", "center xyz, size xyz, rotation 6d (first two columns)".into()),
         ("part_points_layout", "local position xyz, local SDF gradient xyz".into()),
     ]
@@ -584,6 +644,7 @@ pub fn load(dir: &Path) -> Result<PreparedShape, DataError> {
         uniform: queries("uniform")?,
         near: queries("near")?,
         surface: neuform_geometry::io::read_mesh(&dir.join("surface.ply"))?,
+        edited_from: meta.get("edited_from").filter(|s| !s.is_empty()).cloned(),
     })
 }
 
@@ -699,7 +760,7 @@ mod tests {
         std::fs::write(bad.join("objs/new-1.obj"), "v 0 0 0\nf 1 2 3\n").unwrap();
         let out = tmp.path().join("prepared");
         let dirs = list_shapes_sorted(&data);
-        let s = prepare_all(&dirs, &out, &small(), &|| ()).unwrap();
+        let s = prepare_all(&dirs, &out, &small(), None, &|| ()).unwrap();
         assert_eq!(s.prepared.len(), 1);
         assert_eq!(s.skipped.len(), 1);
         assert!(s.skipped[0].reason.contains("new-1.obj"), "{}", s.skipped[0].reason);
@@ -720,12 +781,12 @@ mod tests {
             assert!((a.rotation - b.rotation).abs().to_cols_array().iter().all(|v| *v < 1e-6));
         }
         // Up to date: nothing redone; a changed input is redone.
-        let s = prepare_all(&dirs, &out, &small(), &|| ()).unwrap();
+        let s = prepare_all(&dirs, &out, &small(), None, &|| ()).unwrap();
         assert_eq!((s.prepared.len(), s.cached), (0, 1));
         let meta = good.join("meta.json");
         let text = std::fs::read_to_string(&meta).unwrap();
         std::fs::write(&meta, text.replace("\"model_id\"", "\"user_id\": \"x\", \"model_id\"")).unwrap();
-        let s = prepare_all(&dirs, &out, &small(), &|| ()).unwrap();
+        let s = prepare_all(&dirs, &out, &small(), None, &|| ()).unwrap();
         assert_eq!(s.prepared.len(), 1);
         // A corrupt samples file is an error naming it, not a crash.
         let samples = out.join(name).join("samples.safetensors");

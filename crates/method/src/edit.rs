@@ -379,6 +379,89 @@ impl Edit {
     }
 }
 
+/// A random edit of a part set, for edit-supervised training of the
+/// generalizable network ([`neuform_data::edited`]): one to three part
+/// names (every part of a name edited alike, mirror partners the mirrored
+/// way), each scaled 0.7-1.7x along one world axis (or all three) about its
+/// top, bottom or centre, moved by 0.03-0.15 along one axis, tilted by 3-15
+/// degrees, or scaled and moved; the kinds of edit a user makes, with the
+/// ranges of the harder evaluation set and beyond.
+pub fn random_edit(cuboids: &[Cuboid], names: &[String], rng: &mut impl rand::Rng) -> EditFile {
+    use rand::RngExt;
+    let mut groups: Vec<&String> = names.iter().collect();
+    groups.sort();
+    groups.dedup();
+    let count = match rng.random_range(0.0..1.0) {
+        r if r < 0.5 => 1,
+        r if r < 0.85 => 2,
+        _ => 3,
+    }
+    .min(groups.len());
+    let mut edits = Vec::new();
+    for _ in 0..count {
+        let g = groups.swap_remove(rng.random_range(0..groups.len()));
+        let axis = |rng: &mut _| match RngExt::random_range(rng, 0.0..1.0) {
+            r if r < 0.5 => 1,
+            r if r < 0.75 => 0,
+            _ => 2,
+        };
+        let mut edit = Edit::default();
+        let kind = rng.random_range(0.0..1.0);
+        if !(0.55..0.9).contains(&kind) {
+            let mut factor = 1.0;
+            while (factor - 1.0f64).abs() < 0.1 {
+                factor = rng.random_range(0.7..1.7);
+            }
+            let mut s = [1.0; 3];
+            if rng.random_range(0.0..1.0) < 0.1 {
+                s = [factor; 3];
+            } else {
+                let a = axis(rng);
+                s[a] = factor;
+                if a == 1 {
+                    edit.pivot = Pivot::Named(["top", "bottom", "center"][rng.random_range(0..3)].into());
+                }
+            }
+            edit.scale = Some(s);
+        }
+        if (0.55..0.75).contains(&kind) || kind >= 0.9 {
+            let mut t = [0.0; 3];
+            t[axis(rng)] = rng.random_range(0.03..0.15) * if rng.random_bool(0.5) { 1.0 } else { -1.0 };
+            edit.translate = Some(t);
+        }
+        if (0.75..0.9).contains(&kind) {
+            let mut a = [0.0; 3];
+            a[[0, 0, 2, 1][rng.random_range(0..4)]] = 1.0;
+            let degrees = rng.random_range(3.0..15.0) * if rng.random_bool(0.5) { 1.0 } else { -1.0 };
+            edit.rotate = Some(Rotation { axis: a, degrees });
+            edit.pivot = Pivot::Named(["bottom", "center"][rng.random_range(0..2)].into());
+        }
+        // One edit per part of the name on the +x side (or on the plane, or
+        // without a partner); its partner follows mirrored.
+        for i in (0..names.len()).filter(|&i| names[i] == *g) {
+            let partner = mirror_partner(cuboids, i).filter(|&j| j != i && names[j] == *g);
+            if partner.is_some() && cuboids[i].center.x < 0.0 {
+                continue;
+            }
+            edits.push(Edit { parts: vec![PartRef::Index(i)], symmetric: partner.is_some(), ..edit.clone() });
+        }
+    }
+    EditFile { edits }
+}
+
+/// A random edited configuration of a prepared shape ([`random_edit`]
+/// drawn from `seed`), as `neuform data prepare --edited-per-shape` takes it.
+pub fn edited_configuration(
+    p: &neuform_data::prepare::PreparedShape,
+    seed: u64,
+) -> Option<neuform_data::edited::EditedConfiguration> {
+    use rand::SeedableRng;
+    let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(seed);
+    let file = random_edit(&p.cuboids, &p.part_names, &mut rng);
+    let edited = file.apply(&p.cuboids, &p.part_names).ok()?;
+    Some(neuform_data::edited::EditedConfiguration { cuboids: edited.cuboids, description: file.to_toml() })
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -520,5 +603,34 @@ mod tests {
             toml::from_str::<EditFile>("[[edit]]\nparts = [0]\nmove = [1, 2, 3]\n").is_err(),
             "unknown keys are refused"
         );
+    }
+    #[test]
+    fn random_edits_apply_change_something_and_keep_mirror_partners_mirrored() {
+        use rand::SeedableRng;
+        let (cuboids, names) = chair();
+        let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(11);
+        let (mut scaled, mut moved, mut turned) = (0, 0, 0);
+        for _ in 0..300 {
+            let file = random_edit(&cuboids, &names, &mut rng);
+            let edited = file.apply(&cuboids, &names).unwrap();
+            assert!(edited.changed.iter().any(|&c| c), "{file:?}");
+            // Legs 1 and 2 and arms 3 and 4 are mirror images of each other, before and after.
+            for (a, b) in [(1, 2), (3, 4)] {
+                let (p, q) = (edited.cuboids[a], edited.cuboids[b]);
+                assert!((p.center * MIRROR - q.center).length() < 1e-9, "{file:?}");
+                assert!((p.size - q.size).length() < 1e-9);
+            }
+            for e in &file.edits {
+                scaled += e.scale.is_some() as usize;
+                moved += e.translate.is_some() as usize;
+                turned += e.rotate.is_some() as usize;
+                if let Some(s) = e.scale {
+                    assert!(s.iter().all(|f| (0.7..1.7).contains(f)));
+                }
+            }
+            // It reads back from its own text, as `edit.toml` beside a sample.
+            assert_eq!(toml::from_str::<EditFile>(&file.to_toml()).unwrap(), file);
+        }
+        assert!(scaled > 100 && moved > 40 && turned > 20, "{scaled} {moved} {turned}");
     }
 }

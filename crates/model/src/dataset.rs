@@ -9,6 +9,8 @@ use tch::{Device, Kind, Tensor};
 /// One prepared shape on the training device.
 pub struct TrainShape {
     pub id: String,
+    /// An edited configuration's original shape (`neuform_data::edited`).
+    pub edited_from: Option<String>,
     /// (n, 12): centre, size, 6-d rotation.
     pub cuboids: Tensor,
     /// (n, m, 6): local positions and local SDF gradients.
@@ -39,6 +41,7 @@ impl TrainShape {
         let (near, near_occupancy) = queries(&p.near, device);
         Self {
             id: p.id.clone(),
+            edited_from: p.edited_from.clone(),
             cuboids: Tensor::from_slice(&cuboid_codes(p)).view([n, 12]).to(device),
             part_points: Tensor::from_slice(&pts).view([n, m, 6]).to(device),
             uniform,

@@ -82,6 +82,10 @@ pub struct EpochRecord {
     pub seconds: f64,
     pub train_loss: f64,
     pub validation_iou: f64,
+    /// Mean IoU on the edited configurations of the validation shapes (none
+    /// when the data has none).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub edited_validation_iou: Option<f64>,
     pub learning_rate: f64,
 }
 
@@ -98,6 +102,22 @@ pub struct TrainState {
     pub epoch_loss_sum: f64,
     pub seconds: f64,
     pub curve: Vec<EpochRecord>,
+    /// The checkpoint whose weights this run started from (`Start::Init`),
+    /// with their content hash.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub initialised_from: Option<String>,
+}
+
+/// How a training run begins.
+#[derive(Clone, Debug, PartialEq)]
+pub enum Start {
+    /// Freshly initialised weights.
+    Fresh,
+    /// The checkpoint in the output folder, bit for bit (optimizer included).
+    Resume,
+    /// Another checkpoint's weights (same model config), with a fresh
+    /// optimizer and schedule: to continue a shipped model on new data.
+    Init(std::path::PathBuf),
 }
 
 /// What the caller sees as training goes.
@@ -161,40 +181,78 @@ pub fn validation_iou(net: &NeuFormNet, shapes: &[TrainShape], points: usize) ->
     })
 }
 
-/// Trains (or, with `resume`, continues) into `out`. Shapes are split into
-/// training and the last `validation_shapes` for validation.
+/// Shapes divided for a run: what it trains on, the validation shapes (the
+/// last `validation` unedited shapes, in the given order), and the edited
+/// configurations of those validation shapes; every other edited
+/// configuration trains.
+struct Split {
+    train: Vec<TrainShape>,
+    validation: Vec<TrainShape>,
+    edited_validation: Vec<TrainShape>,
+}
+
+fn split(shapes: Vec<TrainShape>, validation: usize) -> Result<Split, String> {
+    let (originals, edited): (Vec<TrainShape>, Vec<TrainShape>) =
+        shapes.into_iter().partition(|s| s.edited_from.is_none());
+    if originals.len() <= validation {
+        return Err(format!(
+            "{} unedited shapes: need more than the {validation} held out for validation",
+            originals.len()
+        ));
+    }
+    let mut train = originals;
+    let validation = train.split_off(train.len() - validation);
+    let held_out: std::collections::HashSet<&str> = validation.iter().map(|s| s.id.as_str()).collect();
+    let (edited_validation, edited_train): (Vec<TrainShape>, Vec<TrainShape>) =
+        edited.into_iter().partition(|s| s.edited_from.as_deref().is_some_and(|o| held_out.contains(o)));
+    train.extend(edited_train);
+    Ok(Split { train, validation, edited_validation })
+}
+
+/// Trains into `out` (from `start`). The last `validation_shapes` unedited
+/// shapes are held out for validation, with their edited configurations.
 pub fn train(
     shapes: Vec<TrainShape>,
     config: &Config,
     out: &Path,
-    resume: bool,
+    start: Start,
     mut on_event: impl FnMut(Event),
 ) -> Result<TrainState, String> {
     let t = &config.train;
-    if shapes.len() <= t.validation_shapes {
-        return Err(format!(
-            "{} shapes: need more than the {} held out for validation",
-            shapes.len(),
-            t.validation_shapes
-        ));
-    }
     if t.threads > 0 {
         tch::set_num_threads(t.threads as i32);
     }
-    let device = shapes[0].cuboids.device();
-    let (train_set, val_set) = shapes.split_at(shapes.len() - t.validation_shapes);
+    let device = shapes.first().ok_or("no shapes to train on")?.cuboids.device();
+    let Split { train: train_set, validation: val_set, edited_validation: edited_val } =
+        split(shapes, t.validation_shapes)?;
+    tracing::info!(
+        "{} training shapes ({} edited configurations), {} validation shapes and {} of their edited configurations",
+        train_set.len(),
+        train_set.iter().filter(|s| s.edited_from.is_some()).count(),
+        val_set.len(),
+        edited_val.len()
+    );
     let mut vs = nn::VarStore::new(device);
     tch::manual_seed(t.seed as i64);
     let net = NeuFormNet::new(&vs.root(), &config.model);
     let mut adam = Adam::new(&vs, &[]);
     let mut state = TrainState::default();
-    if resume {
-        let ck = Checkpoint::open(out)?;
-        if ck.config.model != config.model {
-            return Err(format!("{}: the checkpoint's model config differs from the one given", out.display()));
+    match &start {
+        Start::Fresh => {}
+        Start::Resume | Start::Init(_) => {
+            let from = if let Start::Init(dir) = &start { dir.as_path() } else { out };
+            let ck = Checkpoint::open(from)?;
+            if ck.config.model != config.model {
+                return Err(format!("{}: the checkpoint's model config differs from the one given", from.display()));
+            }
+            ck.load_weights(&mut vs)?;
+            if start == Start::Resume {
+                state = ck.load_training(&mut adam)?;
+            } else {
+                state.initialised_from =
+                    Some(format!("{} (weights {})", from.display(), checkpoint::content_hash(&vs)));
+            }
         }
-        ck.load_weights(&mut vs)?;
-        state = ck.load_training(&mut adam)?;
     }
     let batch = t.batch_shapes.max(1);
     let steps_per_epoch = train_set.len().div_ceil(batch);
@@ -251,7 +309,9 @@ pub fn train(
             step: state.step,
             seconds: state.seconds,
             train_loss: state.epoch_loss_sum / steps_per_epoch as f64,
-            validation_iou: validation_iou(&net, val_set, t.validation_points),
+            validation_iou: validation_iou(&net, &val_set, t.validation_points),
+            edited_validation_iou: (!edited_val.is_empty())
+                .then(|| validation_iou(&net, &edited_val, t.validation_points)),
             learning_rate: lr,
         };
         on_event(Event::Epoch(&record));

@@ -166,6 +166,7 @@ fn resume_equals_uninterrupted_training() {
         d.iter()
             .map(|s| TrainShape {
                 id: s.id.clone(),
+                edited_from: s.edited_from.clone(),
                 cuboids: s.cuboids.copy(),
                 part_points: s.part_points.copy(),
                 uniform: s.uniform.copy(),
@@ -179,12 +180,12 @@ fn resume_equals_uninterrupted_training() {
     config.train.batch_shapes = 1;
     config.train.epochs = 2;
     let a = tempfile::tempdir().unwrap();
-    let full = train::train(clone(&data), &config, a.path(), false, |_| {}).unwrap();
+    let full = train::train(clone(&data), &config, a.path(), train::Start::Fresh, |_| {}).unwrap();
     // Stopped after three steps (mid-epoch), then resumed.
     let c = tempfile::tempdir().unwrap();
     let partial = train_steps(clone(&data), &config, c.path(), 3);
     assert_eq!(partial.step, 3);
-    let resumed = train::train(clone(&data), &config, c.path(), true, |_| {}).unwrap();
+    let resumed = train::train(clone(&data), &config, c.path(), train::Start::Resume, |_| {}).unwrap();
     assert_eq!(resumed.step, full.step);
     let read = |p: &std::path::Path| {
         let mut w = Tensor::read_safetensors(p.join("model.safetensors")).unwrap();
@@ -208,5 +209,5 @@ fn resume_equals_uninterrupted_training() {
 fn train_steps(data: Vec<TrainShape>, config: &Config, out: &std::path::Path, steps: u64) -> train::TrainState {
     let mut c = config.clone();
     c.train.max_steps = steps;
-    train::train(data, &c, out, false, |_| {}).unwrap()
+    train::train(data, &c, out, train::Start::Fresh, |_| {}).unwrap()
 }
