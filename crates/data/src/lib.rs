@@ -22,4 +22,5 @@ impl DataError {
     }
 }
 pub mod prepare;
+pub mod shapeassembly;
 pub mod synth;
