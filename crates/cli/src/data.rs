@@ -43,6 +43,20 @@ pub struct SynthArgs {
     /// Marching-cubes cells along the shape's longest side for the part meshes.
     #[arg(long, default_value_t = 160)]
     resolution: usize,
+    /// Shapes from real part layouts instead: a ShapeAssembly data folder
+    /// (`<dir>/<category>/<id>.txt` programs and `<dir>/splits/`, as in
+    /// `../shared/shapeassembly/`). --count programs of --split are picked in
+    /// an order drawn from --seed; their boxes are named and filled with the
+    /// generator's part geometry (shapes `<category>-sa<id>`).
+    #[arg(long)]
+    structures: Option<PathBuf>,
+    /// The split list to pick programs from (with --structures).
+    #[arg(long, default_value = "train", requires = "structures")]
+    split: String,
+    /// Annotation ids to leave out (with --structures), e.g. shapes kept for
+    /// evaluation; repeat or separate with commas.
+    #[arg(long, value_delimiter = ',', requires = "structures")]
+    exclude: Vec<String>,
 }
 
 #[derive(Args)]
@@ -119,19 +133,42 @@ fn synth(a: SynthArgs) -> Result<()> {
         bail!("--resolution {} is too coarse to mesh thin parts (use 64 or more)", a.resolution);
     }
     let start = std::time::Instant::now();
-    let seeds: Vec<u64> = (a.seed..a.seed + a.count).collect();
-    let bar = progress(seeds.len() as u64, "synth");
-    let results: Vec<_> = seeds
-        .par_iter()
-        .progress_with(bar.clone())
-        .map(|&s| (s, synth_shape(&a.category, s, &a.out, a.resolution)))
-        .collect();
-    bar.finish_and_clear();
+    let results: Vec<(String, Result<PathBuf, neuform_data::DataError>)> = match &a.structures {
+        Some(dir) => {
+            let programs =
+                neuform_data::synth::pick_structures(dir, &a.category, &a.split, &a.exclude, a.count as usize, a.seed)?;
+            if programs.is_empty() {
+                bail!("no {} programs in {} (split {})", a.category, dir.display(), a.split);
+            }
+            let bar = progress(programs.len() as u64, "synth");
+            let r = programs
+                .par_iter()
+                .progress_with(bar.clone())
+                .map(|p| {
+                    let r = neuform_data::synth::synth_structure(p, &a.category, a.seed, &a.out, a.resolution);
+                    (p.display().to_string(), r)
+                })
+                .collect();
+            bar.finish_and_clear();
+            r
+        }
+        None => {
+            let seeds: Vec<u64> = (a.seed..a.seed + a.count).collect();
+            let bar = progress(seeds.len() as u64, "synth");
+            let r = seeds
+                .par_iter()
+                .progress_with(bar.clone())
+                .map(|&s| (format!("seed {s}"), synth_shape(&a.category, s, &a.out, a.resolution)))
+                .collect();
+            bar.finish_and_clear();
+            r
+        }
+    };
     let mut failed = 0;
     for (s, r) in &results {
         if let Err(e) = r {
             failed += 1;
-            tracing::error!("seed {s}: {e}");
+            tracing::error!("{s}: {e}");
         }
     }
     tracing::info!(

@@ -571,9 +571,17 @@ pub fn save(p: &PreparedShape, dir: &Path, source_hash: u64) -> Result<(), DataE
     Ok(())
 }
 
-/// Reads `samples.safetensors` from a prepared shape folder, checking the
-/// format version and every tensor's shape.
+/// Reads a prepared shape folder (`samples.safetensors` and `surface.ply`),
+/// checking the format version and every tensor's shape.
 pub fn load(dir: &Path) -> Result<PreparedShape, DataError> {
+    let mut p = load_samples(dir)?;
+    p.surface = neuform_geometry::io::read_mesh(&dir.join("surface.ply"))?;
+    Ok(p)
+}
+
+/// [`load`] without the surface (left empty): what training needs, at a
+/// fraction of the reading time.
+pub fn load_samples(dir: &Path) -> Result<PreparedShape, DataError> {
     let path = dir.join("samples.safetensors");
     let bad = |m: String| DataError::Other(format!("{}: {m}", path.display()));
     let bytes = std::fs::read(&path).map_err(|e| bad(e.to_string()))?;
@@ -643,7 +651,7 @@ pub fn load(dir: &Path) -> Result<PreparedShape, DataError> {
         part_points,
         uniform: queries("uniform")?,
         near: queries("near")?,
-        surface: neuform_geometry::io::read_mesh(&dir.join("surface.ply"))?,
+        surface: TriMesh::default(),
         edited_from: meta.get("edited_from").filter(|s| !s.is_empty()).cloned(),
     })
 }

@@ -1124,11 +1124,24 @@ mod shared_chairs {
         }
     }
 
-    /// Every node's box (minimum-volume OBB of its meshes), normalised by the shape's bounding box.
-    fn partnet_boxes(dir: &Path) -> Vec<(String, Cuboid)> {
+    /// Every node's box (minimum-volume OBB of its meshes), normalised by the
+    /// shape's bounding box, with the name of the part (the paper's level) it belongs to.
+    fn partnet_boxes(dir: &Path) -> Vec<(String, String, Cuboid)> {
         let roots: Vec<Node> = serde_json::from_slice(&std::fs::read(dir.join("result.json")).unwrap()).unwrap();
         let mut all = Vec::new();
         nodes(&roots[0], &mut all);
+        let selected = crate::partnet::select_parts(&roots[0], "chair");
+        let part_of = |n: &Node| -> String {
+            selected
+                .iter()
+                .find(|s| {
+                    let mut under = Vec::new();
+                    nodes(s, &mut under);
+                    under.iter().any(|u| u.id == n.id)
+                })
+                .map(|s| s.name.clone())
+                .unwrap_or_else(|| "chair".into())
+        };
         let mesh_points = |n: &Node| -> Vec<DVec3> {
             n.all_objs()
                 .iter()
@@ -1144,7 +1157,7 @@ mod shared_chairs {
             .skip(1)
             .filter_map(|n| {
                 let pts: Vec<DVec3> = mesh_points(n).iter().map(|p| (*p - c) * s).collect();
-                Some((n.name.clone(), oriented_bounding_box(&pts)?))
+                Some((n.name.clone(), part_of(n), oriented_bounding_box(&pts)?))
             })
             .collect()
     }
@@ -1170,28 +1183,32 @@ mod shared_chairs {
     #[test]
     fn executed_cuboids_match_the_partnet_cuboids() {
         let Some(root) = shared() else { return };
-        let mut total = (0, 0);
+        let (mut total, mut names) = ((0, 0), (0, 0));
         for id in CHAIRS {
             let leaves = normalised_leaves(&root.join(format!("shapeassembly/chair/{id}.txt")));
             let boxes = partnet_boxes(&root.join(format!("partnet-sample/chair/{id}")));
+            let roles = crate::procedural::structure::name_leaves("chair", &leaves).unwrap();
             let mut centre_errors = Vec::new();
             let mut size_errors = Vec::new();
-            for l in &leaves {
-                let (name, best) = boxes
+            for (l, role) in leaves.iter().zip(&roles) {
+                let (name, part, best) = boxes
                     .iter()
                     .min_by(|a, b| {
                         let cost = |c: &Cuboid| {
                             (c.center - l.cuboid.center).length()
                                 + (sorted(c.size) - sorted(l.cuboid.size)).abs().element_sum()
                         };
-                        cost(&a.1).total_cmp(&cost(&b.1))
+                        cost(&a.2).total_cmp(&cost(&b.2))
                     })
                     .unwrap();
                 let ce = (best.center - l.cuboid.center).length();
                 let se = ((sorted(best.size) - sorted(l.cuboid.size)).abs()
                     / sorted(best.size).max(DVec3::splat(0.02)))
                 .max_element();
-                eprintln!("{id} {:?} -> {name}: centre {ce:.3} size {se:.2}", l.path);
+                let ours = role.part_name("chair");
+                names.0 += (ours == part) as usize;
+                names.1 += 1;
+                eprintln!("{id} {:?} -> {name} (part {part}, named {ours}): centre {ce:.3} size {se:.2}", l.path);
                 centre_errors.push(ce);
                 size_errors.push(se);
             }
@@ -1216,6 +1233,9 @@ mod shared_chairs {
         }
         eprintln!("{} of {} leaves within 0.03 and 10%", total.0, total.1);
         assert!(total.0 * 2 >= total.1, "{} of {} leaves near a PartNet part", total.0, total.1);
+        // Names by position (procedural::structure) against the real names of the parts they match.
+        eprintln!("{} of {} leaves named as the PartNet part they match", names.0, names.1);
+        assert!(names.0 * 4 >= names.1 * 3, "{} of {} named as PartNet names them", names.0, names.1);
     }
 }
 

@@ -55,9 +55,81 @@ pub fn synth_shape(category: &str, seed: u64, out: &Path, resolution: usize) -> 
     Ok(dir)
 }
 
+/// The programs of `category` in a ShapeAssembly data folder (`<dir>/<category>/<id>.txt`,
+/// split lists in `<dir>/splits/<category>/<split>.txt`): the ids of `split`,
+/// less those in `exclude`, in a seeded order, the first `count` of them.
+pub fn pick_structures(
+    dir: &Path,
+    category: &str,
+    split: &str,
+    exclude: &[String],
+    count: usize,
+    seed: u64,
+) -> Result<Vec<PathBuf>, DataError> {
+    use rand::seq::SliceRandom;
+    use rand::SeedableRng;
+    let list = dir.join("splits").join(category).join(format!("{split}.txt"));
+    let text = std::fs::read_to_string(&list)
+        .map_err(|e| DataError::Other(format!("cannot read the split list {}: {e}", list.display())))?;
+    let mut ids: Vec<&str> =
+        text.lines().map(str::trim).filter(|l| !l.is_empty() && !exclude.iter().any(|x| x == l)).collect();
+    ids.sort_unstable();
+    ids.dedup();
+    ids.shuffle(&mut rand_chacha::ChaCha8Rng::seed_from_u64(seed));
+    Ok(ids.into_iter().take(count).map(|id| dir.join(category).join(format!("{id}.txt"))).collect())
+}
+
+/// A shape from the ShapeAssembly program at `program`: executed, its boxes
+/// named and filled ([`crate::procedural::structure`]), written under `out`
+/// as `<category>-sa<id>` (kept when it exists). `seed` draws its geometry.
+pub fn synth_structure(
+    program: &Path,
+    category: &str,
+    seed: u64,
+    out: &Path,
+    resolution: usize,
+) -> Result<PathBuf, DataError> {
+    use crate::procedural::structure::{from_structure, name_leaves};
+    use rand::{RngExt, SeedableRng};
+    let id = program.file_stem().map(|s| s.to_string_lossy().into_owned()).unwrap_or_default();
+    let name = format!("{category}-sa{id}");
+    let fail = |m: String| DataError::shape(&name, m);
+    let dir = out.join(&name);
+    if dir.join("meta.json").exists() {
+        return Ok(dir);
+    }
+    let text = std::fs::read_to_string(program).map_err(|e| fail(format!("cannot read {}: {e}", program.display())))?;
+    let leaves = crate::shapeassembly::Program::parse(&text)
+        .and_then(|p| p.execute())
+        .map_err(|e| fail(format!("{}: {e}", program.display())))?;
+    let roles = name_leaves(category, &leaves).map_err(fail)?;
+    let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(seed ^ crate::prepare::fnv1a(id.as_bytes()));
+    let height = if category == "table" { rng.random_range(0.65..0.8) } else { rng.random_range(0.8..1.0) };
+    let mut shape = from_structure(category, &leaves, &roles, height, rng.random()).map_err(fail)?;
+    shape.seed = id.parse().unwrap_or(seed);
+    // Some programs are odd fits (a part floating beside the rest): a
+    // training shape that falls apart would teach floating parts.
+    let surface = labelled_surface(&shape, resolution);
+    let pieces = surface.pieces(neuform_geometry::mesh::PIECE_MIN_AREA_SHARE);
+    if pieces != 1 {
+        return Err(fail(format!("the filled structure falls apart into {pieces} pieces")));
+    }
+    write_with_surface(&shape, &name, &dir, &surface, resolution)?;
+    Ok(dir)
+}
+
 /// Writes a procedural shape (possibly edited) in PartNet's layout.
 pub fn write_procedural(shape: &ProceduralShape, name: &str, dir: &Path, resolution: usize) -> Result<(), DataError> {
-    let surface = labelled_surface(shape, resolution);
+    write_with_surface(shape, name, dir, &labelled_surface(shape, resolution), resolution)
+}
+
+fn write_with_surface(
+    shape: &ProceduralShape,
+    name: &str,
+    dir: &Path,
+    surface: &TriMesh,
+    resolution: usize,
+) -> Result<(), DataError> {
     let meshes: Vec<TriMesh> = (0..shape.parts.len() as u32).map(|p| surface.part_submesh(p)).collect();
     if let Some(i) = meshes.iter().position(|m| m.faces.is_empty()) {
         return Err(DataError::shape(

@@ -6,6 +6,10 @@ use glam::DVec3;
 /// Indexed triangles with one part label per face. A PartNet shape is one
 /// such mesh whose labels say which part each triangle came from; a mesh
 /// with a single part has every label 0.
+/// Pieces of a mesh smaller than this share of its area are not counted as
+/// pieces (marching-cubes specks); a chair leg is about 1-3% of a chair's area.
+pub const PIECE_MIN_AREA_SHARE: f64 = 0.002;
+
 #[derive(Clone, Debug, Default, PartialEq)]
 pub struct TriMesh {
     pub vertices: Vec<DVec3>,
@@ -213,7 +217,8 @@ impl TriMesh {
         areas
     }
 
-    /// Connected pieces whose area is at least `min_fraction` of the whole
+    /// Connected pieces whose area is at least `min_fraction` (e.g.
+    /// [`PIECE_MIN_AREA_SHARE`]) of the whole
     /// mesh's: a leg stub or a floating back counts, a speck of noise does not.
     pub fn pieces(&self, min_fraction: f64) -> usize {
         let areas = self.component_areas();

@@ -92,9 +92,7 @@ impl VariantScores {
     }
 }
 
-/// Pieces of a mesh smaller than this share of its area are not counted
-/// (marching-cubes specks); a chair leg is about 1-3% of a chair's area.
-pub const PIECE_MIN_AREA_SHARE: f64 = 0.002;
+pub use neuform_geometry::mesh::PIECE_MIN_AREA_SHARE;
 
 /// How far the output of an edited part reaches along one local axis of its
 /// edited cuboid, against the truth: at each end, the truth's extremity

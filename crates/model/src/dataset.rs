@@ -1,7 +1,7 @@
 //! Prepared shapes as tensors, and the random draws of a training step.
 
 use crate::network::PartSet;
-use neuform_data::prepare::{load, PreparedShape, Queries};
+use neuform_data::prepare::{load_samples, PreparedShape, Queries};
 use rand::RngExt;
 use std::path::{Path, PathBuf};
 use tch::{Device, Kind, Tensor};
@@ -105,21 +105,27 @@ pub fn prepared_dirs(dir: &Path) -> Result<Vec<PathBuf>, String> {
     Ok(dirs)
 }
 
-/// Loads every prepared shape under `dir` onto `device`.
+/// Loads every prepared shape under `dir` onto `device`, reading the files
+/// in parallel (a chunk at a time, to bound the memory of both copies).
 pub fn load_dir(dir: &Path, device: Device, max_parts: usize) -> Result<Vec<TrainShape>, String> {
+    use rayon::prelude::*;
     let dirs = prepared_dirs(dir)?;
     if dirs.is_empty() {
         return Err(format!("{} holds no prepared shapes (run `neuform data prepare` first)", dir.display()));
     }
-    dirs.iter()
-        .map(|d| {
-            let p = load(d).map_err(|e| e.to_string())?;
+    let mut out = Vec::with_capacity(dirs.len());
+    for chunk in dirs.chunks(64) {
+        let read: Vec<Result<PreparedShape, String>> =
+            chunk.par_iter().map(|d| load_samples(d).map_err(|e| e.to_string())).collect();
+        for p in read {
+            let p = p?;
             if p.cuboids.len() > max_parts {
                 return Err(format!("shape {} has {} parts, more than the model's {max_parts}", p.id, p.cuboids.len()));
             }
-            Ok(TrainShape::new(&p, device))
-        })
-        .collect()
+            out.push(TrainShape::new(&p, device));
+        }
+    }
+    Ok(out)
 }
 
 /// IoU of predicted (logit > 0) and true occupancy.

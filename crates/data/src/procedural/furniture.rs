@@ -34,8 +34,8 @@ pub fn generate(category: &str, seed: u64) -> Result<ProceduralShape, String> {
     Ok(ProceduralShape { category: category.to_string(), seed, blend, parts: g.parts })
 }
 
-struct Gen {
-    rng: ChaCha8Rng,
+pub(super) struct Gen {
+    pub(super) rng: ChaCha8Rng,
     parts: Vec<ProceduralPart>,
 }
 
@@ -52,11 +52,15 @@ fn at(t: DVec3) -> DAffine3 {
 }
 
 impl Gen {
-    fn u(&mut self, a: f64, b: f64) -> f64 {
+    pub(super) fn new(seed: u64) -> Self {
+        Gen { rng: ChaCha8Rng::seed_from_u64(seed), parts: Vec::new() }
+    }
+
+    pub(super) fn u(&mut self, a: f64, b: f64) -> f64 {
         self.rng.random_range(a..b)
     }
 
-    fn chance(&mut self, p: f64) -> bool {
+    pub(super) fn chance(&mut self, p: f64) -> bool {
         self.rng.random::<f64>() < p
     }
 
@@ -74,7 +78,7 @@ impl Gen {
     /// along which a pattern reads well for this part; `thickness` is the
     /// part's smallest dimension, which caps the amplitude so that thin
     /// parts are textured, not eaten away.
-    fn detail(&mut self, axes: &[usize], turned: bool, thickness: f64) -> Detail {
+    pub(super) fn detail(&mut self, axes: &[usize], turned: bool, thickness: f64) -> Detail {
         let amplitude = self.u(0.0015, 0.004).min(0.06 * thickness);
         let frequency = TAU / self.u(0.025, 0.07);
         let choice = if turned { self.pick(&[0, 2, 2, 3]) } else { self.pick(&[0, 1, 1, 2]) };

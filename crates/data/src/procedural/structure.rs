@@ -1,0 +1,380 @@
+//! Shapes from structures: real part layouts (the leaf cuboids of a
+//! ShapeAssembly program, [`crate::shapeassembly`]) named with PartNet's
+//! part names and filled with the generator's part geometry, so that the
+//! generalizable network trains on the proportions and arrangements of
+//! thousands of real shapes with the exact ground truth of procedural ones.
+//!
+//! Naming is by position, as a person would name the boxes of a chair: the
+//! seat is the largest flat box at mid height; below it, upright boxes are
+//! legs (a central support when under the seat's middle), boxes on the floor
+//! are runners or a pedestal, the others stretchers; above it, boxes at the
+//! sides in front of the back are arms and the rest is the back. A table's
+//! top is its highest large flat box; below it, upright boxes are legs (or
+//! a central support), long boxes just under the top are aprons, wide boxes
+//! on the floor a pedestal, the rest stretchers. As in PartNet, a chair's
+//! seat and back and a table's top are one part each however many boxes
+//! make them, each arm is one part, and every base box is a part.
+//!
+//! Geometry: each box is filled by a rounded box, or, for long parts, a
+//! rounded bar or a cylinder along its longest side, with the generator's
+//! fine detail; parts meet through the generator's smooth union.
+
+use super::furniture::Gen;
+use super::sdf::{Element, Primitive};
+use super::shape::{ProceduralPart, ProceduralShape};
+use crate::shapeassembly::LeafCuboid;
+use glam::{DAffine3, DMat3, DVec3};
+use neuform_geometry::cuboid::Cuboid;
+
+/// What a leaf box is, in PartNet's names.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum Role {
+    Seat,
+    Back,
+    Arm,
+    Leg,
+    Stretcher,
+    Runner,
+    CentralSupport,
+    Pedestal,
+    TableTop,
+    Apron,
+}
+
+impl Role {
+    /// The PartNet hierarchy the part is written under (the selected level's
+    /// name is what edits and the evaluation see).
+    pub fn hierarchy(self, category: &str) -> &'static [&'static str] {
+        let table = category == "table";
+        match self {
+            Role::Seat => &["chair_seat", "seat_surface", "seat_hard_surface"],
+            Role::Back => &["chair_back", "back_surface", "back_hard_surface"],
+            Role::Arm => &["chair_arm", "arm_horizontal_bar"],
+            Role::Leg if table => &["table_base", "regular_leg_base", "leg"],
+            Role::Leg => &["chair_base", "regular_leg_base", "leg"],
+            Role::Stretcher if table => &["table_base", "regular_leg_base", "bar_stretcher"],
+            Role::Stretcher => &["chair_base", "regular_leg_base", "bar_stretcher"],
+            Role::Runner => &["chair_base", "sled_base", "runner"],
+            Role::CentralSupport if table => &["table_base", "pedestal_base", "central_support"],
+            Role::CentralSupport => &["chair_base", "pedestal_base", "central_support"],
+            Role::Pedestal if table => &["table_base", "pedestal_base", "pedestal"],
+            Role::Pedestal => &["chair_base", "pedestal_base", "pedestal"],
+            Role::TableTop => &["table_top", "tabletop_surface", "board"],
+            Role::Apron => &["table_base", "regular_leg_base", "apron"],
+        }
+    }
+
+    /// The name at the level `select_parts` picks.
+    pub fn part_name(self, category: &str) -> &'static str {
+        let h = self.hierarchy(category);
+        if h[0].ends_with("_base") {
+            h[2]
+        } else {
+            h[0]
+        }
+    }
+
+    fn elongated(self) -> bool {
+        matches!(self, Role::Leg | Role::Stretcher | Role::Runner | Role::CentralSupport | Role::Apron)
+    }
+}
+
+/// A box's world-axis extent.
+fn bounds(c: &Cuboid) -> (DVec3, DVec3) {
+    c.corners().iter().fold((DVec3::INFINITY, DVec3::NEG_INFINITY), |(lo, hi), p| (lo.min(*p), hi.max(*p)))
+}
+
+/// Names every leaf box of a chair or table structure (see the module's text).
+pub fn name_leaves(category: &str, leaves: &[LeafCuboid]) -> Result<Vec<Role>, String> {
+    if leaves.is_empty() {
+        return Err("the structure has no boxes".into());
+    }
+    let boxes: Vec<(DVec3, DVec3)> = leaves.iter().map(|l| bounds(&l.cuboid)).collect();
+    let floor = boxes.iter().map(|b| b.0.y).fold(f64::INFINITY, f64::min);
+    let top = boxes.iter().map(|b| b.1.y).fold(f64::NEG_INFINITY, f64::max);
+    let height = (top - floor).max(1e-9);
+    let ext = |i: usize| boxes[i].1 - boxes[i].0;
+    let centre = |i: usize| (boxes[i].0 + boxes[i].1) * 0.5;
+    let flat = |i: usize| ext(i).y < 0.6 * ext(i).x.min(ext(i).z);
+    let upright = |i: usize| ext(i).y >= ext(i).x.max(ext(i).z);
+    let rel = |y: f64| (y - floor) / height;
+    let table = category == "table";
+    // The seat (or top): the largest flat box in its height band.
+    let band = if table { (0.5, 1.01) } else { (0.15, 0.75) };
+    let main = (0..leaves.len())
+        .filter(|&i| flat(i) && (band.0..band.1).contains(&rel(centre(i).y)))
+        .max_by(|&a, &b| (ext(a).x * ext(a).z).total_cmp(&(ext(b).x * ext(b).z)))
+        .ok_or_else(|| format!("no flat box at the height of a {}", if table { "table top" } else { "seat" }))?;
+    let (m_lo, m_hi) = boxes[main];
+    let (mc, me) = (centre(main), ext(main));
+    let over_main = |i: usize| {
+        let c = centre(i);
+        (c.x - mc.x).abs() <= me.x * 0.5 && (c.z - mc.z).abs() <= me.z * 0.5
+    };
+    let near_main_height = |i: usize| boxes[i].0.y >= m_lo.y - 0.05 * height && boxes[i].1.y <= m_hi.y + 0.05 * height;
+    let central = |i: usize| (centre(i).x - mc.x).abs() < 0.2 * me.x && (centre(i).z - mc.z).abs() < 0.2 * me.z;
+    let main_role = if table { Role::TableTop } else { Role::Seat };
+    let roles = (0..leaves.len())
+        .map(|i| {
+            let c = centre(i);
+            let e = ext(i);
+            if i == main || (flat(i) && over_main(i) && near_main_height(i)) {
+                return main_role;
+            }
+            if c.y < mc.y {
+                if upright(i) {
+                    return if central(i) { Role::CentralSupport } else { Role::Leg };
+                }
+                if rel(boxes[i].0.y) < 0.03 {
+                    let wide = e.x > 0.3 * me.x && e.z > 0.3 * me.z;
+                    return if wide {
+                        Role::Pedestal
+                    } else if table {
+                        Role::Stretcher
+                    } else {
+                        Role::Runner
+                    };
+                }
+                if table && boxes[i].1.y > m_lo.y - 0.15 * height {
+                    return Role::Apron;
+                }
+                return Role::Stretcher;
+            }
+            if table {
+                // Above a table's top: ornaments and raised parts count as the top.
+                return Role::TableTop;
+            }
+            let side = (c.x - mc.x).abs() > 0.3 * me.x;
+            let behind = c.z < mc.z - 0.3 * me.z;
+            if side && !behind && rel(c.y) < rel(m_hi.y) + 0.6 * (1.0 - rel(m_hi.y)) {
+                Role::Arm
+            } else {
+                Role::Back
+            }
+        })
+        .collect();
+    Ok(roles)
+}
+
+/// The procedural shape of a named structure: `leaves` (any unit; scaled so
+/// that the structure's height becomes `height` metres, floor at y = 0),
+/// each filled with part geometry drawn from `seed`.
+pub fn from_structure(
+    category: &str,
+    leaves: &[LeafCuboid],
+    roles: &[Role],
+    height: f64,
+    seed: u64,
+) -> Result<ProceduralShape, String> {
+    if leaves.len() != roles.len() || leaves.is_empty() {
+        return Err(format!("{} boxes and {} names", leaves.len(), roles.len()));
+    }
+    let corners: Vec<DVec3> = leaves.iter().flat_map(|l| l.cuboid.corners()).collect();
+    let lo = corners.iter().fold(DVec3::INFINITY, |a, p| a.min(*p));
+    let hi = corners.iter().fold(DVec3::NEG_INFINITY, |a, p| a.max(*p));
+    let scale = height / (hi.y - lo.y).max(1e-9);
+    let shift = DVec3::new(-(lo.x + hi.x) * 0.5, -lo.y, -(lo.z + hi.z) * 0.5);
+    let boxes: Vec<Cuboid> = leaves
+        .iter()
+        .map(|l| Cuboid {
+            center: (l.cuboid.center + shift) * scale,
+            // Thinner than 8 mm is thinner than anything the meshes resolve.
+            size: (l.cuboid.size * scale).max(DVec3::splat(0.008)),
+            rotation: l.cuboid.rotation,
+        })
+        .collect();
+    let mut g = Gen::new(seed ^ 0x5745_5255_4354_5552);
+    let blend = g.u(0.012, 0.028);
+    // Parts: the seat, the back and the top are one part each, an arm one per
+    // side, every base box its own.
+    let mut groups: Vec<(Role, Vec<usize>)> = Vec::new();
+    for (i, &role) in roles.iter().enumerate() {
+        let key_side = if role == Role::Arm { boxes[i].center.x.signum() } else { 0.0 };
+        let grouped = matches!(role, Role::Seat | Role::Back | Role::TableTop | Role::Arm);
+        match groups.iter_mut().find(|(r, members)| {
+            grouped && *r == role && (role != Role::Arm || boxes[members[0]].center.x.signum() == key_side)
+        }) {
+            Some((_, members)) => members.push(i),
+            None => groups.push((role, vec![i])),
+        }
+    }
+    let round = g.chance(0.5);
+    let mut parts = Vec::with_capacity(groups.len());
+    for (role, members) in &groups {
+        // The part's frame: its first box's; other boxes are elements placed in it.
+        let frame = boxes[members[0]];
+        let to_local = DAffine3::from_mat3_translation(frame.rotation, frame.center).inverse();
+        let mut elements = Vec::with_capacity(members.len());
+        for &i in members {
+            let b = boxes[i];
+            let h = b.size * 0.5;
+            let thin = h.min_element();
+            let long = if h.x >= h.y && h.x >= h.z {
+                0
+            } else if h.y >= h.z {
+                1
+            } else {
+                2
+            };
+            let rotation = frame.rotation.transpose() * b.rotation;
+            let offset = to_local.transform_point3(b.center);
+            let element = if role.elongated() && round && *role != Role::Apron {
+                // A cylinder along local y, turned onto the box's longest side.
+                let onto = match long {
+                    0 => DMat3::from_rotation_z(-std::f64::consts::FRAC_PI_2),
+                    2 => DMat3::from_rotation_x(std::f64::consts::FRAC_PI_2),
+                    _ => DMat3::IDENTITY,
+                };
+                let cross = [0, 1, 2].iter().filter(|&&k| k != long).map(|&k| h[k]).fold(f64::INFINITY, f64::min);
+                Element {
+                    primitive: Primitive::Cylinder {
+                        half_height: h[long],
+                        radius_bottom: cross,
+                        radius_top: cross,
+                        turn_amplitude: 0.0,
+                        turn_frequency: 0.0,
+                    },
+                    offset,
+                    rotation: rotation * onto,
+                }
+            } else {
+                let radius = thin * g.u(0.1, 0.4);
+                Element { primitive: Primitive::RoundBox { half: h, radius }, offset, rotation }
+            };
+            elements.push(element);
+        }
+        let first = boxes[members[0]].size;
+        let thin_axis = (0..3).min_by(|&a, &b| first[a].total_cmp(&first[b])).unwrap_or(1);
+        let axes: Vec<usize> = if role.elongated() {
+            vec![(0..3).max_by(|&a, &b| first[a].total_cmp(&first[b])).unwrap_or(1)]
+        } else {
+            (0..3).filter(|&k| k != thin_axis).collect()
+        };
+        let detail = g.detail(&axes, role.elongated() && round, first.min_element());
+        let transform = DAffine3::from_mat3_translation(frame.rotation, frame.center);
+        parts.push(ProceduralPart::new(role.hierarchy(category), elements, detail, transform));
+    }
+    Ok(ProceduralShape { category: category.to_string(), seed, blend, parts })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn leaf(center: [f64; 3], size: [f64; 3]) -> LeafCuboid {
+        LeafCuboid {
+            cuboid: Cuboid::axis_aligned(DVec3::from_array(center), DVec3::from_array(size)),
+            path: vec!["Program_0".into()],
+            copy_of: None,
+            mirrored: false,
+        }
+    }
+
+    /// A chair's boxes: seat, four legs, a stretcher, a back of two boxes, two arms.
+    fn chair() -> Vec<LeafCuboid> {
+        let mut v = vec![leaf([0.0, 0.45, 0.0], [0.5, 0.05, 0.5])];
+        for (x, z) in [(-0.22, -0.22), (0.22, -0.22), (-0.22, 0.22), (0.22, 0.22)] {
+            v.push(leaf([x, 0.21, z], [0.04, 0.42, 0.04]));
+        }
+        v.push(leaf([0.0, 0.12, 0.22], [0.44, 0.03, 0.03]));
+        v.push(leaf([0.0, 0.8, -0.23], [0.5, 0.3, 0.03]));
+        v.push(leaf([0.0, 0.58, -0.23], [0.05, 0.2, 0.03]));
+        v.push(leaf([-0.24, 0.6, 0.0], [0.04, 0.04, 0.4]));
+        v.push(leaf([0.24, 0.6, 0.0], [0.04, 0.04, 0.4]));
+        v
+    }
+
+    #[test]
+    fn a_chairs_boxes_are_named_as_partnet_names_them() {
+        let roles = name_leaves("chair", &chair()).unwrap();
+        use Role::*;
+        assert_eq!(roles, [Seat, Leg, Leg, Leg, Leg, Stretcher, Back, Back, Arm, Arm]);
+        let table = vec![
+            leaf([0.0, 0.72, 0.0], [1.2, 0.04, 0.7]),
+            leaf([-0.55, 0.35, -0.3], [0.05, 0.7, 0.05]),
+            leaf([0.55, 0.35, 0.3], [0.05, 0.7, 0.05]),
+            leaf([0.0, 0.66, 0.32], [1.0, 0.08, 0.02]),
+            leaf([0.0, 0.15, 0.0], [1.0, 0.03, 0.03]),
+            leaf([0.0, 0.01, 0.0], [0.6, 0.02, 0.5]),
+        ];
+        assert_eq!(name_leaves("table", &table).unwrap(), [TableTop, Leg, Leg, Apron, Stretcher, Pedestal]);
+        // No seat: a clear error.
+        assert!(name_leaves("chair", &[leaf([0.0, 0.5, 0.0], [0.05, 1.0, 0.05])]).unwrap_err().contains("seat"));
+    }
+
+    #[test]
+    fn a_structure_becomes_a_shape_that_fills_its_boxes() {
+        let leaves = chair();
+        let roles = name_leaves("chair", &leaves).unwrap();
+        let shape = from_structure("chair", &leaves, &roles, 0.9, 7).unwrap();
+        // Seat, back and each arm are one part; legs and the stretcher one each.
+        assert_eq!(shape.parts.len(), 1 + 4 + 1 + 1 + 2);
+        assert_eq!(shape.parts.iter().filter(|p| p.hierarchy[0] == "chair_back").count(), 1);
+        assert_eq!(shape.parts.iter().filter(|p| p.name() == "leg").count(), 4);
+        // Scaled to 0.9 m, on the floor, and every box's centre is inside the shape.
+        let b = shape.bounds();
+        assert!(b.min.y > -0.02 && (b.max.y - 0.9).abs() < 0.03, "{b:?}");
+        let e = shape.evaluator();
+        let scale = 0.9 / 0.95;
+        for l in &leaves {
+            let c = (l.cuboid.center + DVec3::new(0.0, 0.0, 0.0)) * scale;
+            assert!(e.sdf(c) < 0.0, "the centre of {:?} is inside", l.cuboid);
+        }
+        // Deterministic.
+        assert_eq!(from_structure("chair", &leaves, &roles, 0.9, 7).unwrap(), shape);
+    }
+
+    #[test]
+    fn a_program_becomes_a_partnet_folder_and_split_lists_are_honoured() {
+        let fixtures = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/shapeassembly");
+        let tmp = tempfile::tempdir().unwrap();
+        // A ShapeAssembly data folder: chair/<id>.txt and splits/chair/train.txt.
+        let data = tmp.path().join("sa");
+        std::fs::create_dir_all(data.join("chair")).unwrap();
+        std::fs::create_dir_all(data.join("splits/chair")).unwrap();
+        // A connected chair: seat, four legs, a back on the seat, two arms.
+        let chair = "Assembly Program_0 {
+            bbox = Cuboid(0.6, 1.0, 0.6, True)
+            cube0 = Cuboid(0.6, 0.06, 0.6, True)
+            cube1 = Cuboid(0.05, 0.45, 0.05, False)
+            cube2 = Cuboid(0.05, 0.45, 0.05, False)
+            cube3 = Cuboid(0.6, 0.49, 0.05, True)
+            cube4 = Cuboid(0.05, 0.2, 0.5, True)
+            attach(cube0, bbox, 0.5, 0.0, 0.5, 0.5, 0.45, 0.5)
+            squeeze(cube1, bbox, cube0, bot, 0.1, 0.1)
+            squeeze(cube2, bbox, cube0, bot, 0.1, 0.9)
+            reflect(cube1, X)
+            reflect(cube2, X)
+            attach(cube3, cube0, 0.5, 0.0, 0.5, 0.5, 1.0, 0.05)
+            attach(cube4, cube0, 0.5, 0.0, 0.5, 0.05, 1.0, 0.55)
+            reflect(cube4, X)
+        }";
+        std::fs::write(data.join("chair/101.txt"), chair).unwrap();
+        std::fs::copy(fixtures.join("orient.txt"), data.join("chair/102.txt")).unwrap();
+        std::fs::write(data.join("splits/chair/train.txt"), "101\n102\n103\n").unwrap();
+        let picked = crate::synth::pick_structures(&data, "chair", "train", &["102".into()], 5, 0).unwrap();
+        let names: Vec<_> = picked.iter().map(|p| p.file_name().unwrap().to_string_lossy().into_owned()).collect();
+        assert_eq!(names.len(), 2);
+        assert!(names.contains(&"101.txt".to_string()) && !names.contains(&"102.txt".to_string()));
+        let out = tmp.path().join("shapes");
+        let dir = crate::synth::synth_structure(&data.join("chair/101.txt"), "chair", 0, &out, 64).unwrap();
+        assert_eq!(dir.file_name().unwrap(), "chair-sa101");
+        let shape = crate::partnet::read_shape(&dir).unwrap();
+        let parts: Vec<&str> = shape.parts.iter().map(|p| p.name.as_str()).collect();
+        assert_eq!(parts.iter().filter(|p| **p == "leg").count(), 4, "{parts:?}");
+        // Four legs, the seat, the back and two arms.
+        assert!(parts.contains(&"chair_seat") && parts.contains(&"chair_back") && parts.contains(&"leg"), "{parts:?}");
+        assert_eq!(parts.iter().filter(|p| **p == "chair_back").count(), 1, "{parts:?}");
+        assert_eq!(parts.iter().filter(|p| **p == "chair_arm").count(), 2, "{parts:?}");
+        assert!(shape.procedural.is_some());
+        // The hand-written `nested.txt` places its back's top box above its
+        // posts (as the reference executor does): the filled shape falls apart
+        // and is refused.
+        std::fs::copy(fixtures.join("nested.txt"), data.join("chair/104.txt")).unwrap();
+        let e = crate::synth::synth_structure(&data.join("chair/104.txt"), "chair", 0, &out, 64).unwrap_err();
+        assert!(e.to_string().contains("falls apart"), "{e}");
+        // A missing program is an error naming it.
+        let e = crate::synth::synth_structure(&data.join("chair/103.txt"), "chair", 0, &out, 64).unwrap_err();
+        assert!(e.to_string().contains("103.txt"), "{e}");
+    }
+}
