@@ -358,6 +358,10 @@ impl Overfitted {
             }
             let values: Vec<f32> =
                 t.data().chunks_exact(4).map(|c| f32::from_le_bytes([c[0], c[1], c[2], c[3]])).collect();
+            if let Some(k) = values.iter().position(|v| !v.is_finite()) {
+                // A diverged or damaged file would give an empty or garbage mesh, silently.
+                return Err(bad(format!("{name} holds a non-finite value ({} at index {k})", values[k])));
+            }
             let shape: Vec<i64> = t.shape().iter().map(|&d| d as i64).collect();
             Ok(Tensor::from_slice(&values).view(shape.as_slice()).to(general.vs.device()))
         };

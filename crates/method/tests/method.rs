@@ -108,6 +108,16 @@ fn overfitting_fits_the_shape_and_its_file_round_trips_and_refuses_mismatches() 
         .err()
         .unwrap()
         .contains("junk.safetensors"));
+    // A tuned tensor with a NaN: refused, naming it (it used to give an empty mesh and exit 0).
+    tch::no_grad(|| {
+        let mut vars = back.vs.variables();
+        let (_, v) = vars.iter_mut().find(|(n, _)| n.starts_with("occupancy.")).unwrap();
+        let _ = v.get(0).fill_(f64::NAN);
+    });
+    let nan = tmp.path().join("nan.safetensors");
+    back.save(&nan).unwrap();
+    let err = Overfitted::load(&nan, &general).err().unwrap();
+    assert!(err.contains("occupancy.") && err.contains("non-finite"), "{err}");
     // Without ground truth outside joints nothing can be fitted.
     let none = OverfitOptions { joint_threshold: 0.0, ..quick(5) };
     assert!(overfit(&general, &target, &none, |_, _| {}).err().unwrap().contains("joint region"));

@@ -84,7 +84,9 @@ impl Checkpoint {
     }
 
     /// Loads the weights into `vs`, refusing a file from another config (a
-    /// missing, extra or differently shaped tensor) or a corrupt one.
+    /// missing, extra or differently shaped tensor), a corrupt one, or one
+    /// holding a NaN or an infinity (a diverged run's weights give an empty
+    /// or garbage mesh without a word).
     pub fn load_weights(&self, vs: &mut nn::VarStore) -> Result<(), String> {
         let path = self.dir.join("model.safetensors");
         let tensors =
@@ -110,6 +112,9 @@ impl Checkpoint {
                         &path,
                         format!("{name} has shape {:?}, the config wants {:?}", t.size(), v.size()),
                     ));
+                }
+                if !bool::try_from(t.isfinite().all()).unwrap_or(false) {
+                    return Err(err(&path, format!("{name} holds a NaN or an infinity: the weights are damaged")));
                 }
                 v.copy_(t);
             }

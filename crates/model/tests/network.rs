@@ -151,6 +151,16 @@ fn save_load_round_trip_and_bad_checkpoints() {
     let _n = NeuFormNet::new(&other.root(), &ModelConfig { width: 64, heads: 4, ..tiny() });
     let e = ck.load_weights(&mut other).unwrap_err();
     assert!(e.contains("model.safetensors"), "{e}");
+    // Weights with a NaN (a diverged run's) are refused, naming the tensor.
+    tch::no_grad(|| {
+        let mut vars = vs.variables();
+        let (name, v) = vars.iter_mut().next().unwrap();
+        let _ = v.get(0).fill_(f64::NAN);
+        let _ = name;
+    });
+    checkpoint::save_model(tmp.path(), &config, &vs).unwrap();
+    let e = ck.load_weights(&mut vs2).unwrap_err();
+    assert!(e.contains("NaN"), "{e}");
     // A corrupt file is an error, not a crash.
     std::fs::write(tmp.path().join("model.safetensors"), b"not weights").unwrap();
     assert!(ck.load_weights(&mut vs2).unwrap_err().contains("model.safetensors"));
