@@ -1239,12 +1239,94 @@ mod shared_chairs {
     }
 }
 
+/// Hand-written programs (ours, not PartNet's) that exercise every
+/// operation: a third attachment that re-orients and scales (`orient`),
+/// aligned growth and squeeze (`aligned`), reflected and translated
+/// sub-programs (`nested`). The authors' executor's output on them is in
+/// `tests/shapeassembly/reference.json`, keyed `<name>.txt`.
+#[cfg(test)]
+pub(crate) mod hand_written {
+    pub(crate) const ORIENT: &str = "Assembly Program_0 {
+	bbox = Cuboid(1.0, 1.2, 0.9, True)
+	cube0 = Cuboid(0.9, 0.1, 0.8, True)
+	cube1 = Cuboid(0.06, 0.5, 0.06, False)
+	cube2 = Cuboid(0.05, 0.7, 0.05, False)
+	attach(cube0, bbox, 0.5, 0.0, 0.5, 0.5, 0.45, 0.5)
+	attach(cube1, cube0, 0.5, 1.0, 0.5, 0.1, 0.0, 0.1)
+	attach(cube1, bbox, 0.5, 0.0, 0.5, 0.02, 0.0, 0.03)
+	attach(cube1, cube0, 0.0, 0.8, 0.5, 0.2, 0.0, 0.25)
+	attach(cube2, cube0, 0.5, 0.0, 0.5, 0.5, 1.0, 0.1)
+	attach(cube2, bbox, 0.5, 1.0, 0.5, 0.5, 1.0, 0.0)
+	attach(cube2, bbox, 0.3, 0.5, 0.5, 0.45, 0.7, 0.05)
+	reflect(cube1, X)
+	reflect(cube1, Z)
+}";
+    pub(crate) const ALIGNED: &str = "Assembly Program_0 {
+	bbox = Cuboid(1.2, 1.0, 1.0, True)
+	cube0 = Cuboid(0.3, 0.2, 0.3, True)
+	cube1 = Cuboid(0.2, 0.2, 0.2, True)
+	cube2 = Cuboid(0.1, 0.1, 0.4, True)
+	attach(cube0, bbox, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0)
+	attach(cube1, bbox, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0)
+	attach(cube0, cube1, 1.0, 1.0, 1.0, 0.0, 0.0, 0.0)
+	attach(cube2, cube0, 0.5, 0.5, 0.0, 0.5, 0.5, 1.0)
+	attach(cube2, cube1, 0.5, 0.5, 1.0, 0.5, 0.5, 0.0)
+	squeeze(cube2, bbox, cube1, bot, 0.7, 0.2)
+}";
+    pub(crate) const NESTED: &str = "Assembly Program_0 {
+	bbox = Cuboid(1.0, 1.4, 1.0, True)
+	Program_1 = Cuboid(0.9, 0.6, 0.8, True)
+	cube1 = Cuboid(0.95, 0.1, 0.9, True)
+	Program_2 = Cuboid(0.8, 0.8, 0.2, False)
+	Program_3 = Cuboid(0.1, 0.3, 0.7, True)
+	attach(Program_1, bbox, 0.5, 0.0, 0.5, 0.5, 0.0, 0.55)
+	attach(cube1, Program_1, 0.5, 0.0, 0.5, 0.5, 1.0, 0.5)
+	attach(Program_2, bbox, 0.5, 1.0, 0.5, 0.5, 1.0, 0.1)
+	attach(Program_2, cube1, 0.5, 0.0, 0.5, 0.5, 1.0, 0.05)
+	attach(Program_3, cube1, 0.5, 0.0, 0.5, 0.05, 1.0, 0.55)
+	reflect(Program_3, X)
+}
+Assembly Program_1 {
+	bbox = Cuboid(0.9, 0.6, 0.8, True)
+	cube0 = Cuboid(0.07, 0.6, 0.07, False)
+	cube1 = Cuboid(0.8, 0.05, 0.04, True)
+	squeeze(cube0, bbox, bbox, top, 0.05, 0.06)
+	attach(cube1, cube0, 0.0, 0.5, 0.5, 1.0, 0.3, 0.5)
+	reflect(cube0, X)
+	translate(cube0, Z, 1, 0.85)
+	translate(cube1, Z, 2, 0.8)
+}
+Assembly Program_2 {
+	bbox = Cuboid(0.8, 0.8, 0.2, True)
+	cube0 = Cuboid(0.8, 0.25, 0.15, True)
+	cube1 = Cuboid(0.05, 0.55, 0.04, False)
+	attach(cube0, bbox, 0.5, 1.0, 0.5, 0.5, 1.0, 0.5)
+	squeeze(cube1, bbox, cube0, bot, 0.15, 0.5)
+	translate(cube1, X, 3, 0.7)
+}
+Assembly Program_3 {
+	bbox = Cuboid(0.1, 0.3, 0.7, True)
+	cube0 = Cuboid(0.1, 0.05, 0.7, True)
+	cube1 = Cuboid(0.04, 0.25, 0.04, False)
+	attach(cube0, bbox, 0.5, 1.0, 0.5, 0.5, 1.0, 0.5)
+	squeeze(cube1, bbox, cube0, bot, 0.2, 0.9)
+}";
+
+    /// The program of a `reference.json` key.
+    pub(crate) fn program(file: &str) -> Option<&'static str> {
+        match file {
+            "orient.txt" => Some(ORIENT),
+            "aligned.txt" => Some(ALIGNED),
+            "nested.txt" => Some(NESTED),
+            _ => None,
+        }
+    }
+}
+
 /// Against the reference executor's output: a JSON map from program file
 /// name to its leaf cuboids (centre, dims, right and top normals), as
 /// `ShapeAssembly.py`'s `hier_execute(..., return_cubes=True)` gives them.
-/// `tests/shapeassembly/` holds hand-written programs that exercise every
-/// operation (orientation by a third attachment, aligned growth, squeeze,
-/// reflected and translated sub-programs) with the reference's output; more
+/// [`hand_written`] programs are checked against the committed output; more
 /// can be checked with `NEUFORM_SA_REFERENCE` (such a JSON file) and
 /// `NEUFORM_SA_PROGRAMS` (the programs' folders, colon-separated).
 #[cfg(test)]
@@ -1253,13 +1335,12 @@ mod reference {
     use std::path::{Path, PathBuf};
 
     /// The programs that disagree with the reference (corners more than 1e-4 apart), and how many agree.
-    fn compare(reference: &Path, dirs: &[PathBuf]) -> (usize, Vec<String>) {
+    fn compare(reference: &Path, program: &dyn Fn(&str) -> String) -> (usize, Vec<String>) {
         let expected: std::collections::BTreeMap<String, Vec<Vec<f64>>> =
             serde_json::from_slice(&std::fs::read(reference).unwrap()).unwrap();
         let (mut good, mut bad) = (0, Vec::new());
         for (file, cubes) in &expected {
-            let path = dirs.iter().map(|d| d.join(file)).find(|p| p.exists()).unwrap();
-            let leaves = Program::parse(&std::fs::read_to_string(&path).unwrap()).unwrap().execute().unwrap();
+            let leaves = Program::parse(&program(file)).unwrap().execute().unwrap();
             let mut worst = if leaves.len() == cubes.len() { 0.0f64 } else { f64::INFINITY };
             for (l, c) in leaves.iter().zip(cubes) {
                 let rf = DVec3::new(c[6], c[7], c[8]);
@@ -1288,8 +1369,8 @@ mod reference {
 
     #[test]
     fn agrees_with_the_reference_executor_on_hand_written_programs() {
-        let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/shapeassembly");
-        let (good, bad) = compare(&dir.join("reference.json"), &[dir]);
+        let reference = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/shapeassembly/reference.json");
+        let (good, bad) = compare(&reference, &|file| hand_written::program(file).unwrap().to_string());
         assert!(bad.is_empty(), "{bad:#?}");
         assert_eq!(good, 3);
     }
@@ -1301,7 +1382,11 @@ mod reference {
             return;
         };
         let dirs: Vec<PathBuf> = dirs.split(':').map(PathBuf::from).collect();
-        let (good, bad) = compare(Path::new(&reference), &dirs);
+        let read = |file: &str| {
+            let path = dirs.iter().map(|d| d.join(file)).find(|p| p.exists()).unwrap();
+            std::fs::read_to_string(path).unwrap()
+        };
+        let (good, bad) = compare(Path::new(&reference), &read);
         eprintln!("{good} agree, {} differ", bad.len());
         assert!(bad.is_empty(), "{bad:#?}");
     }

@@ -326,7 +326,6 @@ mod tests {
 
     #[test]
     fn a_program_becomes_a_partnet_folder_and_split_lists_are_honoured() {
-        let fixtures = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/shapeassembly");
         let tmp = tempfile::tempdir().unwrap();
         // A ShapeAssembly data folder: chair/<id>.txt and splits/chair/train.txt.
         let data = tmp.path().join("sa");
@@ -350,7 +349,7 @@ mod tests {
             reflect(cube4, X)
         }";
         std::fs::write(data.join("chair/101.txt"), chair).unwrap();
-        std::fs::copy(fixtures.join("orient.txt"), data.join("chair/102.txt")).unwrap();
+        std::fs::write(data.join("chair/102.txt"), crate::shapeassembly::hand_written::ORIENT).unwrap();
         std::fs::write(data.join("splits/chair/train.txt"), "101\n102\n103\n").unwrap();
         let picked = crate::synth::pick_structures(&data, "chair", "train", &["102".into()], 5, 0).unwrap();
         let names: Vec<_> = picked.iter().map(|p| p.file_name().unwrap().to_string_lossy().into_owned()).collect();
@@ -367,10 +366,10 @@ mod tests {
         assert_eq!(parts.iter().filter(|p| **p == "chair_back").count(), 1, "{parts:?}");
         assert_eq!(parts.iter().filter(|p| **p == "chair_arm").count(), 2, "{parts:?}");
         assert!(shape.procedural.is_some());
-        // The hand-written `nested.txt` places its back's top box above its
+        // The hand-written `nested` program places its back's top box above its
         // posts (as the reference executor does): the filled shape falls apart
         // and is refused.
-        std::fs::copy(fixtures.join("nested.txt"), data.join("chair/104.txt")).unwrap();
+        std::fs::write(data.join("chair/104.txt"), crate::shapeassembly::hand_written::NESTED).unwrap();
         let e = crate::synth::synth_structure(&data.join("chair/104.txt"), "chair", 0, &out, 64).unwrap_err();
         assert!(e.to_string().contains("falls apart"), "{e}");
         // A missing program is an error naming it.
