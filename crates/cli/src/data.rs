@@ -133,35 +133,31 @@ fn synth(a: SynthArgs) -> Result<()> {
         bail!("--resolution {} is too coarse to mesh thin parts (use 64 or more)", a.resolution);
     }
     let start = std::time::Instant::now();
-    let results: Vec<(String, Result<PathBuf, neuform_data::DataError>)> = match &a.structures {
+    // Each job: what to call it in an error, and the shape folder it makes.
+    fn run_all<T: Sync>(
+        items: &[T],
+        job: impl Fn(&T) -> (String, Result<PathBuf, neuform_data::DataError>) + Sync + Send,
+    ) -> Vec<(String, Result<PathBuf, neuform_data::DataError>)> {
+        let bar = progress(items.len() as u64, "synth");
+        let r = items.par_iter().progress_with(bar.clone()).map(job).collect();
+        bar.finish_and_clear();
+        r
+    }
+    let results = match &a.structures {
         Some(dir) => {
             let programs =
                 neuform_data::synth::pick_structures(dir, &a.category, &a.split, &a.exclude, a.count as usize, a.seed)?;
             if programs.is_empty() {
                 bail!("no {} programs in {} (split {})", a.category, dir.display(), a.split);
             }
-            let bar = progress(programs.len() as u64, "synth");
-            let r = programs
-                .par_iter()
-                .progress_with(bar.clone())
-                .map(|p| {
-                    let r = neuform_data::synth::synth_structure(p, &a.category, a.seed, &a.out, a.resolution);
-                    (p.display().to_string(), r)
-                })
-                .collect();
-            bar.finish_and_clear();
-            r
+            run_all(&programs, |p| {
+                let r = neuform_data::synth::synth_structure(p, &a.category, a.seed, &a.out, a.resolution);
+                (p.display().to_string(), r)
+            })
         }
         None => {
             let seeds: Vec<u64> = (a.seed..a.seed + a.count).collect();
-            let bar = progress(seeds.len() as u64, "synth");
-            let r = seeds
-                .par_iter()
-                .progress_with(bar.clone())
-                .map(|&s| (format!("seed {s}"), synth_shape(&a.category, s, &a.out, a.resolution)))
-                .collect();
-            bar.finish_and_clear();
-            r
+            run_all(&seeds, |&s| (format!("seed {s}"), synth_shape(&a.category, s, &a.out, a.resolution)))
         }
     };
     let mut failed = 0;

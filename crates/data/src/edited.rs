@@ -20,6 +20,7 @@
 
 use crate::partnet::PartShape;
 use crate::prepare::{fnv1a, label_queries, near_surface_points, normaliser, PrepareOptions, PreparedShape};
+use crate::procedural::ProceduralShape;
 use crate::DataError;
 use glam::{DAffine3, DVec3};
 use neuform_geometry::cuboid::Cuboid;
@@ -60,6 +61,18 @@ pub fn variant_seed(seed: u64, id: &str, k: usize) -> u64 {
     variant_hash(seed ^ fnv1a(id.as_bytes()), k)
 }
 
+/// The exact edited shape in the normalised frame of `prepared`: part `i`
+/// of the generator's `procedural` shape (in its own frame) moved by
+/// `maps[i]`, a normalised-frame map such as [`Cuboid::affine_to`] from the
+/// part's cuboid to its edited one gives. Detail moves with its part; the
+/// smooth union re-forms the joints.
+pub fn edited_shape(procedural: &ProceduralShape, prepared: &PreparedShape, maps: &[DAffine3]) -> ProceduralShape {
+    let n = normaliser(DVec3::from_array(prepared.center), prepared.scale);
+    let inv = n.inverse();
+    let world: Vec<(usize, DAffine3)> = maps.iter().enumerate().map(|(i, m)| (i, inv * *m * n)).collect();
+    procedural.with_part_maps(&world).mapped(n)
+}
+
 /// The training sample of `shape` (a procedural shape, prepared as
 /// `original`) in the configuration `edited`: the original's part points,
 /// the edited cuboids, and query points labelled by the exact edited SDF.
@@ -88,10 +101,8 @@ pub fn prepare_edited(
     if let Some(i) = edited.iter().position(|c| !(c.center.is_finite() && c.size.min_element() > 0.0)) {
         return Err(err(format!("edited cuboid {i} is degenerate: {:?}", edited[i])));
     }
-    let maps: Vec<(usize, DAffine3)> =
-        original.cuboids.iter().zip(edited).map(|(a, b)| a.affine_to(b)).enumerate().collect();
-    let n = normaliser(DVec3::from_array(original.center), original.scale);
-    let truth = procedural.mapped(n).with_part_maps(&maps);
+    let maps: Vec<DAffine3> = original.cuboids.iter().zip(edited).map(|(a, b)| a.affine_to(b)).collect();
+    let truth = edited_shape(procedural, original, &maps);
     let eval = truth.evaluator();
     let sdf = |p: DVec3| eval.sdf(p);
     let mut rng = ChaCha8Rng::seed_from_u64(variant_seed(options.seed, &original.id, k) ^ 0x5eed);
@@ -115,10 +126,10 @@ pub fn prepare_edited(
 
 /// `surface` with every face moved by the map of its part (faces of a part
 /// without a map stay).
-fn carried_surface(surface: &TriMesh, maps: &[(usize, DAffine3)]) -> TriMesh {
+fn carried_surface(surface: &TriMesh, maps: &[DAffine3]) -> TriMesh {
     let mut out = TriMesh::default();
     for (f, &part) in surface.face_parts.iter().enumerate() {
-        let m = maps.iter().find(|(i, _)| *i == part as usize).map(|(_, m)| *m).unwrap_or(DAffine3::IDENTITY);
+        let m = maps.get(part as usize).copied().unwrap_or(DAffine3::IDENTITY);
         let base = out.vertices.len() as u32;
         out.vertices.extend(surface.triangle(f).map(|v| m.transform_point3(v)));
         out.faces.push([base, base + 1, base + 2]);

@@ -3,13 +3,13 @@
 use crate::{GeometryError, Result};
 use glam::DVec3;
 
-/// Indexed triangles with one part label per face. A PartNet shape is one
-/// such mesh whose labels say which part each triangle came from; a mesh
-/// with a single part has every label 0.
 /// Pieces of a mesh smaller than this share of its area are not counted as
 /// pieces (marching-cubes specks); a chair leg is about 1-3% of a chair's area.
 pub const PIECE_MIN_AREA_SHARE: f64 = 0.002;
 
+/// Indexed triangles with one part label per face. A PartNet shape is one
+/// such mesh whose labels say which part each triangle came from; a mesh
+/// with a single part has every label 0.
 #[derive(Clone, Debug, Default, PartialEq)]
 pub struct TriMesh {
     pub vertices: Vec<DVec3>,

@@ -406,8 +406,14 @@ pub fn random_edit(cuboids: &[Cuboid], names: &[String], rng: &mut impl rand::Rn
             _ => 2,
         };
         let mut edit = Edit::default();
-        let kind = rng.random_range(0.0..1.0);
-        if !(0.55..0.9).contains(&kind) {
+        // Scale 55%, move 20%, tilt 15%, scale and move 10%.
+        let (scale, translate, tilt) = match rng.random_range(0.0..1.0) {
+            k if k < 0.55 => (true, false, false),
+            k if k < 0.75 => (false, true, false),
+            k if k < 0.9 => (false, false, true),
+            _ => (true, true, false),
+        };
+        if scale {
             let mut factor = 1.0;
             while (factor - 1.0f64).abs() < 0.1 {
                 factor = rng.random_range(0.7..1.7);
@@ -424,12 +430,12 @@ pub fn random_edit(cuboids: &[Cuboid], names: &[String], rng: &mut impl rand::Rn
             }
             edit.scale = Some(s);
         }
-        if (0.55..0.75).contains(&kind) || kind >= 0.9 {
+        if translate {
             let mut t = [0.0; 3];
             t[axis(rng)] = rng.random_range(0.03..0.15) * if rng.random_bool(0.5) { 1.0 } else { -1.0 };
             edit.translate = Some(t);
         }
-        if (0.75..0.9).contains(&kind) {
+        if tilt {
             let mut a = [0.0; 3];
             a[[0, 0, 2, 1][rng.random_range(0..4)]] = 1.0;
             let degrees = rng.random_range(3.0..15.0) * if rng.random_bool(0.5) { 1.0 } else { -1.0 };

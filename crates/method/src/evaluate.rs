@@ -387,20 +387,9 @@ pub fn pick_edit(category: &str, names: &[String], k: usize) -> Option<(&'static
     applicable.into_iter().nth(i)
 }
 
-/// The normalisation of a prepared shape as a map: `x_n = s (x - c)`.
-pub fn normalisation(p: &PreparedShape) -> DAffine3 {
-    let c = DVec3::from_array(p.center);
-    DAffine3::from_scale(DVec3::splat(p.scale)) * DAffine3::from_translation(-c)
-}
-
 /// The exact edited shape, in the normalised frame: part `i` moved by
 /// `maps[i]` (normalised-frame maps, as [`EditFile::apply`] gives them).
-pub fn edited_truth(procedural: &ProceduralShape, prepared: &PreparedShape, maps: &[DAffine3]) -> ProceduralShape {
-    let n = normalisation(prepared);
-    let inv = n.inverse();
-    let world: Vec<(usize, DAffine3)> = maps.iter().enumerate().map(|(i, m)| (i, inv * *m * n)).collect();
-    procedural.with_part_maps(&world).mapped(n)
-}
+pub use neuform_data::edited::edited_shape as edited_truth;
 
 fn split<T: Copy>(items: &[T], joint: &[bool], want_joint: bool, cap: usize) -> Vec<T> {
     items.iter().zip(joint).filter(|(_, &j)| j == want_joint).map(|(p, _)| *p).take(cap).collect()
