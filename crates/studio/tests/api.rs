@@ -22,7 +22,6 @@ fn options(data: &Path) -> StudioOptions {
         overfit_steps: 6,
         preview_resolution: 24,
         refined_resolution: 32,
-        // Two servers run side by side in this binary's tests.
         threads: 1,
     }
 }
@@ -90,6 +89,11 @@ async fn wait_overfitted(app: &Router, shape: &str) {
     }
 }
 
+/// The tests of this binary run one at a time: resident memory is the
+/// process's, and the burst test's check that it stays flat would otherwise
+/// count the other test's allocations (CI failed on that once: +74 MiB).
+static ONE_AT_A_TIME: tokio::sync::Mutex<()> = tokio::sync::Mutex::const_new(());
+
 fn rss_kib() -> u64 {
     let s = std::fs::read_to_string("/proc/self/status").unwrap();
     s.lines().find(|l| l.starts_with("VmRSS:")).and_then(|l| l.split_whitespace().nth(1)).unwrap().parse().unwrap()
@@ -97,6 +101,7 @@ fn rss_kib() -> u64 {
 
 #[tokio::test(flavor = "multi_thread", worker_threads = 2)]
 async fn every_endpoint_answers_and_bad_input_gets_a_4xx_with_a_message() {
+    let _alone = ONE_AT_A_TIME.lock().await;
     let tmp = tempfile::tempdir().unwrap();
     let data = tmp.path().join("data");
     std::fs::create_dir_all(&data).unwrap();
@@ -269,6 +274,7 @@ async fn every_endpoint_answers_and_bad_input_gets_a_4xx_with_a_message() {
 
 #[tokio::test(flavor = "multi_thread", worker_threads = 2)]
 async fn a_newer_request_cancels_a_stale_one_and_a_burst_leaves_the_server_responsive() {
+    let _alone = ONE_AT_A_TIME.lock().await;
     let tmp = tempfile::tempdir().unwrap();
     let app = app(&options(tmp.path())).unwrap();
     post(&app, "/api/procedural", json!({ "category": "chair", "seed": 3 })).await;
