@@ -3,6 +3,7 @@
 use anyhow::{bail, Context, Result};
 use clap::{Args, Subcommand};
 use indicatif::{MultiProgress, ParallelProgressIterator, ProgressBar, ProgressStyle};
+use neuform_data::import::{import_shape, Axis, ImportOptions};
 use neuform_data::partnet::{list_shapes, read_shape};
 use neuform_data::procedural::CATEGORIES;
 use neuform_data::synth::synth_shape;
@@ -24,6 +25,55 @@ pub enum DataCommand {
     Prepare(PrepareArgs),
     /// Render a shape's parts (coloured) and cuboids from four views into a PNG.
     Show(ShowArgs),
+    /// Make a shape folder (PartNet's layout) from your own part-segmented mesh.
+    ///
+    /// The parts are the file's own: OBJ objects or groups (`o`/`g`), glTF
+    /// or GLB nodes (their transforms applied), PLY face labels (a face
+    /// property `part`), or, given a folder, one mesh file per part (named
+    /// by the file). Parts of one name are one part. Names are matched to
+    /// PartNet's by their words (`Leg.003` -> leg, `ArmRest_L` -> chair_arm,
+    /// `BackRest` -> chair_back, `TableTop` -> table_top); other names are
+    /// kept as they are, and edits can name them. The result is the folder
+    /// every other command takes, `import.json` beside it saying what was
+    /// matched to what:
+    ///
+    ///   neuform data import chair.glb --category chair --out shapes/my-chair --png my-chair.png
+    ///
+    ///   neuform data prepare shapes/my-chair --out work/prepared
+    ///
+    ///   neuform overfit --shape work/prepared/my-chair --out work/my-chair.safetensors
+    Import(ImportArgs),
+}
+
+#[derive(Args)]
+pub struct ImportArgs {
+    /// A mesh file (obj, glb, gltf, ply, stl) or a folder of one mesh file per part.
+    mesh: PathBuf,
+    /// The shape's category (chair, table, lamp or another): it decides
+    /// which PartNet names the parts' names are matched to.
+    #[arg(long)]
+    category: String,
+    /// The new shape folder (must not exist); its name is the shape's id.
+    #[arg(long)]
+    out: PathBuf,
+    /// The file's up axis (+x, -x, +y, -y, +z, -z). glTF is +y; Blender's
+    /// own frame is +z (its OBJ and glTF exporters turn it to +y).
+    #[arg(long, default_value = "+y")]
+    up: Axis,
+    /// The direction the shape's front faces in the file (PartNet's and the
+    /// shipped models' is +z).
+    #[arg(long, default_value = "+z")]
+    front: Axis,
+    /// The most parts the model takes (the shipped models: 16).
+    #[arg(long, default_value_t = 16)]
+    max_parts: usize,
+    /// With more parts than --max-parts, merge the smallest into their
+    /// nearest part instead of refusing.
+    #[arg(long)]
+    merge_smallest: bool,
+    /// Also draw the imported parts and their cuboids into this PNG.
+    #[arg(long)]
+    png: Option<PathBuf>,
 }
 
 #[derive(Args)]
@@ -103,7 +153,32 @@ pub fn run(c: DataCommand) -> Result<()> {
         DataCommand::Synth(a) => synth(a),
         DataCommand::Prepare(a) => prepare(a),
         DataCommand::Show(a) => show(a),
+        DataCommand::Import(a) => import(a),
     }
+}
+
+fn import(a: ImportArgs) -> Result<()> {
+    let options = ImportOptions {
+        up: a.up,
+        front: a.front,
+        max_parts: a.max_parts,
+        merge_smallest: a.merge_smallest,
+        ..ImportOptions::new(&a.category)
+    };
+    let report = import_shape(&a.mesh, &a.out, &options)?;
+    for m in &report.merged {
+        tracing::info!("merged {:?} into {:?}", m.part, m.into);
+    }
+    let named: Vec<String> = report
+        .parts
+        .iter()
+        .map(|p| if p.source == p.name { p.name.clone() } else { format!("{} -> {}", p.source, p.name) })
+        .collect();
+    tracing::info!("{} -> {} ({} parts: {})", a.mesh.display(), a.out.display(), report.parts.len(), named.join(", "));
+    if let Some(png) = a.png {
+        show(ShowArgs { shape: a.out, png, size: 320, no_cuboids: false })?;
+    }
+    Ok(())
 }
 
 /// Every progress bar of the process draws through this one set, so that bars

@@ -36,6 +36,9 @@ pub struct StudioArgs {
     /// libtorch threads for extraction while nothing is being overfitted. Default: the machine's cores.
     #[arg(long)]
     threads: Option<usize>,
+    /// The largest mesh file the page's Import takes, in MiB.
+    #[arg(long, default_value_t = 64)]
+    import_limit_mib: usize,
 }
 
 pub fn run(a: StudioArgs) -> Result<()> {
@@ -50,5 +53,6 @@ pub fn run(a: StudioArgs) -> Result<()> {
         preview_resolution: a.preview_resolution,
         refined_resolution: a.refined_resolution,
         threads: a.threads.unwrap_or_else(|| std::thread::available_parallelism().map_or(1, |n| n.get())),
+        import_limit_mib: a.import_limit_mib,
     })
 }

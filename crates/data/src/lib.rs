@@ -2,6 +2,7 @@
 //! furniture, and prepare both into one training-sample format.
 
 pub mod edited;
+pub mod import;
 pub mod partnet;
 pub mod procedural;
 

@@ -3,6 +3,10 @@
 //! `part`, one GLB mesh per part named `part_N`; STL has none).
 //!
 //! Writes are atomic ([`crate::write_atomic`]).
+//!
+//! [`read_parts`] reads a part-segmented mesh the way a designer made it, as
+//! named parts: OBJ objects or groups, glTF nodes (with their transforms),
+//! PLY `part` labels; `neuform data import` builds on it.
 
 use crate::{mesh::TriMesh, write_atomic, GeometryError, Result};
 use glam::DVec3;
@@ -81,27 +85,100 @@ fn part_from_name(name: &str) -> Option<u32> {
     name.strip_prefix("part_")?.parse().ok()
 }
 
+// ---------------------------------------------------------------- named parts
+
+/// A part of a mesh file as its author named it: an OBJ object or group, a
+/// glTF node (or its mesh), a PLY `part` label (`part_N`), a whole STL file.
+#[derive(Clone, Debug)]
+pub struct NamedPart {
+    pub name: String,
+    /// Every face labelled 0.
+    pub mesh: TriMesh,
+}
+
+/// Adds `mesh` to the part named `name`, or as a new part.
+fn push_named(parts: &mut Vec<NamedPart>, name: &str, mesh: TriMesh) {
+    match parts.iter_mut().find(|p| p.name == name) {
+        Some(p) => p.mesh.append(&mesh),
+        None => parts.push(NamedPart { name: name.to_string(), mesh }),
+    }
+}
+
+/// Named parts as one mesh: a part named `part_N` is labelled `N`, others by
+/// their order (the labels this module writes round-trip).
+fn labelled(parts: Vec<NamedPart>) -> TriMesh {
+    let mut mesh = TriMesh::default();
+    for (k, p) in parts.into_iter().enumerate() {
+        let label = part_from_name(&p.name).unwrap_or(k as u32);
+        mesh.append(&TriMesh::new(p.mesh.vertices, p.mesh.faces, label));
+    }
+    mesh
+}
+
+/// A labelled mesh as named parts `part_N`, in increasing label order.
+fn split_by_label(mesh: &TriMesh) -> Vec<NamedPart> {
+    mesh.parts()
+        .into_iter()
+        .map(|p| {
+            let sub = mesh.part_submesh(p);
+            NamedPart { name: format!("part_{p}"), mesh: TriMesh::new(sub.vertices, sub.faces, 0) }
+        })
+        .collect()
+}
+
+/// Reads a mesh file as the parts its author made (see [`NamedPart`]):
+/// OBJ, GLB, glTF (`.gltf`, its buffers embedded or in files beside it),
+/// PLY or STL. Every part is validated (indices, finite coordinates),
+/// errors naming the file and the part.
+pub fn read_parts(path: &Path) -> Result<Vec<NamedPart>> {
+    let bytes = std::fs::read(path).map_err(|e| io_err(path, e))?;
+    let is_gltf = path.extension().is_some_and(|e| e.eq_ignore_ascii_case("gltf"));
+    let parts = if is_gltf {
+        gltf_parts(&bytes, path, path.parent())?
+    } else {
+        match MeshFormat::from_path(path)? {
+            MeshFormat::Obj => obj_parts(&bytes, path)?,
+            MeshFormat::Glb => gltf_parts(&bytes, path, None)?,
+            MeshFormat::Ply => split_by_label(&ply_from_bytes(&bytes, path)?),
+            MeshFormat::Stl => {
+                let name = path.file_stem().map(|s| s.to_string_lossy().into_owned()).unwrap_or_default();
+                vec![NamedPart { name, mesh: stl_from_bytes(&bytes, path)? }]
+            }
+        }
+    };
+    for p in &parts {
+        p.mesh.validate(&format!("{} (part {:?})", path.display(), p.name))?;
+    }
+    Ok(parts)
+}
+
 // ---------------------------------------------------------------- OBJ
 
 /// Reads an OBJ (polygons are triangulated). Each `o`/`g` group becomes a
 /// part: labelled `N` when named `part_N`, otherwise by order of appearance.
 pub fn obj_from_bytes(bytes: &[u8], path: &Path) -> Result<TriMesh> {
+    Ok(labelled(obj_parts(bytes, path)?))
+}
+
+/// An OBJ's `o`/`g` groups as named parts, in order of first appearance;
+/// groups of one name are one part (tobj also splits a group where its
+/// material changes). Polygons are triangulated.
+pub fn obj_parts(bytes: &[u8], path: &Path) -> Result<Vec<NamedPart>> {
     let options = tobj::LoadOptions { triangulate: true, single_index: true, ..Default::default() };
     let mut reader = std::io::BufReader::new(bytes);
     let (models, _) = tobj::load_obj_buf(&mut reader, &options, |_| Err(tobj::LoadError::OpenFileFailed))
         .map_err(|e| format_err(path, format!("malformed OBJ: {e}")))?;
-    let mut mesh = TriMesh::default();
-    for (k, model) in models.iter().enumerate() {
+    let mut parts = Vec::new();
+    for model in &models {
         let m = &model.mesh;
         if m.positions.len() % 3 != 0 || m.indices.len() % 3 != 0 {
             return Err(format_err(path, "malformed OBJ: incomplete vertex or face"));
         }
-        let part = part_from_name(&model.name).unwrap_or(k as u32);
         let vertices = m.positions.chunks(3).map(|c| DVec3::new(c[0] as f64, c[1] as f64, c[2] as f64)).collect();
         let faces = m.indices.chunks(3).map(|c| [c[0], c[1], c[2]]).collect();
-        mesh.append(&TriMesh::new(vertices, faces, part));
+        push_named(&mut parts, &model.name, TriMesh::new(vertices, faces, 0));
     }
-    Ok(mesh)
+    Ok(parts)
 }
 
 pub fn obj_to_bytes(mesh: &TriMesh) -> Vec<u8> {
@@ -245,39 +322,120 @@ pub fn stl_to_bytes(mesh: &TriMesh) -> Vec<u8> {
 
 // ---------------------------------------------------------------- GLB
 
-/// Reads every triangle primitive of every mesh of a binary glTF. A mesh
-/// named `part_N` gives label `N`; others are labelled by order.
+/// Reads the triangles of a binary glTF: its nodes' meshes, placed by the
+/// nodes' transforms. A part named `part_N` gives label `N`; others are
+/// labelled by order.
 pub fn glb_from_bytes(bytes: &[u8], path: &Path) -> Result<TriMesh> {
-    let gltf = gltf::Gltf::from_slice(bytes).map_err(|e| format_err(path, format!("malformed GLB: {e}")))?;
-    let blob = gltf.blob.as_deref();
-    let mut mesh = TriMesh::default();
-    for (k, m) in gltf.meshes().enumerate() {
-        let part = m.name().and_then(part_from_name).unwrap_or(k as u32);
-        for prim in m.primitives() {
+    Ok(labelled(gltf_parts(bytes, path, None)?))
+}
+
+/// A glTF's (binary or JSON) parts: one per node with a mesh, in the
+/// default scene (or the first; a file without scenes gives its meshes as
+/// they are), placed by the product of the node's and its ancestors'
+/// transforms, named by the node (else its mesh, else `part_K`); nodes of
+/// one name are one part. Buffers come from the GLB's binary chunk, `data:`
+/// URIs, or, where `base` is given, files beside it. Non-triangle
+/// primitives (lines, points) are skipped.
+pub fn gltf_parts(bytes: &[u8], path: &Path, base: Option<&Path>) -> Result<Vec<NamedPart>> {
+    let gltf = gltf::Gltf::from_slice(bytes).map_err(|e| format_err(path, format!("malformed glTF: {e}")))?;
+    let mut buffers = Vec::new();
+    for b in gltf.buffers() {
+        let data = match b.source() {
+            gltf::buffer::Source::Bin => gltf.blob.clone().unwrap_or_default(),
+            gltf::buffer::Source::Uri(uri) => buffer_from_uri(uri, path, base)?,
+        };
+        if data.len() < b.length() {
+            return Err(format_err(
+                path,
+                format!("buffer {} holds {} of its {} bytes", b.index(), data.len(), b.length()),
+            ));
+        }
+        buffers.push(data);
+    }
+    let mut parts = Vec::new();
+    let mut add = |mesh: gltf::Mesh, name: String, transform: glam::DMat4| -> Result<()> {
+        let flip = transform.determinant() < 0.0;
+        let mut part = TriMesh::default();
+        for prim in mesh.primitives() {
             if prim.mode() != gltf::mesh::Mode::Triangles {
                 continue;
             }
-            let reader = prim.reader(|b| match b.source() {
-                gltf::buffer::Source::Bin => blob,
-                gltf::buffer::Source::Uri(_) => None,
-            });
+            let reader = prim.reader(|b| buffers.get(b.index()).map(Vec::as_slice));
             let positions: Vec<DVec3> = reader
                 .read_positions()
-                .ok_or_else(|| format_err(path, "malformed GLB: a primitive has no readable positions"))?
-                .map(|p| DVec3::new(p[0] as f64, p[1] as f64, p[2] as f64))
+                .ok_or_else(|| format_err(path, format!("malformed glTF: part {name:?} has no readable positions")))?
+                .map(|p| transform.transform_point3(DVec3::new(p[0] as f64, p[1] as f64, p[2] as f64)))
                 .collect();
             let indices: Vec<u32> = match reader.read_indices() {
                 Some(i) => i.into_u32().collect(),
                 None => (0..positions.len() as u32).collect(),
             };
             if !indices.len().is_multiple_of(3) {
-                return Err(format_err(path, "malformed GLB: index count is not a multiple of 3"));
+                return Err(format_err(
+                    path,
+                    format!("malformed glTF: part {name:?}: index count is not a multiple of 3"),
+                ));
             }
-            let faces = indices.chunks(3).map(|c| [c[0], c[1], c[2]]).collect();
-            mesh.append(&TriMesh::new(positions, faces, part));
+            // A mirroring transform turns the triangles inside out; keep them outward.
+            let faces = indices.chunks(3).map(|c| if flip { [c[0], c[2], c[1]] } else { [c[0], c[1], c[2]] }).collect();
+            part.append(&TriMesh::new(positions, faces, 0));
+        }
+        if !part.faces.is_empty() {
+            push_named(&mut parts, &name, part);
+        }
+        Ok(())
+    };
+    match gltf.default_scene().or_else(|| gltf.scenes().next()) {
+        Some(scene) => {
+            let mut stack: Vec<(gltf::Node, glam::DMat4, usize)> =
+                scene.nodes().map(|n| (n, glam::DMat4::IDENTITY, 0)).collect();
+            let mut unnamed = 0;
+            while let Some((node, parent, depth)) = stack.pop() {
+                // glTF forbids cycles; a hostile file could still have one.
+                if depth > 64 {
+                    return Err(format_err(path, "malformed glTF: nodes nested more than 64 deep"));
+                }
+                let local = glam::Mat4::from_cols_array_2d(&node.transform().matrix()).as_dmat4();
+                let world = parent * local;
+                if let Some(mesh) = node.mesh() {
+                    let name = match node.name().or(mesh.name()) {
+                        Some(n) => n.to_string(),
+                        None => {
+                            unnamed += 1;
+                            format!("part_{}", unnamed - 1)
+                        }
+                    };
+                    add(mesh, name, world)?;
+                }
+                // Reversed so that the stack visits children in order.
+                let children: Vec<_> = node.children().collect();
+                stack.extend(children.into_iter().rev().map(|c| (c, world, depth + 1)));
+            }
+        }
+        None => {
+            for (k, mesh) in gltf.meshes().enumerate() {
+                let name = mesh.name().map(str::to_string).unwrap_or_else(|| format!("part_{k}"));
+                add(mesh, name, glam::DMat4::IDENTITY)?;
+            }
         }
     }
-    Ok(mesh)
+    Ok(parts)
+}
+
+/// The bytes of a glTF buffer named by URI: a base64 `data:` URI, or a file
+/// beside the glTF (`base`), URL-escaped spaces undone.
+fn buffer_from_uri(uri: &str, path: &Path, base: Option<&Path>) -> Result<Vec<u8>> {
+    use base64::Engine;
+    if let Some(rest) = uri.strip_prefix("data:") {
+        let (_, data) =
+            rest.split_once(";base64,").ok_or_else(|| format_err(path, "a data: URI buffer that is not base64"))?;
+        return base64::engine::general_purpose::STANDARD
+            .decode(data)
+            .map_err(|e| format_err(path, format!("a data: URI buffer that is not valid base64: {e}")));
+    }
+    let base = base.ok_or_else(|| format_err(path, format!("a GLB with an external buffer {uri:?}: embed it")))?;
+    let file = base.join(uri.replace("%20", " "));
+    std::fs::read(&file).map_err(|e| io_err(&file, e))
 }
 
 /// Writes a binary glTF 2.0 with one mesh (and node) per part, named
@@ -335,14 +493,23 @@ pub fn glb_to_bytes(mesh: &TriMesh) -> Vec<u8> {
         "bufferViews": views,
         "buffers": [{"byteLength": bin.len()}],
     });
-    let mut json_bytes = serde_json::to_vec(&doc).expect("JSON of plain values");
+    glb_container(&doc, Some(bin))
+}
+
+/// The GLB container: a glTF document and its binary chunk (if any), each
+/// padded to four bytes.
+pub fn glb_container(doc: &serde_json::Value, bin: Option<Vec<u8>>) -> Vec<u8> {
+    let mut json_bytes = serde_json::to_vec(doc).expect("JSON of plain values");
     while !json_bytes.len().is_multiple_of(4) {
         json_bytes.push(b' ');
     }
-    while !bin.len().is_multiple_of(4) {
-        bin.push(0);
-    }
-    let total = 12 + 8 + json_bytes.len() + 8 + bin.len();
+    let bin = bin.map(|mut b| {
+        while !b.len().is_multiple_of(4) {
+            b.push(0);
+        }
+        b
+    });
+    let total = 12 + 8 + json_bytes.len() + bin.as_ref().map_or(0, |b| 8 + b.len());
     let mut out = Vec::with_capacity(total);
     out.extend_from_slice(b"glTF");
     out.extend_from_slice(&2u32.to_le_bytes());
@@ -350,9 +517,11 @@ pub fn glb_to_bytes(mesh: &TriMesh) -> Vec<u8> {
     out.extend_from_slice(&(json_bytes.len() as u32).to_le_bytes());
     out.extend_from_slice(b"JSON");
     out.extend_from_slice(&json_bytes);
-    out.extend_from_slice(&(bin.len() as u32).to_le_bytes());
-    out.extend_from_slice(b"BIN\0");
-    out.extend_from_slice(&bin);
+    if let Some(bin) = bin {
+        out.extend_from_slice(&(bin.len() as u32).to_le_bytes());
+        out.extend_from_slice(b"BIN\0");
+        out.extend_from_slice(&bin);
+    }
     out
 }
 

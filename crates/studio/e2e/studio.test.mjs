@@ -3,7 +3,8 @@
 // page, waits for its overfitting, selects the legs, scales them with the
 // gizmo, waits for the refined mesh, checks that the mesh changed, toggles
 // the three views and the colourings, undoes, mixes in another chair's
-// back, saves the edit file and the mesh, and takes screenshots.
+// back, saves the edit file and the mesh, imports a GLB made here and edits
+// it, and takes screenshots.
 //
 //   node studio.test.mjs            (from this folder; after `cargo build`)
 //   NEUFORM_BIN=../../../target/release/neuform E2E_OUT=/tmp/shots PREVIEW=48 REFINED=128 node studio.test.mjs
@@ -43,6 +44,44 @@ const url = await new Promise((ok, fail) => {
   setTimeout(() => fail(new Error(`the server printed no address in 60 s:\n${log}`)), 60000);
 });
 
+// A GLB of a chair as a modeller exports one: a unit cube mesh placed by
+// named nodes under a parent that lifts the whole chair.
+function chairGlb() {
+  const corners = [];
+  for (let k = 0; k < 8; k++) corners.push(k & 1 ? 0.5 : -0.5, k & 2 ? 0.5 : -0.5, k & 4 ? 0.5 : -0.5);
+  const quads = [[0, 2, 3, 1], [4, 5, 7, 6], [0, 1, 5, 4], [2, 6, 7, 3], [0, 4, 6, 2], [1, 3, 7, 5]];
+  const tris = quads.flatMap((q) => [q[0], q[1], q[2], q[0], q[2], q[3]]);
+  const bin = Buffer.concat([Buffer.from(new Float32Array(corners).buffer), Buffer.from(new Uint16Array([...tris, 0, 0]).buffer)]);
+  const node = (name, translation, scale) => ({ name, mesh: 0, translation, scale });
+  const doc = {
+    asset: { version: '2.0', generator: 'studio.test.mjs' },
+    scene: 0,
+    scenes: [{ nodes: [0] }],
+    nodes: [
+      { name: 'Chair', translation: [0, 0.1, 0], children: [1, 2, 3, 4, 5, 6] },
+      node('Seat', [0, 0.425, 0], [0.5, 0.05, 0.5]),
+      node('Backrest', [0, 0.7, -0.225], [0.5, 0.5, 0.05]),
+      node('Leg.001', [-0.2, 0.2, 0.2], [0.06, 0.4, 0.06]),
+      node('Leg.002', [0.2, 0.2, 0.2], [0.06, 0.4, 0.06]),
+      node('Leg.003', [-0.2, 0.2, -0.2], [0.06, 0.4, 0.06]),
+      node('Leg.004', [0.2, 0.2, -0.2], [0.06, 0.4, 0.06]),
+    ],
+    meshes: [{ name: 'Cube', primitives: [{ attributes: { POSITION: 0 }, indices: 1 }] }],
+    accessors: [
+      { bufferView: 0, componentType: 5126, count: 8, type: 'VEC3', min: [-0.5, -0.5, -0.5], max: [0.5, 0.5, 0.5] },
+      { bufferView: 1, componentType: 5123, count: 36, type: 'SCALAR' },
+    ],
+    bufferViews: [{ buffer: 0, byteOffset: 0, byteLength: 96 }, { buffer: 0, byteOffset: 96, byteLength: 72 }],
+    buffers: [{ byteLength: bin.length }],
+  };
+  let json = Buffer.from(JSON.stringify(doc));
+  json = Buffer.concat([json, Buffer.alloc((4 - json.length % 4) % 4, 0x20)]);
+  const header = Buffer.alloc(12);
+  header.write('glTF', 0); header.writeUInt32LE(2, 4); header.writeUInt32LE(12 + 8 + json.length + 8 + bin.length, 8);
+  const chunk = (data, type) => { const h = Buffer.alloc(8); h.writeUInt32LE(data.length, 0); h.write(type, 4, 'latin1'); return Buffer.concat([h, data]); };
+  return Buffer.concat([header, chunk(json, 'JSON'), chunk(bin, 'BIN\0')]);
+}
+
 const browser = await chromium.launch({
   executablePath: chromiumPath,
   args: ['--no-sandbox', '--disable-gpu', '--use-angle=swiftshader', '--enable-unsafe-swiftshader', '--disable-background-networking',
@@ -67,6 +106,15 @@ try {
   const selectPart = async (name) => {
     const b = page.locator(`#parts button:has-text("${name}")`).first();
     if (!(await b.getAttribute('class')).includes('on')) await b.click();
+  };
+  // Scales the selected leg and its partner along y about their tops, by exact values, and waits for the mesh.
+  const stretchLegs = async (factor) => {
+    await selectPart('leg');
+    await page.fill('#sy', String(factor));
+    await page.selectOption('#pivot', 'top');
+    const before = await seq();
+    await page.click('#apply');
+    await refined(before, 'neuform');
   };
   const fingerprint = () => page.evaluate(() => { const m = window.studio.lastMesh; let s = 0; for (let i = 0; i < m.positions.length; i += 97) s += m.positions[i] * (i % 7 + 1); return `${m.header.faces}:${s.toFixed(5)}`; });
 
@@ -178,12 +226,7 @@ try {
   s0 = await seq();
   await page.click('#gallery figure[data-shape="chair-000003"]');
   await refined(s0, 'neuform');
-  await selectPart('leg');
-  await page.fill('#sy', '1.3');
-  await page.selectOption('#pivot', 'top');
-  s0 = await seq();
-  await page.click('#apply');
-  await refined(s0, 'neuform');
+  await stretchLegs(1.3);
   await page.selectOption('#donor', 'chair-000023');
   await page.click('#donor-parts button:has-text("chair_back")');
   await selectPart('chair_back');
@@ -207,6 +250,26 @@ try {
   assert.match(text, /scale = \[/);
   assert.ok(existsSync(join(data, 'chair-000003/studio/e2e/neuform.glb')));
   await shot('9-saved');
+
+  // Import: a file that is no mesh is refused with a message; a GLB made here
+  // (one box placed by named nodes, as a modeller exports a chair) becomes a
+  // new shape, opens with PartNet's part names, and is edited.
+  await page.setInputFiles('#import-file', { name: 'notes.glb', mimeType: 'model/gltf-binary', buffer: Buffer.from('not a mesh') });
+  await page.waitForFunction(() => document.getElementById('banner').className === 'error' && /^notes\.glb: malformed glTF/.test(document.getElementById('banner').textContent), null, { timeout: 60000 });
+  s0 = await seq();
+  await page.setInputFiles('#import-file', { name: 'my-chair.glb', mimeType: 'model/gltf-binary', buffer: chairGlb() });
+  await page.waitForFunction(() => window.studio.shape === 'my-chair', null, { timeout: 120000 });
+  const imported = await page.evaluate(() => window.studio.parts.map((p) => p.name).sort());
+  assert.deepEqual(imported, ['chair_back', 'chair_seat', 'leg', 'leg', 'leg', 'leg']);
+  await page.waitForFunction(() => window.studio.jobs['my-chair']?.state === 'done', null, { timeout: 240000 });
+  await refined(s0, 'neuform');
+  const importedMinY = await minY();
+  await shot('10-imported');
+  await stretchLegs(1.3);
+  await shot('11-imported-legs-scaled');
+  const importedEditedMinY = await minY();
+  console.log(`imported chair, legs x1.3: lowest point ${importedMinY.toFixed(3)} -> ${importedEditedMinY.toFixed(3)}`);
+  assert.ok(importedEditedMinY < importedMinY - 0.02, 'the imported chair\'s longer legs reach lower');
   assert.deepEqual(errors, [], 'no errors in the page');
 
   const timings = await page.evaluate(() => window.studio.timings);

@@ -139,19 +139,23 @@ pub struct PageConfig {
     pub overfit_steps: usize,
     pub model: String,
     pub categories: Vec<String>,
+    /// The largest mesh file `/api/import` takes, in MiB.
+    pub import_limit_mib: usize,
 }
 
 pub struct AppState {
     pub root: DataRoot,
     pub engine: Engine,
     pub config: PageConfig,
+    /// Served on a loopback address: requests must name it by a loopback name.
+    pub loopback: bool,
     /// The newest request of each channel, to cancel when a newer one arrives.
     channels: Mutex<HashMap<String, Cancel>>,
 }
 
 impl AppState {
-    pub fn new(root: DataRoot, engine: Engine, config: PageConfig) -> Self {
-        Self { root, engine, config, channels: Default::default() }
+    pub fn new(root: DataRoot, engine: Engine, config: PageConfig, loopback: bool) -> Self {
+        Self { root, engine, config, loopback, channels: Default::default() }
     }
 }
 
@@ -163,6 +167,8 @@ pub fn router(state: Arc<AppState>) -> Router {
         .route("/api/shapes", get(shapes))
         .route("/api/thumbnail", get(thumbnail))
         .route("/api/procedural", post(procedural))
+        // Mesh uploads: their own limit, checked by the handler (a message, not a bare 413).
+        .route("/api/import", post(import).layer(DefaultBodyLimit::disable()))
         .route("/api/open", post(open))
         .route("/api/jobs", get(jobs))
         .route("/api/extract", post(extract))
@@ -170,7 +176,48 @@ pub fn router(state: Arc<AppState>) -> Router {
         .route("/api/file", get(file))
         .fallback(crate::assets::serve)
         .layer(DefaultBodyLimit::max(BODY_LIMIT))
+        .layer(axum::middleware::from_fn_with_state(state.clone(), same_origin))
         .with_state(state)
+}
+
+/// The Studio serves its own page only. A request that another site's page
+/// makes (its `Origin` is not this server; browsers send it on every POST,
+/// simple `text/plain` ones included) is refused before it can save or
+/// import anything, and on loopback a `Host` that is not a loopback name is
+/// refused before anything is read: DNS rebinding points another site's
+/// name at 127.0.0.1, and its page could then read this server as its own.
+/// Clients that are not browsers send no `Origin` and are let through.
+async fn same_origin(
+    State(s): Shared,
+    request: axum::extract::Request,
+    next: axum::middleware::Next,
+) -> Result<Response, ApiError> {
+    let headers = request.headers();
+    let host = headers.get(header::HOST).map(|h| h.to_str().unwrap_or("\u{0}"));
+    if s.loopback {
+        if let Some(h) = host {
+            let name = if h.starts_with('[') {
+                h.split(']').next().map(|n| format!("{n}]"))
+            } else {
+                h.split(':').next().map(str::to_string)
+            };
+            if !matches!(name.as_deref(), Some("localhost" | "127.0.0.1" | "[::1]")) {
+                return Err(ApiError::forbidden(format!(
+                    "host {h:?}: the Studio answers only to its loopback address"
+                )));
+            }
+        }
+    }
+    if let Some(origin) = headers.get(header::ORIGIN) {
+        let same = host.is_some_and(|h| origin.as_bytes() == format!("http://{h}").as_bytes());
+        if !same {
+            return Err(ApiError::forbidden(format!(
+                "a request from {:?}: the Studio answers its own page only",
+                String::from_utf8_lossy(origin.as_bytes())
+            )));
+        }
+    }
+    Ok(next.run(request).await)
 }
 
 async fn config(State(s): Shared) -> Json<PageConfig> {
@@ -263,6 +310,78 @@ async fn procedural(State(s): Shared, body: Bytes) -> Result<Json<serde_json::Va
     })
     .await?;
     Ok(Json(serde_json::json!({ "shape": shape })))
+}
+
+/// The mesh formats the page imports: those that carry parts in one file
+/// (a glTF's buffers in other files could not come with an upload).
+pub const IMPORT_FORMATS: [&str; 3] = ["glb", "obj", "ply"];
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct ImportQuery {
+    /// The uploaded file's name: its extension gives the format, its stem the shape's name.
+    file: String,
+    category: String,
+}
+
+/// Imports an uploaded part-segmented mesh (the body) into the data folder
+/// as a new shape folder named after the file (`neuform data import`'s
+/// rules), and answers its name and what its parts were named.
+async fn import(
+    State(s): Shared,
+    Query(q): Query<ImportQuery>,
+    body: axum::body::Body,
+) -> Result<Json<serde_json::Value>, ApiError> {
+    let ext = std::path::Path::new(&q.file).extension().and_then(|e| e.to_str()).unwrap_or("").to_ascii_lowercase();
+    if !IMPORT_FORMATS.contains(&ext.as_str()) {
+        return Err(ApiError::unprocessable(format!(
+            "{:?} is not a mesh file the Studio imports: {} (with parts as objects, groups, nodes or a face property `part`)",
+            q.file,
+            IMPORT_FORMATS.join(", ")
+        )));
+    }
+    if !s.config.categories.contains(&q.category) {
+        return Err(ApiError::unprocessable(format!(
+            "unknown category {:?}: expected one of {}",
+            q.category,
+            s.config.categories.join(", ")
+        )));
+    }
+    let limit = s.config.import_limit_mib.saturating_mul(1 << 20);
+    let bytes = axum::body::to_bytes(body, limit).await.map_err(|_| ApiError {
+        status: StatusCode::PAYLOAD_TOO_LARGE,
+        code: "too_large",
+        message: format!(
+            "{:?} is larger than the Studio's import limit of {} MiB (neuform studio --import-limit-mib)",
+            q.file, s.config.import_limit_mib
+        ),
+    })?;
+    let root = s.root.clone();
+    let answer = blocking(move || {
+        let stem =
+            std::path::Path::new(&q.file).file_stem().map(|s| s.to_string_lossy().into_owned()).unwrap_or_default();
+        let mut base: String = crate::paths::file_stem(&stem).chars().take(48).collect();
+        if base.trim_matches('_').is_empty() {
+            base = "imported".into();
+        }
+        let name = (1..)
+            .map(|k| if k == 1 { base.clone() } else { format!("{base}-{k}") })
+            .find(|n| !root.path().join(n).exists())
+            .expect("a free name");
+        // The upload keeps its name in a private folder, so that errors name the user's file.
+        let internal = |e: std::io::Error| ApiError::internal(format!("cannot keep the upload: {e}"));
+        let tmp = tempfile::Builder::new().prefix(".import-").tempdir_in(root.cache_dir()).map_err(internal)?;
+        let file = tmp.path().join(format!("{base}.{ext}"));
+        std::fs::write(&file, &bytes).map_err(internal)?;
+        let options = neuform_data::import::ImportOptions::new(&q.category);
+        let report = neuform_data::import::import_shape(&file, &root.path().join(&name), &options).map_err(|e| {
+            let message = e.to_string().replace(&format!("{}/", tmp.path().display()), "");
+            ApiError::unprocessable(message.replace(&format!("{base}.{ext}"), &q.file))
+        })?;
+        Ok(serde_json::json!({ "shape": name, "parts": report.parts }))
+    })
+    .await?;
+    Ok(Json(answer))
 }
 
 async fn open(State(s): Shared, body: Bytes) -> Result<Json<ShapeInfo>, ApiError> {

@@ -30,6 +30,8 @@ pub struct StudioOptions {
     /// libtorch threads for extraction while nothing is being overfitted
     /// (overfitting and extraction side by side get one each).
     pub threads: usize,
+    /// The largest upload `/api/import` takes, in MiB.
+    pub import_limit_mib: usize,
 }
 
 /// The application (model loaded, overfitter started) for `options`.
@@ -65,8 +67,9 @@ pub fn app(options: &StudioOptions) -> Result<axum::Router> {
         overfit_steps: options.overfit_steps,
         model: options.model_dir.display().to_string(),
         categories: neuform_data::procedural::CATEGORIES.iter().map(|s| s.to_string()).collect(),
+        import_limit_mib: options.import_limit_mib,
     };
-    Ok(api::router(Arc::new(api::AppState::new(root, engine, config))))
+    Ok(api::router(Arc::new(api::AppState::new(root, engine, config, options.host.is_loopback()))))
 }
 
 /// Serves until Ctrl-C. Prints the page's address on stdout (first line),

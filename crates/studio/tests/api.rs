@@ -23,6 +23,7 @@ fn options(data: &Path) -> StudioOptions {
         preview_resolution: 24,
         refined_resolution: 32,
         threads: 1,
+        import_limit_mib: 1,
     }
 }
 
@@ -335,4 +336,95 @@ async fn a_newer_request_cancels_a_stale_one_and_a_burst_leaves_the_server_respo
         rss.push(rss_kib());
     }
     assert!(rss[1] < rss[0] + 64 * 1024, "resident memory grew from {} KiB to {} KiB over a burst", rss[0], rss[1]);
+}
+
+/// A chair of boxes as a designer's OBJ: one group per part, named as a modeller would.
+fn designer_obj() -> Vec<u8> {
+    use neuform_geometry::{mesh::TriMesh, DVec3};
+    let mut m = TriMesh::axis_aligned_box(DVec3::new(-0.25, 0.40, -0.25), DVec3::new(0.25, 0.45, 0.25), 0);
+    m.append(&TriMesh::axis_aligned_box(DVec3::new(-0.25, 0.45, -0.25), DVec3::new(0.25, 0.95, -0.2), 1));
+    for (k, (x, z)) in [(-0.2, -0.2), (0.2, -0.2), (-0.2, 0.2), (0.2, 0.2)].into_iter().enumerate() {
+        let (lo, hi) = (DVec3::new(x - 0.03, 0.0, z - 0.03), DVec3::new(x + 0.03, 0.4, z + 0.03));
+        m.append(&TriMesh::axis_aligned_box(lo, hi, 2 + k as u32));
+    }
+    let mut text = String::from_utf8(neuform_geometry::io::obj_to_bytes(&m)).unwrap();
+    for (k, name) in ["Seat", "Backrest", "Leg.001", "Leg.002", "Leg.003", "Leg.004"].iter().enumerate() {
+        text = text.replace(&format!("g part_{k}\n"), &format!("g {name}\n"));
+    }
+    text.into_bytes()
+}
+
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn an_uploaded_mesh_imports_as_a_new_shape_and_bad_uploads_get_a_message() {
+    let _alone = ONE_AT_A_TIME.lock().await;
+    let tmp = tempfile::tempdir().unwrap();
+    let app = app(&options(tmp.path())).unwrap();
+    let upload = |file: &str, bytes: Vec<u8>| {
+        let app = app.clone();
+        let uri = format!("/api/import?file={file}&category=chair");
+        async move { call(&app, "POST", &uri, Some(bytes)).await }
+    };
+    let (s, b) = upload("my%20chair.obj", designer_obj()).await;
+    assert_eq!(s, StatusCode::OK, "{}", String::from_utf8_lossy(&b));
+    let answer = json_of(&b);
+    assert_eq!(answer["shape"], "my_chair");
+    assert_eq!(answer["parts"][1], json!({ "source": "Backrest", "name": "chair_back" }));
+    // The same file again gets a new name; both are in the gallery, and the shape opens.
+    let (s, b) = upload("my%20chair.obj", designer_obj()).await;
+    assert_eq!(s, StatusCode::OK);
+    assert_eq!(json_of(&b)["shape"], "my_chair-2");
+    let shapes = json_of(&get(&app, "/api/shapes").await.1);
+    assert_eq!(shapes.as_array().unwrap().len(), 2, "{shapes}");
+    let (s, b) = post(&app, "/api/open", json!({ "shape": "my_chair" })).await;
+    assert_eq!(s, StatusCode::OK, "{}", String::from_utf8_lossy(&b));
+    let names: Vec<String> =
+        json_of(&b)["parts"].as_array().unwrap().iter().map(|p| p["name"].as_str().unwrap().to_string()).collect();
+    assert_eq!(names.iter().filter(|n| *n == "leg").count(), 4, "{names:?}");
+
+    // Refused with a message naming the user's file (not the server's copy of it).
+    let (s, b) = upload("notes.txt", b"hello".to_vec()).await;
+    assert!(error_of(s, &b, 422).contains("not a mesh file the Studio imports"));
+    let (s, b) = upload("broken.glb", b"glTF not really".to_vec()).await;
+    let e = error_of(s, &b, 422);
+    assert!(e.starts_with("broken.glb: malformed glTF"), "{e}");
+    let one_part = String::from_utf8(designer_obj()).unwrap().replace("g Backrest\n", "").replace("g Leg.00", "# ");
+    let (s, b) = upload("one.obj", one_part.into_bytes()).await;
+    assert!(error_of(s, &b, 422).contains("one part"));
+    let (s, b) = upload("huge.obj", vec![b'#'; (1 << 20) + 1]).await;
+    assert!(error_of(s, &b, 413).contains("import limit of 1 MiB"));
+    let (s, b) = call(&app, "POST", "/api/import?file=a.obj&category=spaceship", Some(designer_obj())).await;
+    assert!(error_of(s, &b, 422).contains("spaceship"));
+    assert_eq!(json_of(&get(&app, "/api/shapes").await.1).as_array().unwrap().len(), 2, "nothing left by the refusals");
+
+    // Another site's page cannot drive the server: a simple text/plain POST
+    // from its origin is refused, and so is a foreign Host (DNS rebinding);
+    // the Studio's own page, by any loopback name, is answered.
+    let with = |method: &str, uri: &str, headers: &[(&str, &str)], body: Vec<u8>| {
+        let mut r = Request::builder().method(method).uri(uri);
+        for (k, v) in headers {
+            r = r.header(*k, *v);
+        }
+        let request = r.body(Body::from(body)).unwrap();
+        let app = app.clone();
+        async move {
+            let response = app.oneshot(request).await.unwrap();
+            let status = response.status();
+            (status, response.into_body().collect().await.unwrap().to_bytes().to_vec())
+        }
+    };
+    let evil = [("host", "127.0.0.1:8080"), ("origin", "http://evil.example"), ("content-type", "text/plain")];
+    let (s, b) = with("POST", "/api/import?file=evil.obj&category=chair", &evil, designer_obj()).await;
+    assert!(error_of(s, &b, 403).contains("evil.example"));
+    let (s, b) = with("GET", "/api/shapes", &[("host", "evil.example:8080")], vec![]).await;
+    assert!(error_of(s, &b, 403).contains("loopback"));
+    let (s, _) = with("GET", "/api/shapes", &[("host", "localhost:8080")], vec![]).await;
+    assert_eq!(s, StatusCode::OK);
+    let own = [("host", "127.0.0.1:8080"), ("origin", "http://127.0.0.1:8080")];
+    let (s, b) = with("POST", "/api/import?file=own.obj&category=chair", &own, designer_obj()).await;
+    assert_eq!(s, StatusCode::OK, "{}", String::from_utf8_lossy(&b));
+    let shapes = json_of(&get(&app, "/api/shapes").await.1);
+    assert_eq!(
+        shapes,
+        json!([{ "shape": "my_chair", "category": "chair" }, { "shape": "my_chair-2", "category": "chair" }, { "shape": "own", "category": "chair" }])
+    );
 }

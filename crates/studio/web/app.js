@@ -89,7 +89,10 @@ function status(text) { $('status').textContent = text; }
 
 async function api(path, body) {
   const init = body === undefined ? {} : { method: 'POST', headers: { 'content-type': 'application/json' }, body: JSON.stringify(body) };
-  const r = await fetch(path, init);
+  return checked(await fetch(path, init));
+}
+// The API's errors (`{"error", "code"}`) as thrown Errors.
+async function checked(r) {
   if (!r.ok) {
     let e = { error: `${r.status} ${r.statusText}`, code: 'http' };
     try { e = await r.json(); } catch (_) { /* not JSON */ }
@@ -409,6 +412,37 @@ async function openShape(shape) {
     await refine();
   } catch (e) { banner(e.message, true); }
 }
+
+// A part-segmented mesh of one's own, uploaded, imported into the data folder and opened.
+async function importFile(file) {
+  const limit = S.config.import_limit_mib;
+  if (file.size > limit * 1048576) {
+    banner(`${file.name} is ${(file.size / 1048576).toFixed(1)} MiB: the Studio imports files up to ${limit} MiB`, true);
+    return;
+  }
+  try {
+    banner(`importing ${file.name} ...`);
+    const query = `file=${encodeURIComponent(file.name)}&category=${encodeURIComponent($('category').value)}`;
+    const r = await checked(await fetch(`/api/import?${query}`, { method: 'POST', headers: { 'content-type': 'application/octet-stream' }, body: file }));
+    const { shape, parts } = await r.json();
+    const renamed = parts.filter((p) => p.source !== p.name).length;
+    status(`imported ${file.name} as ${shape}: ${parts.length} parts (${renamed} named after PartNet's)`);
+    await loadGallery(shape);
+  } catch (e) { banner(e.message, true); }
+}
+$('import-file').onchange = (ev) => {
+  const f = ev.target.files[0];
+  ev.target.value = '';
+  if (f) importFile(f);
+};
+document.body.addEventListener('dragover', (ev) => { ev.preventDefault(); document.body.classList.add('dropping'); });
+document.body.addEventListener('dragleave', () => document.body.classList.remove('dropping'));
+document.body.addEventListener('drop', (ev) => {
+  ev.preventDefault();
+  document.body.classList.remove('dropping');
+  const f = ev.dataTransfer.files[0];
+  if (f) importFile(f);
+});
 
 $('procedural').onsubmit = async (ev) => {
   ev.preventDefault();
