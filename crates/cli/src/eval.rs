@@ -165,6 +165,13 @@ struct Structure {
     /// Mean and largest |worst reach| over those cases.
     mean_abs_reach: f64,
     max_abs_reach: f64,
+    /// Cases with a part covered less than half, those parts in all, and the
+    /// truth parts they are counted among.
+    lost_part_cases: usize,
+    lost_parts: usize,
+    parts: usize,
+    /// The mean of every part's coverage.
+    mean_coverage: f64,
 }
 
 impl Structure {
@@ -177,7 +184,35 @@ impl Structure {
             reach_cases: reach.len(),
             mean_abs_reach: if reach.is_empty() { f64::NAN } else { reach.iter().sum::<f64>() / reach.len() as f64 },
             max_abs_reach: reach.iter().copied().fold(f64::NAN, f64::max),
+            lost_part_cases: scores.iter().filter(|(_, v)| v.lost_parts > 0).count(),
+            lost_parts: scores.iter().map(|(_, v)| v.lost_parts).sum(),
+            parts: scores.iter().map(|(_, v)| v.coverage.iter().filter(|c| c.is_finite()).count()).sum(),
+            mean_coverage: {
+                let all: Vec<f64> =
+                    scores.iter().flat_map(|(_, v)| v.coverage.iter().copied().filter(|c| c.is_finite())).collect();
+                if all.is_empty() {
+                    f64::NAN
+                } else {
+                    all.iter().sum::<f64>() / all.len() as f64
+                }
+            },
         }
+    }
+}
+
+/// The parts a variant lost (coverage below half), as `index name (coverage)`, or `-`.
+fn lost_names(c: &CaseScores, v: &VariantScores) -> String {
+    let lost: Vec<String> = v
+        .coverage
+        .iter()
+        .enumerate()
+        .filter(|(_, &x)| x < neuform_method::evaluate::LOST_PART_COVERAGE)
+        .map(|(i, x)| format!("{i} {} ({x:.2})", c.part_names.get(i).map_or("?", String::as_str)))
+        .collect();
+    if lost.is_empty() {
+        "-".into()
+    } else {
+        lost.join(", ")
     }
 }
 
@@ -563,7 +598,7 @@ fn ablations(
             comp.field.rho = r;
         }
         let mut rng = <rand_chacha::ChaCha8Rng as rand::SeedableRng>::seed_from_u64(
-            options.seed ^ neuform_data::prepare::fnv1a(prepared.id.as_bytes()),
+            options.seed ^ neuform_geometry::fnv1a(prepared.id.as_bytes()),
         );
         let truth = neuform_method::evaluate::Truth::procedural(
             &truth_shape,
@@ -587,6 +622,7 @@ fn ablations(
             changed_parts: Vec::new(),
             joint_fraction: f64::NAN,
             truth_pieces: truth.surface.pieces(neuform_method::evaluate::PIECE_MIN_AREA_SHARE),
+            part_names: comp.names.clone(),
             variants: scores,
         });
     }
@@ -653,28 +689,45 @@ fn markdown(r: &Report, protocol: Protocol) -> String {
             iou.non_joint
         );
     }
+    let undefined = neuform_method::evaluate::undefined_rows(&r.cases);
+    if !undefined.is_empty() {
+        let _ = writeln!(
+            s,
+            "\nLeft out of these means: {} case rows with an undefined figure (a region without points): {}.",
+            undefined.len(),
+            undefined.join("; ")
+        );
+    }
     let _ = writeln!(
         s,
-        "\n## Do the parts hold?\n\nLoose: cases whose mesh has more connected pieces (each at least {:.1}% of the mesh's area) than the truth's surface. Reach: per edited part and axis of its edited cuboid, how far the output's extent falls short of the truth's (positive) or overshoots it (negative), at the worse end; per case the worst part and axis.\n\n| variant | cases | loose cases | cases with edited parts | mean abs reach | max abs reach |\n|---|---|---|---|---|---|",
+        "\n## Do the parts hold?\n\nLoose: cases whose mesh has more connected pieces (each at least {:.1}% of the mesh's area) than the truth's surface. Reach: per edited part and axis of its edited cuboid, how far the output's extent falls short of the truth's (positive) or overshoots it (negative), at the worse end; per case the worst part and axis. Coverage: per part, the fraction of the truth part's surface samples within 0.01 (or one marching-cubes cell, if coarser) of the output's surface; a part covered less than half is lost.\n\n| variant | cases | loose cases | cases with edited parts | mean abs reach | max abs reach | mean part coverage | cases with a lost part | lost parts (of all) |\n|---|---|---|---|---|---|---|---|---|",
         100.0 * neuform_method::evaluate::PIECE_MIN_AREA_SHARE
     );
     for (v, st) in &r.structure {
         let _ = writeln!(
             s,
-            "| {v} | {} | {} | {} | {:.4} | {:.4} |",
-            st.cases, st.loose_cases, st.reach_cases, st.mean_abs_reach, st.max_abs_reach
+            "| {v} | {} | {} | {} | {:.4} | {:.4} | {:.3} | {} | {} ({}) |",
+            st.cases,
+            st.loose_cases,
+            st.reach_cases,
+            st.mean_abs_reach,
+            st.max_abs_reach,
+            st.mean_coverage,
+            st.lost_part_cases,
+            st.lost_parts,
+            st.parts
         );
     }
     let _ = writeln!(s, "\nReference, not ours: the paper's figures on PartNet chairs ({}), trained at width 512 for 33 hours:\n\n| paper's row | joint CD | joint EMD | joint SDF | non-joint CD | non-joint EMD | non-joint SDF | all CD | all EMD | all SDF |\n|---|---|---|---|---|---|---|---|---|---|", if protocol == Protocol::Reconstruct { "Table 1" } else { "Table S1, edits by the inverse protocol" });
     for (name, v) in paper_rows(protocol) {
         let _ = writeln!(s, "| {name} | {} |", v.iter().map(|x| format!("{x}")).collect::<Vec<_>>().join(" | "));
     }
-    let _ = writeln!(s, "\n## Cases\n\n| shape | case | joint fraction | variant | CD joint | CD non-joint | EMD joint | EMD non-joint | SDF joint | SDF non-joint | IoU joint | IoU non-joint | pieces (truth) | worst reach |\n|---|---|---|---|---|---|---|---|---|---|---|---|---|---|");
+    let _ = writeln!(s, "\n## Cases\n\n| shape | case | joint fraction | variant | CD joint | CD non-joint | EMD joint | EMD non-joint | SDF joint | SDF non-joint | IoU joint | IoU non-joint | pieces (truth) | worst reach | lost parts |\n|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|");
     for c in &r.cases {
         for v in &c.variants {
             let _ = writeln!(
                 s,
-                "| {} | {} | {:.2} | {} | {:.3} | {:.3} | {:.1} | {:.1} | {:.3} | {:.3} | {:.3} | {:.3} | {} ({}) | {:.4} |",
+                "| {} | {} | {:.2} | {} | {:.3} | {:.3} | {:.1} | {:.1} | {:.3} | {:.3} | {:.3} | {:.3} | {} ({}) | {:.4} | {} |",
                 c.shape,
                 c.edit,
                 c.joint_fraction,
@@ -689,7 +742,8 @@ fn markdown(r: &Report, protocol: Protocol) -> String {
                 v.iou.non_joint,
                 v.pieces,
                 c.truth_pieces,
-                v.worst_reach()
+                v.worst_reach(),
+                lost_names(c, v)
             );
         }
     }

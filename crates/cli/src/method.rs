@@ -6,7 +6,7 @@ use anyhow::{anyhow, bail, Context, Result};
 use clap::Args;
 use neuform_data::prepare::PreparedShape;
 use neuform_geometry::render::write_png;
-use neuform_geometry::TriMesh;
+use neuform_geometry::{FolderWriter, TriMesh};
 use neuform_method::compose::{Composition, Placement, Swap, Variant};
 use neuform_method::edit::{EditFile, PartRef};
 use neuform_method::output;
@@ -159,9 +159,18 @@ pub struct ResultReport {
 }
 
 /// Extracts NeuForm's, the generalizable and the overfitted meshes of a
-/// composition and writes them with the pictures into `out`.
-fn write_result(c: &Composition, mode: BlendMode, resolution: usize, out: &Path) -> Result<(ResultReport, TriMesh)> {
-    std::fs::create_dir_all(out).with_context(|| format!("creating {}", out.display()))?;
+/// composition and writes them with the pictures and the `extra` files
+/// into the folder `out`, whole: an older `out` is replaced at the end, never
+/// left half old and half new ([`FolderWriter`]).
+fn write_result(
+    c: &Composition,
+    mode: BlendMode,
+    resolution: usize,
+    out: &Path,
+    extra: &[(&str, Vec<u8>)],
+) -> Result<(ResultReport, TriMesh)> {
+    let folder = FolderWriter::new(out)?;
+    let dir = folder.path();
     let variants = [Variant::Generalizable, Variant::NeuForm(mode), Variant::Overfitted];
     let mut meshes = Vec::new();
     let mut report = ResultReport {
@@ -182,7 +191,7 @@ fn write_result(c: &Composition, mode: BlendMode, resolution: usize, out: &Path)
             bar.suspend(|| tracing::warn!("{}: the field has no inside", v.name()));
         }
         output::label_by_nearest(&mut mesh, &c.cuboids);
-        output::write_formats(out, v.name(), &mesh)?;
+        output::write_formats(dir, v.name(), &mesh)?;
         report.meshes.push((v.name().into(), mesh.faces.len(), stats.evaluations, secs));
         bar.suspend(|| {
             tracing::info!(
@@ -199,14 +208,18 @@ fn write_result(c: &Composition, mode: BlendMode, resolution: usize, out: &Path)
     bar.finish_and_clear();
     let start = Instant::now();
     write_png(
-        &out.join("comparison.png"),
+        &dir.join("comparison.png"),
         &output::comparison_sheet(&[&meshes[0], &meshes[1], &meshes[2]], &c.cuboids, 320),
     )?;
-    write_png(&out.join("lambda_surface.png"), &output::lambda_surface(&meshes[1], c, 320))?;
+    write_png(&dir.join("lambda_surface.png"), &output::lambda_surface(&meshes[1], c, 320))?;
     let center = c.focus();
-    write_png(&out.join("lambda_slices.png"), &output::lambda_slices(c, Variant::NeuForm(mode), center, 256))?;
+    write_png(&dir.join("lambda_slices.png"), &output::lambda_slices(c, Variant::NeuForm(mode), center, 256))?;
     report.pictures_seconds = start.elapsed().as_secs_f64();
-    neuform_geometry::write_atomic(&out.join("result.json"), &serde_json::to_vec_pretty(&report)?)?;
+    neuform_geometry::write_atomic(&dir.join("result.json"), &serde_json::to_vec_pretty(&report)?)?;
+    for (name, bytes) in extra {
+        neuform_geometry::write_atomic(&dir.join(name), bytes)?;
+    }
+    folder.commit()?;
     let neuform = meshes.swap_remove(1);
     Ok((report, neuform))
 }
@@ -220,8 +233,8 @@ pub fn run_edit(a: EditArgs) -> Result<()> {
         o.check_shape(&shape.id, &shape.cuboids).map_err(anyhow::Error::msg)?;
     }
     let (c, _) = Composition::edit(&general, &o, &edits, policy).map_err(anyhow::Error::msg)?;
-    let (report, _) = write_result(&c, mode, a.result.resolution, &a.result.out)?;
-    neuform_geometry::write_atomic(&a.result.out.join("edit.toml"), edits.to_toml().as_bytes())?;
+    let extra = [("edit.toml", edits.to_toml().into_bytes())];
+    let (report, _) = write_result(&c, mode, a.result.resolution, &a.result.out, &extra)?;
     tracing::info!(
         "edited {} ({} changed parts) -> {}",
         o.record.shape_id,
@@ -332,14 +345,13 @@ pub fn run_mix(a: MixArgs) -> Result<()> {
         .map(|(s, d)| Swap { donor: d, parts: s.parts.clone(), replace: s.replace.clone(), placement: s.placement })
         .collect();
     let mut c = Composition::mix(&general, &recipient, &swaps, policy).map_err(anyhow::Error::msg)?;
+    let mut extra = vec![("recipe.toml", toml::to_string_pretty(&recipe)?.into_bytes())];
     if let Some(path) = &a.edit {
         let edits = EditFile::read(path)?;
         c = c.edited(&edits, policy).map_err(anyhow::Error::msg)?.0;
-        std::fs::create_dir_all(&a.result.out)?;
-        neuform_geometry::write_atomic(&a.result.out.join("edit.toml"), edits.to_toml().as_bytes())?;
+        extra.push(("edit.toml", edits.to_toml().into_bytes()));
     }
-    write_result(&c, mode, a.result.resolution, &a.result.out)?;
-    neuform_geometry::write_atomic(&a.result.out.join("recipe.toml"), toml::to_string_pretty(&recipe)?.as_bytes())?;
+    write_result(&c, mode, a.result.resolution, &a.result.out, &extra)?;
     tracing::info!("mixed into {} -> {}", recipient.record.shape_id, a.result.out.display());
     Ok(())
 }
@@ -432,19 +444,19 @@ pub fn run_demo(a: DemoArgs) -> Result<()> {
     // 3. Reconstruction, the edit and the part swap.
     let start = Instant::now();
     let c = Composition::unedited(&general, &o, Policy::All).map_err(anyhow::Error::msg)?;
-    let (recon, _) = write_result(&c, BlendMode::Parameters, a.resolution, &out.join("reconstruction"))?;
+    let (recon, _) = write_result(&c, BlendMode::Parameters, a.resolution, &out.join("reconstruction"), &[])?;
     time("reconstruction: three meshes and pictures", start);
     let start = Instant::now();
     let edits: EditFile = toml::from_str(DEMO_EDIT).expect("the demo's edit parses");
     neuform_geometry::write_atomic(&out.join("edit.toml"), DEMO_EDIT.as_bytes())?;
     let (c, _) = Composition::edit(&general, &o, &edits, Policy::All).map_err(anyhow::Error::msg)?;
-    let (edit, _) = write_result(&c, BlendMode::Parameters, a.resolution, &out.join("edit"))?;
+    let (edit, _) = write_result(&c, BlendMode::Parameters, a.resolution, &out.join("edit"), &[])?;
     time("edit: three meshes and pictures", start);
     let start = Instant::now();
     let back = vec![PartRef::Name("chair_back".into())];
     let swaps = [Swap { donor: &d, parts: back.clone(), replace: back, placement: Placement::Fit }];
     let c = Composition::mix(&general, &o, &swaps, Policy::All).map_err(anyhow::Error::msg)?;
-    let (mix, _) = write_result(&c, BlendMode::Parameters, a.resolution, &out.join("mix"))?;
+    let (mix, _) = write_result(&c, BlendMode::Parameters, a.resolution, &out.join("mix"), &[])?;
     time("mix: three meshes and pictures", start);
 
     // 4. Pictures of the inputs, and the report.

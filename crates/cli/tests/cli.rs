@@ -174,8 +174,10 @@ fn train_resume_and_reconstruct_a_tiny_model() {
     } else {
         assert!(log.contains("predicts no inside"), "{log}");
     }
-    // A corrupt model is refused with the file named.
+    // A corrupt model is refused with the file named (the previous save's
+    // copy, which could stand in for it, damaged too).
     std::fs::write(model.join("model.safetensors"), b"junk").unwrap();
+    std::fs::write(model.join("model.safetensors.prev"), b"junk").unwrap();
     let (ok, log) = neuform(&[
         "reconstruct",
         "--shape",
@@ -186,6 +188,79 @@ fn train_resume_and_reconstruct_a_tiny_model() {
         out.to_str().unwrap(),
     ]);
     assert!(!ok && log.contains("model.safetensors"), "{log}");
+}
+
+/// Three tiny lamps, prepared, in `dir/prepared`.
+fn three_lamps(dir: &Path) -> std::path::PathBuf {
+    let data = dir.join("lamps");
+    let prepared = dir.join("prepared");
+    let synth = ["data", "synth", "--category", "lamp", "--count", "3", "--resolution", "40", "--out"];
+    let (ok, log) = neuform(&[&synth[..], &[data.to_str().unwrap()]].concat());
+    assert!(ok, "{log}");
+    let (ok, log) = neuform(&["data", "prepare", data.to_str().unwrap(), "--out", prepared.to_str().unwrap()]);
+    assert!(ok, "{log}");
+    prepared
+}
+
+#[test]
+fn training_killed_again_and_again_resumes_to_the_uninterrupted_weights() {
+    let tmp = tempfile::tempdir().unwrap();
+    let prepared = three_lamps(tmp.path());
+    // A checkpoint after every step: kills land mid-step and mid-save.
+    let config = tmp.path().join("every-step.toml");
+    let tiny = std::fs::read_to_string(tiny_config(tmp.path())).unwrap();
+    std::fs::write(&config, tiny.replace("epochs = 1", "epochs = 4\ncheckpoint_every = 1")).unwrap();
+    let train = |out: &Path, extra: &[&str]| {
+        let mut c = Command::new(env!("CARGO_BIN_EXE_neuform"));
+        c.args(["train", "--data", prepared.to_str().unwrap(), "--config", config.to_str().unwrap()]);
+        c.args(["--out", out.to_str().unwrap()]).args(extra).env("OMP_NUM_THREADS", "1");
+        c.stdout(std::process::Stdio::null()).stderr(std::process::Stdio::null());
+        c
+    };
+    let whole = tmp.path().join("whole");
+    let t = std::time::Instant::now();
+    assert!(train(&whole, &[]).status().unwrap().success());
+    let run = t.elapsed();
+
+    // Killed (SIGKILL) at spread-out moments of the run, resumed each time.
+    let killed = tmp.path().join("killed");
+    let mut kills = 0;
+    for k in 1..=6 {
+        let resume = killed.join("state.json").exists();
+        let mut child = train(&killed, if resume { &["--resume"] } else { &["--overwrite"] }).spawn().unwrap();
+        std::thread::sleep(run.mul_f64(0.12 * k as f64));
+        if child.try_wait().unwrap().is_none() {
+            child.kill().unwrap();
+            kills += 1;
+        }
+        child.wait().unwrap();
+    }
+    let resume = killed.join("state.json").exists();
+    let log = train(&killed, if resume { &["--resume"] } else { &["--overwrite"] }).output().unwrap();
+    assert!(log.status.success());
+    assert!(kills >= 3, "only {kills} runs were killed before they finished");
+    let read = |dir: &Path| {
+        let mut t = tch::Tensor::read_safetensors(dir.join("model.safetensors")).unwrap();
+        t.sort_by(|a, b| a.0.cmp(&b.0));
+        t
+    };
+    for ((na, a), (nb, b)) in read(&whole).iter().zip(&read(&killed)) {
+        assert_eq!(na, nb);
+        assert!(a.equal(b), "{na} differs from the uninterrupted run's after {kills} kills");
+    }
+    let state = |dir: &Path| std::fs::read_to_string(dir.join("state.json")).unwrap();
+    let step = |s: String| serde_json::from_str::<serde_json::Value>(&s).unwrap()["step"].clone();
+    assert_eq!(step(state(&whole)), step(state(&killed)));
+
+    // A checkpoint mixed from two saves (weights its state does not name,
+    // here one value changed, and no previous copy) is refused, not resumed.
+    let other = read(&killed);
+    let _ = other[0].1.get(0).fill_(0.5);
+    tch::Tensor::write_safetensors(&other, killed.join("model.safetensors")).unwrap();
+    let _ = std::fs::remove_file(killed.join("model.safetensors.prev"));
+    let out = train(&killed, &["--resume"]).stderr(std::process::Stdio::piped()).output().unwrap();
+    let log = String::from_utf8_lossy(&out.stderr);
+    assert!(!out.status.success() && log.contains("mixed from two saves"), "{log}");
 }
 
 fn tiny_config(dir: &Path) -> std::path::PathBuf {
@@ -341,6 +416,9 @@ fn overfit_edit_and_mix_with_a_tiny_model_and_refuse_bad_input() {
         ("[[edit]]\nparts = [0]\ntranslate = [nan, 0.0, 0.0]\n", "not finite"),
         ("[[edit]]\nparts = [99]\ntranslate = [0.0, 0.1, 0.0]\n", "does not exist"),
         ("this is not toml", "not a valid edit file"),
+        // Far beyond the shape: its grid would not fit in memory (the process aborted).
+        ("[[edit]]\nparts = [0]\ntranslate = [1e12, 0.0, 0.0]\n", "would reach"),
+        ("[[edit]]\nparts = [0]\nscale = [1000.0, 1000.0, 1000.0]\n", "at most 2.625 from it"),
     ] {
         std::fs::write(tmp.path().join("bad.toml"), edit).unwrap();
         let (ok, log) = neuform(&[
@@ -411,6 +489,32 @@ fn overfit_edit_and_mix_with_a_tiny_model_and_refuse_bad_input() {
     ]);
     assert!(!ok && log.contains("wing"), "{log}");
     assert!(!tmp.path().join("bad-out").exists());
+
+    // Editing into an existing result folder replaces it whole: nothing of the
+    // old result (here a file it never had) is left beside the new one.
+    std::fs::write(tmp.path().join("edit/stale.txt"), "from before").unwrap();
+    let (ok, log) = neuform(&[
+        "edit",
+        "--overfit",
+        &t("a.safetensors"),
+        "--edit",
+        &t("edit.toml"),
+        "--model",
+        &t("model"),
+        "--out",
+        &t("edit"),
+        "--resolution",
+        "24",
+    ]);
+    assert!(ok, "{log}");
+    assert!(tmp.path().join("edit/neuform.glb").exists() && !tmp.path().join("edit/stale.txt").exists());
+    let leftovers: Vec<_> = std::fs::read_dir(tmp.path())
+        .unwrap()
+        .flatten()
+        .filter(|e| e.file_name().to_string_lossy().starts_with('.'))
+        .map(|e| e.file_name())
+        .collect();
+    assert!(leftovers.is_empty(), "{leftovers:?}");
 }
 
 #[test]

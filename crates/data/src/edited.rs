@@ -19,11 +19,12 @@
 //! [`ProceduralShape::with_part_maps`]: crate::procedural::ProceduralShape::with_part_maps
 
 use crate::partnet::PartShape;
-use crate::prepare::{fnv1a, label_queries, near_surface_points, normaliser, PrepareOptions, PreparedShape};
+use crate::prepare::{label_queries, near_surface_points, normaliser, PrepareOptions, PreparedShape};
 use crate::procedural::ProceduralShape;
 use crate::DataError;
 use glam::{DAffine3, DVec3};
 use neuform_geometry::cuboid::Cuboid;
+use neuform_geometry::fnv1a;
 use neuform_geometry::mesh::{Aabb, TriMesh};
 use neuform_geometry::sampling::uniform_in_box;
 use rand::SeedableRng;

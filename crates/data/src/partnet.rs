@@ -144,12 +144,23 @@ pub fn read_shape(dir: &Path) -> Result<PartShape, DataError> {
     let root =
         roots.first().ok_or_else(|| DataError::shape(&id, format!("{} has no root node", tree_path.display())))?;
     let mut parts = Vec::new();
+    let objs_dir = dir.join("objs");
+    // Canonical, so that a file linked out of the folder is seen for what it is.
+    let objs_root = objs_dir.canonicalize().unwrap_or(objs_dir.clone());
     for node in select_parts(root, &category) {
         let objs = node.all_objs();
         let label = parts.len() as u32;
         let mut mesh = TriMesh::default();
         for o in &objs {
-            let path = dir.join("objs").join(format!("{o}.obj"));
+            let plain = !o.is_empty() && o != ".." && !o.contains(['/', '\\', '\0']);
+            let path = objs_dir.join(format!("{o}.obj"));
+            let inside = plain && path.canonicalize().map_or(true, |p| p.starts_with(&objs_root));
+            if !inside {
+                return Err(DataError::shape(
+                    &id,
+                    format!("part {:?}: obj {o:?} is not a file of the shape's objs/ folder", node.name),
+                ));
+            }
             let m = read_mesh(&path).map_err(|e| DataError::shape(&id, format!("part {:?}: {e}", node.name)))?;
             mesh.append(&TriMesh::new(m.vertices, m.faces, label));
         }
@@ -355,6 +366,18 @@ pub(crate) mod tests {
         // A malformed one.
         std::fs::write(dir.join("objs/new-3.obj"), "v 0 0 0\nf 1 2 3\n").unwrap();
         assert!(read_shape(&dir).unwrap_err().to_string().contains("new-3.obj"));
+        // Files outside the shape: named by the tree, or linked into objs/.
+        let outside = tmp.path().join("outside.obj");
+        std::fs::write(&outside, neuform_geometry::io::obj_to_bytes(&cube(DVec3::ZERO, DVec3::ONE))).unwrap();
+        std::fs::remove_file(dir.join("objs/new-3.obj")).unwrap();
+        let tree = std::fs::read_to_string(dir.join("result_after_merging.json")).unwrap();
+        std::fs::write(dir.join("result_after_merging.json"), tree.replace("\"new-3\"", "\"../../outside\"")).unwrap();
+        let e = read_shape(&dir).unwrap_err().to_string();
+        assert!(e.contains("\"../../outside\" is not a file of the shape's objs/ folder"), "{e}");
+        std::fs::write(dir.join("result_after_merging.json"), tree).unwrap();
+        std::os::unix::fs::symlink(&outside, dir.join("objs/new-3.obj")).unwrap();
+        let e = read_shape(&dir).unwrap_err().to_string();
+        assert!(e.contains("\"new-3\" is not a file of the shape's objs/ folder"), "{e}");
         // A shape with one part.
         let one = tmp.path().join("one");
         let m = cube(DVec3::ZERO, DVec3::ONE);

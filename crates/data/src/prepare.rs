@@ -21,6 +21,7 @@ use crate::DataError;
 use glam::{DAffine3, DVec3};
 use neuform_geometry::cuboid::Cuboid;
 use neuform_geometry::distance::SurfaceDistance;
+use neuform_geometry::fnv1a;
 use neuform_geometry::marching::{extract_hierarchical, Grid, Hierarchy};
 use neuform_geometry::mesh::TriMesh;
 use neuform_geometry::obb::oriented_bounding_box;
@@ -378,16 +379,6 @@ fn sample_part_volume(
         }
     }
     out
-}
-
-/// FNV-1a, to name inputs by content without a dependency.
-pub fn fnv1a(bytes: &[u8]) -> u64 {
-    let mut h: u64 = 0xcbf2_9ce4_8422_2325;
-    for b in bytes {
-        h ^= *b as u64;
-        h = h.wrapping_mul(0x0100_0000_01b3);
-    }
-    h
 }
 
 /// A hash of everything a shape's samples depend on: its files and the options.

@@ -103,7 +103,7 @@ pub fn synth_structure(
         .and_then(|p| p.execute())
         .map_err(|e| fail(format!("{}: {e}", program.display())))?;
     let roles = name_leaves(category, &leaves).map_err(fail)?;
-    let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(seed ^ crate::prepare::fnv1a(id.as_bytes()));
+    let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(seed ^ neuform_geometry::fnv1a(id.as_bytes()));
     let height = if category == "table" { rng.random_range(0.65..0.8) } else { rng.random_range(0.8..1.0) };
     let mut shape = from_structure(category, &leaves, &roles, height, rng.random()).map_err(fail)?;
     shape.seed = id.parse().unwrap_or(seed);

@@ -139,7 +139,12 @@ pub fn read_parts(path: &Path) -> Result<Vec<NamedPart>> {
         match MeshFormat::from_path(path)? {
             MeshFormat::Obj => obj_parts(&bytes, path)?,
             MeshFormat::Glb => gltf_parts(&bytes, path, None)?,
-            MeshFormat::Ply => split_by_label(&ply_from_bytes(&bytes, path)?),
+            MeshFormat::Ply => {
+                // Checked before it is split: the split follows the face indices.
+                let mesh = ply_from_bytes(&bytes, path)?;
+                mesh.validate(&path.display().to_string())?;
+                split_by_label(&mesh)
+            }
             MeshFormat::Stl => {
                 let name = path.file_stem().map(|s| s.to_string_lossy().into_owned()).unwrap_or_default();
                 vec![NamedPart { name, mesh: stl_from_bytes(&bytes, path)? }]
@@ -337,6 +342,15 @@ pub fn glb_from_bytes(bytes: &[u8], path: &Path) -> Result<TriMesh> {
 /// URIs, or, where `base` is given, files beside it. Non-triangle
 /// primitives (lines, points) are skipped.
 pub fn gltf_parts(bytes: &[u8], path: &Path, base: Option<&Path>) -> Result<Vec<NamedPart>> {
+    // The gltf crate checks a document's structure but panics on some
+    // inconsistent ones (found by `method/tests/fuzz.rs`): the types are
+    // checked below, and any panic left is an error, not a dead process.
+    std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| read_gltf_parts(bytes, path, base)))
+        .unwrap_or_else(|_| Err(format_err(path, "malformed glTF: its accessors do not match their data")))
+}
+
+fn read_gltf_parts(bytes: &[u8], path: &Path, base: Option<&Path>) -> Result<Vec<NamedPart>> {
+    use gltf::accessor::{DataType, Dimensions};
     let gltf = gltf::Gltf::from_slice(bytes).map_err(|e| format_err(path, format!("malformed glTF: {e}")))?;
     let mut buffers = Vec::new();
     for b in gltf.buffers() {
@@ -359,6 +373,19 @@ pub fn gltf_parts(bytes: &[u8], path: &Path, base: Option<&Path>) -> Result<Vec<
         for prim in mesh.primitives() {
             if prim.mode() != gltf::mesh::Mode::Triangles {
                 continue;
+            }
+            let bad = |what: &str| format_err(path, format!("malformed glTF: part {name:?}: {what}"));
+            match prim.get(&gltf::Semantic::Positions) {
+                Some(a) if a.data_type() == DataType::F32 && a.dimensions() == Dimensions::Vec3 => {}
+                Some(_) => return Err(bad("positions that are not float VEC3")),
+                None => return Err(bad("a primitive without positions")),
+            }
+            if let Some(a) = prim.indices() {
+                if !matches!(a.data_type(), DataType::U8 | DataType::U16 | DataType::U32)
+                    || a.dimensions() != Dimensions::Scalar
+                {
+                    return Err(bad("indices that are not unsigned integer scalars"));
+                }
             }
             let reader = prim.reader(|b| buffers.get(b.index()).map(Vec::as_slice));
             let positions: Vec<DVec3> = reader

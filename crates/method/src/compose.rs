@@ -97,6 +97,16 @@ fn codes(cuboids: &[Cuboid], device: tch::Device) -> Tensor {
     Tensor::from_slice(&flat).view([cuboids.len() as i64, 12]).to(device)
 }
 
+/// Half the side of the origin-centred cube that holds `c` with a margin.
+fn reach(c: &Cuboid) -> f64 {
+    let corners = c.corners();
+    // `f64::max` would pass over a NaN.
+    if corners.iter().any(|p| !p.is_finite()) {
+        return f64::INFINITY;
+    }
+    corners.iter().map(|p| p.abs().max_element() + 0.05).fold(0.0, f64::max)
+}
+
 impl<'a> Composition<'a> {
     /// `origin[i] = Some(j)`: part `i` is (or, a donor's, stands in for)
     /// part `j` of the first overfitted shape; `changed[i]`: it differs from it.
@@ -118,6 +128,20 @@ impl<'a> Composition<'a> {
         for o in &overfits {
             if o.record.model_hash != general.hash {
                 return Err(format!("the overfitted shape {} was made from another model", o.record.shape_id));
+            }
+        }
+        for (i, c) in cuboids.iter().enumerate() {
+            let reach = reach(c);
+            // A non-finite corner reaches infinitely far (see `reach`).
+            if reach > crate::output::MAX_EXTENT {
+                let (k, j) = sources[i];
+                return Err(format!(
+                    "part {i} ({}) would reach {reach:.3} from the centre; edits may take parts at most {:.3} from it \
+                     (the unedited shape fits in {:.2})",
+                    overfits[k].record.part_names[j],
+                    crate::output::MAX_EXTENT,
+                    crate::output::NORMALISED_EXTENT
+                ));
             }
         }
         let device = general.vs.device();
@@ -311,11 +335,7 @@ impl<'a> Composition<'a> {
     /// normalised cube's 1.05, grown to hold every cuboid with a margin when
     /// an edit takes parts out of it (longer legs would be cut off at its floor).
     pub fn extent(&self) -> f64 {
-        self.cuboids
-            .iter()
-            .flat_map(|c| c.corners())
-            .map(|p| p.abs().max_element() + 0.05)
-            .fold(crate::output::NORMALISED_EXTENT, f64::max)
+        self.cuboids.iter().map(reach).fold(crate::output::NORMALISED_EXTENT, f64::max)
     }
 
     pub fn lambda(&self, x: DVec3) -> f64 {

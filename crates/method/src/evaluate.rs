@@ -80,6 +80,15 @@ pub struct VariantScores {
     /// truth's extent (see [`Reach`]).
     #[serde(default)]
     pub reach: Vec<Reach>,
+    /// Per part (by index): the fraction of the truth part's surface the
+    /// output covers (see [`part_coverage`]); NaN for a part the truth's
+    /// surface does not show.
+    #[serde(default)]
+    pub coverage: Vec<f64>,
+    /// Parts covered less than [`LOST_PART_COVERAGE`]: a vanished caster
+    /// base, a leg that stops half way.
+    #[serde(default)]
+    pub lost_parts: usize,
     pub triangles: usize,
     pub seconds: f64,
 }
@@ -93,6 +102,35 @@ impl VariantScores {
 }
 
 pub use neuform_geometry::mesh::PIECE_MIN_AREA_SHARE;
+
+/// A part covered less than this is counted lost.
+pub const LOST_PART_COVERAGE: f64 = 0.5;
+
+/// Truth surface samples the coverage is measured on (the first of the
+/// shuffled ones: a part with 0.5% of the area still gets about 100).
+const COVERAGE_POINTS: usize = 20_000;
+
+/// Per part label of the truth's surface samples: the fraction lying
+/// within `within` of the output surface (`None`: the output is empty).
+/// Labels with no sample get NaN.
+pub fn part_coverage(
+    truth: &[DVec3],
+    truth_parts: &[u32],
+    output: Option<&SurfaceDistance>,
+    parts: usize,
+    within: f64,
+) -> Vec<f64> {
+    let mut hits = vec![0usize; parts];
+    let mut all = vec![0usize; parts];
+    for (p, &label) in truth.iter().zip(truth_parts) {
+        let Some(k) = all.get_mut(label as usize) else { continue };
+        *k += 1;
+        if output.is_some_and(|s| s.unsigned_distance(*p) <= within) {
+            hits[label as usize] += 1;
+        }
+    }
+    hits.iter().zip(&all).map(|(&h, &n)| if n == 0 { f64::NAN } else { h as f64 / n as f64 }).collect()
+}
 
 /// How far the output of an edited part reaches along one local axis of its
 /// edited cuboid, against the truth: at each end, the truth's extremity
@@ -184,7 +222,33 @@ pub struct CaseScores {
     /// Connected pieces of the truth's surface (see [`VariantScores::pieces`]).
     #[serde(default)]
     pub truth_pieces: usize,
+    /// The composition's part names, by index (what coverage is indexed by).
+    #[serde(default)]
+    pub part_names: Vec<String>,
     pub variants: Vec<VariantScores>,
+}
+
+/// The case rows with an undefined figure (a region without points gives
+/// NaN, which [`Regions::mean`] leaves out), as `shape / case / variant:
+/// figures`, so that a report can say what its means are over.
+pub fn undefined_rows(cases: &[CaseScores]) -> Vec<String> {
+    let mut out = Vec::new();
+    for c in cases {
+        for v in &c.variants {
+            let mut bad = Vec::new();
+            for (figure, r) in [("IoU", v.iou), ("CD", v.chamfer_x100), ("EMD", v.emd), ("SDF", v.sdf_x100)] {
+                for (region, x) in [("joint", r.joint), ("non-joint", r.non_joint)] {
+                    if !x.is_finite() {
+                        bad.push(format!("{region} {figure}"));
+                    }
+                }
+            }
+            if !bad.is_empty() {
+                out.push(format!("{} / {} / {}: {}", c.shape, c.edit, v.variant, bad.join(", ")));
+            }
+        }
+    }
+    out
 }
 
 /// How many samples and how fine the meshes are (the paper's counts by default).
@@ -470,9 +534,17 @@ pub fn score(
     let truth_sdf: Vec<f64> = truth.volume.iter().map(|v| v.1).collect();
     let truth_inside: Vec<bool> = truth_sdf.iter().map(|&d| d < 0.0).collect();
     let joint: Vec<bool> = points.iter().map(|&p| mask.is_joint(p)).collect();
-    let mut truth_surface: Vec<DVec3> =
-        sample_surface(&truth.surface, options.surface_points, rng).into_iter().map(|s| s.point).collect();
-    truth_surface.shuffle(rng);
+    let mut truth_samples: Vec<(DVec3, u32)> = sample_surface(&truth.surface, options.surface_points, rng)
+        .into_iter()
+        .map(|s| (s.point, truth.surface.face_parts[s.face as usize]))
+        .collect();
+    truth_samples.shuffle(rng);
+    let truth_surface: Vec<DVec3> = truth_samples.iter().map(|s| s.0).collect();
+    let truth_parts: Vec<u32> = truth_samples.iter().map(|s| s.1).collect();
+    let covered = COVERAGE_POINTS.min(truth_surface.len());
+    // Within 0.01, or one cell of the extraction grid where that is coarser:
+    // a kept part then counts as covered at any resolution.
+    let within = 0.01f64.max(2.0 * output::NORMALISED_EXTENT / options.resolution.max(1) as f64);
     let truth_joint: Vec<bool> = truth_surface.iter().map(|&p| mask.is_joint(p)).collect();
     let axes = edited_axes(comp);
     let nearest = |points: &[DVec3]| -> Vec<u32> {
@@ -539,6 +611,14 @@ pub fn score(
         let sdf_x100 = Regions::new(region_sdf(true, options.sdf_joint), region_sdf(false, options.sdf_non_joint));
         tracing::debug!("{}: sdf {:.1} s", v.name(), start.elapsed().as_secs_f64());
         let reach = reach((&surface, &nearest(&surface)), Some((&truth_surface, &truth_nearest)), &comp.cuboids, &axes);
+        let coverage = part_coverage(
+            &truth_surface[..covered],
+            &truth_parts[..covered],
+            distance.as_ref(),
+            comp.cuboids.len(),
+            within,
+        );
+        let lost_parts = coverage.iter().filter(|&&c| c < LOST_PART_COVERAGE).count();
         out.push(VariantScores {
             variant: v.name().into(),
             iou,
@@ -547,6 +627,8 @@ pub fn score(
             sdf_x100,
             pieces: mesh.pieces(PIECE_MIN_AREA_SHARE),
             reach,
+            coverage,
+            lost_parts,
             triangles: mesh.faces.len(),
             seconds: start.elapsed().as_secs_f64(),
         });
@@ -555,7 +637,7 @@ pub fn score(
 }
 
 fn case_rng(options: &EvalOptions, id: &str) -> ChaCha8Rng {
-    ChaCha8Rng::seed_from_u64(options.seed ^ neuform_data::prepare::fnv1a(id.as_bytes()))
+    ChaCha8Rng::seed_from_u64(options.seed ^ neuform_geometry::fnv1a(id.as_bytes()))
 }
 
 fn case(comp: &Composition, truth: &Truth, id: &str, label: &str, variants: Vec<VariantScores>) -> CaseScores {
@@ -566,6 +648,7 @@ fn case(comp: &Composition, truth: &Truth, id: &str, label: &str, variants: Vec<
         joint_fraction: truth.volume.iter().filter(|v| comp.field.is_joint(v.0)).count() as f64
             / truth.volume.len().max(1) as f64,
         truth_pieces: truth.surface.pieces(PIECE_MIN_AREA_SHARE),
+        part_names: comp.names.clone(),
         variants,
     }
 }
@@ -737,5 +820,59 @@ mod tests {
         // A part the output lost falls short by its whole extent.
         let r = reach((&[], &[]), None, &cuboids, &[(0, 1)]);
         assert!((r[0].short_low - 1.0).abs() < 1e-9 && (r[0].short_high - 1.0).abs() < 1e-9, "{r:?}");
+    }
+
+    /// A seat and a leg in the truth; the output has the seat and the top
+    /// third of the leg: the seat is covered, the leg lost (a third).
+    #[test]
+    fn coverage_finds_a_part_the_output_lost() {
+        let seat = TriMesh::axis_aligned_box(DVec3::new(-0.5, 0.4, -0.5), DVec3::new(0.5, 0.5, 0.5), 0);
+        let leg = TriMesh::axis_aligned_box(DVec3::new(-0.05, -0.5, -0.05), DVec3::new(0.05, 0.4, 0.05), 1);
+        let mut truth = seat.clone();
+        truth.append(&leg);
+        let mut rng = ChaCha8Rng::seed_from_u64(1);
+        let samples = sample_surface(&truth, 20_000, &mut rng);
+        let points: Vec<DVec3> = samples.iter().map(|s| s.point).collect();
+        let parts: Vec<u32> = samples.iter().map(|s| truth.face_parts[s.face as usize]).collect();
+        let mut output = seat.clone();
+        output.append(&TriMesh::axis_aligned_box(DVec3::new(-0.05, 0.1, -0.05), DVec3::new(0.05, 0.4, 0.05), 0));
+        let distance = SurfaceDistance::new(&output).unwrap();
+        let c = part_coverage(&points, &parts, Some(&distance), 3, 0.01);
+        assert!(c[0] > 0.98, "{c:?}");
+        // The leg's side walls above y = 0.1 and its top cap: about a third of its area.
+        assert!((0.25..0.4).contains(&c[1]), "{c:?}");
+        assert!(c[2].is_nan(), "a part without samples is undefined, not lost");
+        assert_eq!(c.iter().filter(|&&x| x < LOST_PART_COVERAGE).count(), 1);
+        assert_eq!(part_coverage(&points, &parts, None, 2, 0.01), [0.0, 0.0], "an empty output covers nothing");
+    }
+
+    #[test]
+    fn undefined_figures_are_named_not_averaged_silently() {
+        let defined = Regions::new(0.5, 0.7);
+        let scores = |iou: Regions| VariantScores {
+            variant: "neuform".into(),
+            iou,
+            chamfer_x100: defined,
+            emd: defined,
+            sdf_x100: defined,
+            pieces: 1,
+            reach: vec![],
+            coverage: vec![],
+            lost_parts: 0,
+            triangles: 0,
+            seconds: 0.0,
+        };
+        let case = |shape: &str, iou: Regions| CaseScores {
+            shape: shape.into(),
+            edit: "legs".into(),
+            changed_parts: vec![],
+            joint_fraction: 0.0,
+            truth_pieces: 1,
+            part_names: vec![],
+            variants: vec![scores(iou)],
+        };
+        let cases = [case("a", defined), case("b", Regions::new(f64::NAN, 0.9))];
+        assert_eq!(undefined_rows(&cases), ["b / legs / neuform: joint IoU"]);
+        assert_eq!(Regions::mean(&[cases[0].variants[0].iou, cases[1].variants[0].iou]).joint, 0.5);
     }
 }

@@ -14,6 +14,14 @@ use std::path::Path;
 /// The normalised cube's half side, with a margin: where a shape's meshes are extracted.
 pub const NORMALISED_EXTENT: f64 = 1.05;
 
+/// How far from the centre an edit may take a part (2.5 times the
+/// normalised cube's half side): the extraction grid grows with the reach
+/// ([`extract`]), and without a bound one request (a move of 1e12, a scale
+/// of 1000) asked for more memory than exists, which aborts a process no
+/// `catch_unwind` can save. At the Studio's largest resolution (256) the
+/// grid is then at most 640 cells a side, 160 at its coarse level.
+pub const MAX_EXTENT: f64 = 2.5 * NORMALISED_EXTENT;
+
 /// How steep the networks' logits are taken to be near a surface, per unit
 /// of length: a cell is refined when a corner's logit lies within this
 /// times the cell's diagonal of 0, as if the logit were a distance with

@@ -197,6 +197,9 @@ fn frozen_latents(general: &LoadedModel, target: &OverfitTarget) -> (Tensor, Ten
 
 /// Overfits copies of `general`'s f^x and f^o to `target`. `on_step` sees
 /// (step, loss) after each step.
+/// Fewer inside points than this outside the joints and overfitting is refused.
+pub const MIN_INSIDE_POINTS: i64 = 100;
+
 pub fn overfit(
     general: &LoadedModel,
     target: &OverfitTarget,
@@ -215,6 +218,18 @@ pub fn overfit(
     let (near, near_occ, dn) = non_joint(&s.near, &s.near_occupancy, &field, options.joint_threshold);
     if uniform.size()[0] == 0 || near.size()[0] == 0 {
         return Err(format!("shape {}: every training point lies in a joint region", target.id));
+    }
+    // Without inside points the fit learns "outside everywhere" and reports
+    // an IoU of 1 on its points: an empty mesh that looks like success.
+    let inside = i64::try_from(uniform_occ.sum(Kind::Int64)).unwrap_or(0)
+        + i64::try_from(near_occ.sum(Kind::Int64)).unwrap_or(0);
+    if inside < MIN_INSIDE_POINTS {
+        return Err(format!(
+            "shape {}: {inside} inside training points outside the joint regions (at least {MIN_INSIDE_POINTS} \
+             needed; {du} uniform and {dn} near-surface points lie in joints): its parts are too small or too \
+             close together for the blending field's radius",
+            target.id
+        ));
     }
     let mut adam = Adam::new(&vs, &["query.", "occupancy."]);
     let mut rng = ChaCha8Rng::seed_from_u64(options.seed);

@@ -121,6 +121,13 @@ fn overfitting_fits_the_shape_and_its_file_round_trips_and_refuses_mismatches() 
     // Without ground truth outside joints nothing can be fitted.
     let none = OverfitOptions { joint_threshold: 0.0, ..quick(5) };
     assert!(overfit(&general, &target, &none, |_, _| {}).err().unwrap().contains("joint region"));
+    // Nor without an inside point outside them (a real chair whose points
+    // lay 84% in joints reported "IoU 0.000 -> 1.000" and gave an empty mesh).
+    let mut hollow = OverfitTarget::from_prepared(&shape, Device::Cpu);
+    hollow.shape.uniform_occupancy = hollow.shape.uniform_occupancy.zeros_like();
+    hollow.shape.near_occupancy = hollow.shape.near_occupancy.zeros_like();
+    let err = overfit(&general, &hollow, &quick(5), |_, _| {}).err().unwrap();
+    assert!(err.contains("0 inside training points outside the joint regions"), "{err}");
 }
 
 #[test]

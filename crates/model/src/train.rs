@@ -250,7 +250,7 @@ pub fn train(
                 state = ck.load_training(&mut adam)?;
             } else {
                 state.initialised_from =
-                    Some(format!("{} (weights {})", from.display(), checkpoint::content_hash(&vs)));
+                    Some(format!("{} (weights {})", from.display(), checkpoint::content_hash(&vs, &config.model)));
             }
         }
     }

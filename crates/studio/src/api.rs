@@ -187,6 +187,8 @@ pub fn router(state: Arc<AppState>) -> Router {
 /// refused before anything is read: DNS rebinding points another site's
 /// name at 127.0.0.1, and its page could then read this server as its own.
 /// Clients that are not browsers send no `Origin` and are let through.
+/// POSTs other than an import must say they are JSON: a cross-site form or
+/// `text/plain` request cannot, without a preflight this server never grants.
 async fn same_origin(
     State(s): Shared,
     request: axum::extract::Request,
@@ -216,6 +218,17 @@ async fn same_origin(
                 String::from_utf8_lossy(origin.as_bytes())
             )));
         }
+    }
+    let json = headers
+        .get(header::CONTENT_TYPE)
+        .and_then(|v| v.to_str().ok())
+        .is_some_and(|v| v.split(';').next().is_some_and(|t| t.trim().eq_ignore_ascii_case("application/json")));
+    if request.method() == axum::http::Method::POST && request.uri().path() != "/api/import" && !json {
+        return Err(ApiError {
+            status: StatusCode::UNSUPPORTED_MEDIA_TYPE,
+            code: "not_json",
+            message: "the API takes JSON: send Content-Type: application/json".into(),
+        });
     }
     Ok(next.run(request).await)
 }

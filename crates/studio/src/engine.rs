@@ -298,7 +298,7 @@ impl EngineState {
             let untrained =
                 untrained(&self.general, &target, &self.options.overfit).map_err(ApiError::unprocessable)?;
             drop(target);
-            let key = neuform_data::prepare::fnv1a(
+            let key = neuform_geometry::fnv1a(
                 format!("{}/{source_hash:016x}/{:?}", self.general.hash, self.options.overfit).as_bytes(),
             );
             let overfit_path = self
@@ -466,32 +466,39 @@ impl EngineState {
         let variant = parse_variant(&spec.variant)?;
         let fitted = self.prepare_request(&spec.composition, variant)?;
         let comp = self.composition(&spec.composition, fitted)?;
-        let dir_rel = format!("{}/studio/{}", spec.composition.shape, spec.name);
-        let dir = self.root.path().join(&dir_rel);
+        let saves_rel = format!("{}/studio", spec.composition.shape);
+        let dir_rel = format!("{saves_rel}/{}", spec.name);
         let io = |e: std::io::Error| ApiError::internal(format!("writing {dir_rel}: {e}"));
-        std::fs::create_dir_all(&dir).map_err(io)?;
+        std::fs::create_dir_all(self.root.path().join(&saves_rel)).map_err(io)?;
+        // Resolved through symbolic links: a `studio` folder linked out of the data folder is refused.
+        let saves = self.root.resolve(&saves_rel)?;
+        let internal = |e: neuform_geometry::GeometryError| ApiError::internal(e.to_string());
+        // Written whole, then renamed into place: saving again under a name
+        // replaces the older save as a whole (another variant's meshes go too).
+        let folder = neuform_geometry::FolderWriter::new(&saves.join(&spec.name)).map_err(internal)?;
+        let dir = folder.path();
         let mut written = Vec::new();
         let edits = EditFile { edits: spec.composition.edits.clone() };
-        neuform_geometry::write_atomic(&dir.join("edit.toml"), edits.to_toml().as_bytes())
-            .map_err(|e| ApiError::internal(e.to_string()))?;
+        neuform_geometry::write_atomic(&dir.join("edit.toml"), edits.to_toml().as_bytes()).map_err(internal)?;
         written.push(format!("{dir_rel}/edit.toml"));
         if !spec.composition.swaps.is_empty() {
-            written.push(self.write_recipe(spec, &dir, &dir_rel)?);
+            self.write_recipe(spec, dir, &dir_rel)?;
+            written.push(format!("{dir_rel}/mix.toml"));
         }
         let (mut mesh, _) = output::extract(&comp.field(variant), comp.extent(), self.options.save_resolution);
         output::label_by_nearest(&mut mesh, &comp.cuboids);
         let stem = variant.name();
         for ext in ["glb", "obj"] {
-            neuform_geometry::io::write_mesh(&dir.join(format!("{stem}.{ext}")), &mesh)
-                .map_err(|e| ApiError::internal(e.to_string()))?;
+            neuform_geometry::io::write_mesh(&dir.join(format!("{stem}.{ext}")), &mesh).map_err(internal)?;
             written.push(format!("{dir_rel}/{stem}.{ext}"));
         }
+        folder.commit().map_err(internal)?;
         tracing::info!("saved {}", written.join(", "));
         Ok(written)
     }
 
     /// A recipe `neuform mix --recipe` reads, naming the cached overfitted files.
-    fn write_recipe(&self, spec: &SaveSpec, dir: &Path, dir_rel: &str) -> Result<String, ApiError> {
+    fn write_recipe(&self, spec: &SaveSpec, dir: &Path, dir_rel: &str) -> Result<(), ApiError> {
         let mut text = format!("# Made by NeuForm Studio. In the data folder, `neuform mix --recipe {dir_rel}/mix.toml --edit {dir_rel}/edit.toml --out DIR`\n# redoes the mix and the edits (whose part indices are the mixed shape's).\n");
         text += &format!("recipient = {:?}\n", self.shapes[&spec.composition.shape].overfit_path.display().to_string());
         for s in &spec.composition.swaps {
@@ -506,7 +513,7 @@ impl EngineState {
         }
         neuform_geometry::write_atomic(&dir.join("mix.toml"), text.as_bytes())
             .map_err(|e| ApiError::internal(e.to_string()))?;
-        Ok(format!("{dir_rel}/mix.toml"))
+        Ok(())
     }
 }
 

@@ -262,6 +262,41 @@ async fn every_endpoint_answers_and_bad_input_gets_a_4xx_with_a_message() {
         assert!(error_of(s, &b, 422).contains("name"), "{bad}");
     }
     assert!(!tmp.path().join("evil").exists());
+    // Saving again under a name replaces the save whole: another variant's
+    // meshes do not stay beside the new ones.
+    let mut other = save("longer-legs");
+    other["variant"] = json!("overfitted");
+    let (s, b) = post(&app, "/api/save", other).await;
+    assert_eq!(s, StatusCode::OK, "{}", String::from_utf8_lossy(&b));
+    let mut kept: Vec<String> = std::fs::read_dir(data.join("chair-000003/studio/longer-legs"))
+        .unwrap()
+        .flatten()
+        .map(|e| e.file_name().to_string_lossy().into_owned())
+        .collect();
+    kept.sort();
+    assert_eq!(kept, ["edit.toml", "mix.toml", "overfitted.glb", "overfitted.obj"]);
+    // A `studio` folder linked out of the data folder is not written through.
+    let outside = tmp.path().join("outside");
+    std::fs::create_dir_all(&outside).unwrap();
+    post(&app, "/api/procedural", json!({ "category": "chair", "seed": 23 })).await;
+    std::os::unix::fs::symlink(&outside, data.join("chair-000023/studio")).unwrap();
+    let mut linked = save("linked");
+    linked["composition"] = json!({ "shape": "chair-000023", "edits": [] });
+    let (s, b) = post(&app, "/api/save", linked).await;
+    assert!(error_of(s, &b, 403).contains("not a path inside the data folder"));
+    assert_eq!(std::fs::read_dir(&outside).unwrap().count(), 0, "nothing written outside");
+    // An edit that sends a part far away is refused before any grid is made
+    // (a move of 1e12 asked for 25 GB and aborted the server).
+    for far in [
+        json!({ "parts": [0], "translate": [1e12, 0.0, 0.0] }),
+        json!({ "parts": [0], "scale": [1000.0, 1000.0, 1000.0] }),
+    ] {
+        let (s, b) = post(&app, "/api/extract", extract("chair-000003", json!([far]), "neuform", 24)).await;
+        assert!(error_of(s, &b, 422).contains("would reach"), "{far}");
+    }
+    let many: Vec<Value> = (0..120).map(|_| json!({ "parts": [0], "scale": [1.2, 1.2, 1.2] })).collect();
+    let (s, b) = post(&app, "/api/extract", extract("chair-000003", json!(many), "neuform", 24)).await;
+    assert!(error_of(s, &b, 422).contains("would reach"));
 
     // A shape that breaks after it was listed: a clear 4xx, and the server goes on.
     post(&app, "/api/procedural", json!({ "category": "chair", "seed": 5 })).await;
@@ -419,6 +454,10 @@ async fn an_uploaded_mesh_imports_as_a_new_shape_and_bad_uploads_get_a_message()
     assert!(error_of(s, &b, 403).contains("loopback"));
     let (s, _) = with("GET", "/api/shapes", &[("host", "localhost:8080")], vec![]).await;
     assert_eq!(s, StatusCode::OK);
+    let plain = [("content-type", "text/plain")];
+    let body = serde_json::to_vec(&json!({ "category": "chair", "seed": 4 })).unwrap();
+    let (s, b) = with("POST", "/api/procedural", &plain, body).await;
+    assert!(error_of(s, &b, 415).contains("application/json"));
     let own = [("host", "127.0.0.1:8080"), ("origin", "http://127.0.0.1:8080")];
     let (s, b) = with("POST", "/api/import?file=own.obj&category=chair", &own, designer_obj()).await;
     assert_eq!(s, StatusCode::OK, "{}", String::from_utf8_lossy(&b));
