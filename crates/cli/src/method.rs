@@ -539,3 +539,47 @@ fn demo_report(
     let _ = writeln!(s, "| total | {total:.1} |");
     s
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use proptest::prelude::*;
+
+    const RECIPE: &str =
+        "recipient = \"a.safetensors\"\n\n[[swap]]\ndonor = \"b.safetensors\"\nparts = [\"chair_back\", 3]\n\
+                          replace = [\"chair_back\"]\nplacement = \"fit\"\n";
+
+    #[test]
+    fn the_recipe_seed_parses() {
+        let r: MixRecipe = toml::from_str(RECIPE).unwrap();
+        assert_eq!(r.swaps.len(), 1);
+    }
+
+    proptest! {
+        #![proptest_config(ProptestConfig {
+            cases: 1000,
+            failure_persistence: None,
+            rng_seed: proptest::test_runner::RngSeed::Fixed(20261215),
+            ..ProptestConfig::default()
+        })]
+
+        /// Mix recipes (`neuform mix --recipe`), cut, spliced and sprinkled
+        /// with bytes, parse to a recipe or an error, never a panic.
+        #[test]
+        fn mix_recipes_answer_any_text(
+            cut in 0usize..200,
+            insert in prop::collection::vec(any::<u8>(), 0..12),
+            at in 0usize..200,
+            dup in 0usize..200,
+        ) {
+            let mut b = RECIPE.as_bytes().to_vec();
+            let at = at % (b.len() + 1);
+            b.splice(at..at, insert);
+            let dup = dup % b.len();
+            let piece = b[dup..(dup + 24).min(b.len())].to_vec();
+            b.splice(dup..dup, piece);
+            b.truncate(b.len() - cut.min(b.len()));
+            let _ = toml::from_str::<MixRecipe>(&String::from_utf8_lossy(&b));
+        }
+    }
+}

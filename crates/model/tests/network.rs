@@ -221,3 +221,31 @@ fn train_steps(data: Vec<TrainShape>, config: &Config, out: &std::path::Path, st
     c.train.max_steps = steps;
     train::train(data, &c, out, train::Start::Fresh, |_| {}).unwrap()
 }
+
+#[test]
+fn the_shipped_models_load_and_a_damaged_copy_is_refused() {
+    // Weights scaled by 50 loaded without a word and gave an 8-triangle
+    // mesh; the shipped models' state.json names their files' hashes.
+    let models = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../../models");
+    assert!(checkpoint::load_model(&models.join("table"), Device::Cpu).is_ok());
+    let shipped = models.join("chair");
+    let general = checkpoint::load_model(&shipped, Device::Cpu).unwrap();
+    let tmp = tempfile::tempdir().unwrap();
+    for f in ["config.toml", "state.json"] {
+        std::fs::copy(shipped.join(f), tmp.path().join(f)).unwrap();
+    }
+    let scaled: Vec<(String, Tensor)> = Tensor::read_safetensors(shipped.join("model.safetensors"))
+        .unwrap()
+        .into_iter()
+        .map(|(n, t)| (n, t * 50.0))
+        .collect();
+    Tensor::write_safetensors(&scaled, tmp.path().join("model.safetensors")).unwrap();
+    let e = checkpoint::load_model(tmp.path(), Device::Cpu).err().unwrap();
+    assert!(e.contains("model.safetensors") && e.contains("is not the file state.json names"), "{e}");
+    // The same weights under another rho are another network: another hash,
+    // so overfitted files of the one are not taken for the other's.
+    let mut config = general.config.model.clone();
+    config.rho = 0.5;
+    assert_ne!(checkpoint::content_hash(&general.vs, &config), general.hash);
+    assert_eq!(checkpoint::content_hash(&general.vs, &general.config.model), general.hash);
+}
