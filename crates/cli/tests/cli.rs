@@ -409,6 +409,12 @@ fn overfit_edit_and_mix_with_a_tiny_model_and_refuse_bad_input() {
         "{plain:?} -> {edited:?}"
     );
 
+    // `neuform edit` of a.safetensors with the model, `file` and `out` in the test folder.
+    let edit_a = |file: &str, out: &str, extra: &[&str]| {
+        let (overfit, edit, model, out) = (t("a.safetensors"), t(file), t("model"), t(out));
+        let args = ["edit", "--overfit", &overfit, "--edit", &edit, "--model", &model, "--out", &out];
+        neuform(&[&args[..], extra].concat())
+    };
     // Bad input: a clear error before any work, and nothing written.
     for (edit, needle) in [
         ("[[edit]]\nparts = [\"wing\"]\ntranslate = [0.0, 0.1, 0.0]\n", "no part is named \"wing\""),
@@ -421,17 +427,7 @@ fn overfit_edit_and_mix_with_a_tiny_model_and_refuse_bad_input() {
         ("[[edit]]\nparts = [0]\nscale = [1000.0, 1000.0, 1000.0]\n", "at most 2.625 from it"),
     ] {
         std::fs::write(tmp.path().join("bad.toml"), edit).unwrap();
-        let (ok, log) = neuform(&[
-            "edit",
-            "--overfit",
-            &t("a.safetensors"),
-            "--edit",
-            &t("bad.toml"),
-            "--model",
-            &t("model"),
-            "--out",
-            &t("bad-out"),
-        ]);
+        let (ok, log) = edit_a("bad.toml", "bad-out", &[]);
         assert!(!ok && log.contains(needle), "{edit}: {log}");
         assert!(!tmp.path().join("bad-out").exists(), "{edit}: output written despite the error");
     }
@@ -493,19 +489,7 @@ fn overfit_edit_and_mix_with_a_tiny_model_and_refuse_bad_input() {
     // Editing into an existing result folder replaces it whole: nothing of the
     // old result (here a file it never had) is left beside the new one.
     std::fs::write(tmp.path().join("edit/stale.txt"), "from before").unwrap();
-    let (ok, log) = neuform(&[
-        "edit",
-        "--overfit",
-        &t("a.safetensors"),
-        "--edit",
-        &t("edit.toml"),
-        "--model",
-        &t("model"),
-        "--out",
-        &t("edit"),
-        "--resolution",
-        "24",
-    ]);
+    let (ok, log) = edit_a("edit.toml", "edit", &["--resolution", "24"]);
     assert!(ok, "{log}");
     assert!(tmp.path().join("edit/neuform.glb").exists() && !tmp.path().join("edit/stale.txt").exists());
     let leftovers: Vec<_> = std::fs::read_dir(tmp.path())
