@@ -170,7 +170,20 @@ fn write_result(
     extra: &[(&str, Vec<u8>)],
 ) -> Result<(ResultReport, TriMesh)> {
     let folder = FolderWriter::new(out)?;
-    let dir = folder.path();
+    // Errors name the folder asked for, not its temporary sibling.
+    let written = fill_result(c, mode, resolution, folder.path(), extra)
+        .with_context(|| format!("writing the result folder {}", out.display()))?;
+    folder.commit()?;
+    Ok(written)
+}
+
+fn fill_result(
+    c: &Composition,
+    mode: BlendMode,
+    resolution: usize,
+    dir: &Path,
+    extra: &[(&str, Vec<u8>)],
+) -> Result<(ResultReport, TriMesh)> {
     let variants = [Variant::Generalizable, Variant::NeuForm(mode), Variant::Overfitted];
     let mut meshes = Vec::new();
     let mut report = ResultReport {
@@ -219,7 +232,6 @@ fn write_result(
     for (name, bytes) in extra {
         neuform_geometry::write_atomic(&dir.join(name), bytes)?;
     }
-    folder.commit()?;
     let neuform = meshes.swap_remove(1);
     Ok((report, neuform))
 }

@@ -492,6 +492,37 @@ fn overfit_edit_and_mix_with_a_tiny_model_and_refuse_bad_input() {
     let (ok, log) = edit_a("edit.toml", "edit", &["--resolution", "24"]);
     assert!(ok, "{log}");
     assert!(tmp.path().join("edit/neuform.glb").exists() && !tmp.path().join("edit/stale.txt").exists());
+    // A full disk (here: files may not grow past 16 KiB, and the signal
+    // that would kill the process ignored, so writes fail as on a full disk):
+    // an error naming the path, and the old result as it was.
+    let before: Vec<(std::ffi::OsString, Vec<u8>)> = std::fs::read_dir(tmp.path().join("edit"))
+        .unwrap()
+        .flatten()
+        .map(|e| (e.file_name(), std::fs::read(e.path()).unwrap()))
+        .collect();
+    let args = [
+        "edit",
+        "--overfit",
+        &t("a.safetensors"),
+        "--edit",
+        &t("edit.toml"),
+        "--model",
+        &t("model"),
+        "--out",
+        &t("edit"),
+        "--resolution",
+        "24",
+    ]
+    .join(" ");
+    let out = Command::new("bash")
+        .args(["-c", &format!("trap '' XFSZ; ulimit -f 16; exec \"$0\" {args}"), env!("CARGO_BIN_EXE_neuform")])
+        .output()
+        .unwrap();
+    let log = String::from_utf8_lossy(&out.stderr);
+    assert!(!out.status.success() && log.contains(&t("edit")) && log.contains("too large"), "{log}");
+    for (name, bytes) in &before {
+        assert_eq!(&std::fs::read(tmp.path().join("edit").join(name)).unwrap(), bytes, "{name:?} changed");
+    }
     let leftovers: Vec<_> = std::fs::read_dir(tmp.path())
         .unwrap()
         .flatten()

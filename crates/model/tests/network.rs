@@ -242,6 +242,14 @@ fn the_shipped_models_load_and_a_damaged_copy_is_refused() {
     Tensor::write_safetensors(&scaled, tmp.path().join("model.safetensors")).unwrap();
     let e = checkpoint::load_model(tmp.path(), Device::Cpu).err().unwrap();
     assert!(e.contains("model.safetensors") && e.contains("is not the file state.json names"), "{e}");
+    // Its own weights under an edited config (another rho loaded the same
+    // tensors and reconstructed garbage) are refused too.
+    std::fs::copy(shipped.join("model.safetensors"), tmp.path().join("model.safetensors")).unwrap();
+    let text = std::fs::read_to_string(shipped.join("config.toml")).unwrap();
+    assert!(text.contains("rho = 0.35"), "{text}");
+    std::fs::write(tmp.path().join("config.toml"), text.replace("rho = 0.35", "rho = 0.5")).unwrap();
+    let e = checkpoint::load_model(tmp.path(), Device::Cpu).err().unwrap();
+    assert!(e.contains("config.toml") && e.contains("is not the file state.json names"), "{e}");
     // The same weights under another rho are another network: another hash,
     // so overfitted files of the one are not taken for the other's.
     let mut config = general.config.model.clone();
