@@ -187,28 +187,17 @@ impl Structure {
             lost_part_cases: scores.iter().filter(|(_, v)| v.lost_parts > 0).count(),
             lost_parts: scores.iter().map(|(_, v)| v.lost_parts).sum(),
             parts: scores.iter().map(|(_, v)| v.coverage.iter().filter(|c| c.is_finite()).count()).sum(),
-            mean_coverage: {
-                let all: Vec<f64> =
-                    scores.iter().flat_map(|(_, v)| v.coverage.iter().copied().filter(|c| c.is_finite())).collect();
-                if all.is_empty() {
-                    f64::NAN
-                } else {
-                    all.iter().sum::<f64>() / all.len() as f64
-                }
-            },
+            mean_coverage: neuform_method::evaluate::finite_mean(
+                scores.iter().flat_map(|(_, v)| v.coverage.iter().copied()),
+            ),
         }
     }
 }
 
 /// The parts a variant lost (coverage below half), as `index name (coverage)`, or `-`.
 fn lost_names(c: &CaseScores, v: &VariantScores) -> String {
-    let lost: Vec<String> = v
-        .coverage
-        .iter()
-        .enumerate()
-        .filter(|(_, &x)| x < neuform_method::evaluate::LOST_PART_COVERAGE)
-        .map(|(i, x)| format!("{i} {} ({x:.2})", c.part_names.get(i).map_or("?", String::as_str)))
-        .collect();
+    let lost: Vec<String> =
+        v.lost().map(|(i, x)| format!("{i} {} ({x:.2})", c.part_names.get(i).map_or("?", String::as_str))).collect();
     if lost.is_empty() {
         "-".into()
     } else {

@@ -333,21 +333,18 @@ fn overfit_edit_and_mix_with_a_tiny_model_and_refuse_bad_input() {
         "[[edit]]\nparts = [\"leg\"]\nscale = [1.0, 1.3, 1.0]\npivot = \"top\"\n",
     )
     .unwrap();
-    let (ok, log) = neuform(&[
-        "edit",
-        "--overfit",
-        &t("a.safetensors"),
-        "--edit",
-        &t("edit.toml"),
-        "--model",
-        &t("model"),
-        "--out",
-        &t("edit"),
-        "--resolution",
-        "32",
-        "--shape",
-        &t("prepared/chair-000003"),
-    ]);
+    // `neuform edit` of a.safetensors with the model, `file` and `out` in the test folder.
+    let edit_args = |file: &str, out: &str, extra: &[&str]| -> Vec<String> {
+        let args =
+            ["edit", "--overfit", &t("a.safetensors"), "--edit", &t(file), "--model", &t("model"), "--out", &t(out)]
+                .map(String::from);
+        args.into_iter().chain(extra.iter().map(|s| s.to_string())).collect()
+    };
+    let edit_a = |file: &str, out: &str, extra: &[&str]| {
+        let args = edit_args(file, out, extra);
+        neuform(&args.iter().map(String::as_str).collect::<Vec<_>>())
+    };
+    let (ok, log) = edit_a("edit.toml", "edit", &["--resolution", "32", "--shape", &t("prepared/chair-000003")]);
     assert!(ok, "{log}");
     for f in [
         "neuform.obj",
@@ -409,12 +406,6 @@ fn overfit_edit_and_mix_with_a_tiny_model_and_refuse_bad_input() {
         "{plain:?} -> {edited:?}"
     );
 
-    // `neuform edit` of a.safetensors with the model, `file` and `out` in the test folder.
-    let edit_a = |file: &str, out: &str, extra: &[&str]| {
-        let (overfit, edit, model, out) = (t("a.safetensors"), t(file), t("model"), t(out));
-        let args = ["edit", "--overfit", &overfit, "--edit", &edit, "--model", &model, "--out", &out];
-        neuform(&[&args[..], extra].concat())
-    };
     // Bad input: a clear error before any work, and nothing written.
     for (edit, needle) in [
         ("[[edit]]\nparts = [\"wing\"]\ntranslate = [0.0, 0.1, 0.0]\n", "no part is named \"wing\""),
@@ -500,20 +491,7 @@ fn overfit_edit_and_mix_with_a_tiny_model_and_refuse_bad_input() {
         .flatten()
         .map(|e| (e.file_name(), std::fs::read(e.path()).unwrap()))
         .collect();
-    let args = [
-        "edit",
-        "--overfit",
-        &t("a.safetensors"),
-        "--edit",
-        &t("edit.toml"),
-        "--model",
-        &t("model"),
-        "--out",
-        &t("edit"),
-        "--resolution",
-        "24",
-    ]
-    .join(" ");
+    let args = edit_args("edit.toml", "edit", &["--resolution", "24"]).join(" ");
     let out = Command::new("bash")
         .args(["-c", &format!("trap '' XFSZ; ulimit -f 16; exec \"$0\" {args}"), env!("CARGO_BIN_EXE_neuform")])
         .output()

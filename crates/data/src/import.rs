@@ -16,7 +16,7 @@ use crate::partnet::{read_shape, write_shape, Meta, PartToWrite};
 use crate::procedural::structure::Role;
 use crate::DataError;
 use glam::{DMat3, DVec3};
-use neuform_geometry::io::{read_parts, NamedPart};
+use neuform_geometry::io::{read_parts, NamedPart, PART_EXTENSIONS};
 use neuform_geometry::mesh::TriMesh;
 use serde::Serialize;
 use std::path::{Path, PathBuf};
@@ -251,14 +251,15 @@ fn source_parts(path: &Path) -> Result<Vec<NamedPart>, DataError> {
             p.is_file()
                 && p.extension()
                     .and_then(|e| e.to_str())
-                    .is_some_and(|e| ["obj", "ply", "stl", "glb", "gltf"].contains(&e.to_ascii_lowercase().as_str()))
+                    .is_some_and(|e| PART_EXTENSIONS.contains(&e.to_ascii_lowercase().as_str()))
         })
         .collect();
     files.sort();
     if files.is_empty() {
         return Err(DataError::Other(format!(
-            "{}: a folder with no mesh files (obj, ply, stl, glb, gltf)",
-            path.display()
+            "{}: a folder with no mesh files ({})",
+            path.display(),
+            PART_EXTENSIONS.join(", ")
         )));
     }
     let mut parts = Vec::new();

@@ -1243,7 +1243,7 @@ mod shared_chairs {
 /// operation: a third attachment that re-orients and scales (`orient`),
 /// aligned growth and squeeze (`aligned`), reflected and translated
 /// sub-programs (`nested`). The authors' executor's output on them is in
-/// `tests/shapeassembly/reference.json`, keyed `<name>.txt`.
+/// `tests/shapeassembly/reference.json`, keyed by these names.
 #[cfg(test)]
 pub(crate) mod hand_written {
     pub(crate) const ORIENT: &str = "Assembly Program_0 {
@@ -1315,9 +1315,9 @@ Assembly Program_3 {
     /// The program of a `reference.json` key.
     pub(crate) fn program(file: &str) -> Option<&'static str> {
         match file {
-            "orient.txt" => Some(ORIENT),
-            "aligned.txt" => Some(ALIGNED),
-            "nested.txt" => Some(NESTED),
+            "orient" => Some(ORIENT),
+            "aligned" => Some(ALIGNED),
+            "nested" => Some(NESTED),
             _ => None,
         }
     }

@@ -126,6 +126,9 @@ fn split_by_label(mesh: &TriMesh) -> Vec<NamedPart> {
         .collect()
 }
 
+/// The extensions [`read_parts`] reads.
+pub const PART_EXTENSIONS: [&str; 5] = ["obj", "ply", "stl", "glb", "gltf"];
+
 /// Reads a mesh file as the parts its author made (see [`NamedPart`]):
 /// OBJ, GLB, glTF (`.gltf`, its buffers embedded or in files beside it),
 /// PLY or STL. Every part is validated (indices, finite coordinates),

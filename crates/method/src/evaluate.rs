@@ -49,15 +49,19 @@ impl Regions {
 
     /// The mean over cases, each region over the cases where it is defined.
     pub fn mean(items: &[Regions]) -> Regions {
-        let m = |f: fn(&Regions) -> f64| {
-            let v: Vec<f64> = items.iter().map(f).filter(|x| x.is_finite()).collect();
-            if v.is_empty() {
-                f64::NAN
-            } else {
-                v.iter().sum::<f64>() / v.len() as f64
-            }
-        };
+        let m = |f: fn(&Regions) -> f64| finite_mean(items.iter().map(f));
         Regions { joint: m(|r| r.joint), non_joint: m(|r| r.non_joint), all: m(|r| r.all) }
+    }
+}
+
+/// The mean of the finite values (NaN where there are none): figures of
+/// regions without points are left out ([`undefined_rows`] names them).
+pub fn finite_mean(values: impl IntoIterator<Item = f64>) -> f64 {
+    let (sum, n) = values.into_iter().filter(|x| x.is_finite()).fold((0.0, 0usize), |(s, n), x| (s + x, n + 1));
+    if n == 0 {
+        f64::NAN
+    } else {
+        sum / n as f64
     }
 }
 
@@ -94,6 +98,11 @@ pub struct VariantScores {
 }
 
 impl VariantScores {
+    /// The parts covered less than [`LOST_PART_COVERAGE`], with their coverage.
+    pub fn lost(&self) -> impl Iterator<Item = (usize, f64)> + '_ {
+        self.coverage.iter().copied().enumerate().filter(|&(_, c)| c < LOST_PART_COVERAGE)
+    }
+
     /// The largest shortfall or overshoot over every edited part and axis
     /// (0 when nothing was edited).
     pub fn worst_reach(&self) -> f64 {
@@ -618,8 +627,7 @@ pub fn score(
             comp.cuboids.len(),
             within,
         );
-        let lost_parts = coverage.iter().filter(|&&c| c < LOST_PART_COVERAGE).count();
-        out.push(VariantScores {
+        let mut scores = VariantScores {
             variant: v.name().into(),
             iou,
             chamfer_x100,
@@ -628,10 +636,12 @@ pub fn score(
             pieces: mesh.pieces(PIECE_MIN_AREA_SHARE),
             reach,
             coverage,
-            lost_parts,
+            lost_parts: 0,
             triangles: mesh.faces.len(),
             seconds: start.elapsed().as_secs_f64(),
-        });
+        };
+        scores.lost_parts = scores.lost().count();
+        out.push(scores);
     }
     Ok(out)
 }

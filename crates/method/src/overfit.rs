@@ -195,11 +195,11 @@ fn frozen_latents(general: &LoadedModel, target: &OverfitTarget) -> (Tensor, Ten
     })
 }
 
-/// Overfits copies of `general`'s f^x and f^o to `target`. `on_step` sees
-/// (step, loss) after each step.
 /// Fewer inside points than this outside the joints and overfitting is refused.
 pub const MIN_INSIDE_POINTS: i64 = 100;
 
+/// Overfits copies of `general`'s f^x and f^o to `target`. `on_step` sees
+/// (step, loss) after each step.
 pub fn overfit(
     general: &LoadedModel,
     target: &OverfitTarget,

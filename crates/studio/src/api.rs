@@ -299,16 +299,21 @@ struct ProceduralSpec {
     seed: u64,
 }
 
-/// Makes (or finds) the procedural shape `<category>-<seed>` in the data folder.
-async fn procedural(State(s): Shared, body: Bytes) -> Result<Json<serde_json::Value>, ApiError> {
-    let spec: ProceduralSpec = parse(&body)?;
-    if !s.config.categories.contains(&spec.category) {
+/// One of the categories the page offers (procedural shapes, imports).
+fn check_category(s: &AppState, category: &str) -> Result<(), ApiError> {
+    if !s.config.categories.iter().any(|c| c == category) {
         return Err(ApiError::unprocessable(format!(
-            "unknown category {:?}: expected one of {}",
-            spec.category,
+            "unknown category {category:?}: expected one of {}",
             s.config.categories.join(", ")
         )));
     }
+    Ok(())
+}
+
+/// Makes (or finds) the procedural shape `<category>-<seed>` in the data folder.
+async fn procedural(State(s): Shared, body: Bytes) -> Result<Json<serde_json::Value>, ApiError> {
+    let spec: ProceduralSpec = parse(&body)?;
+    check_category(&s, &spec.category)?;
     if spec.seed > 1_000_000_000 {
         return Err(ApiError::unprocessable(format!("seed {} is too large (at most 1000000000)", spec.seed)));
     }
@@ -353,13 +358,7 @@ async fn import(
             IMPORT_FORMATS.join(", ")
         )));
     }
-    if !s.config.categories.contains(&q.category) {
-        return Err(ApiError::unprocessable(format!(
-            "unknown category {:?}: expected one of {}",
-            q.category,
-            s.config.categories.join(", ")
-        )));
-    }
+    check_category(&s, &q.category)?;
     let limit = s.config.import_limit_mib.saturating_mul(1 << 20);
     let bytes = axum::body::to_bytes(body, limit).await.map_err(|_| ApiError {
         status: StatusCode::PAYLOAD_TOO_LARGE,
