@@ -290,7 +290,7 @@ fn model(precisions: &[Precision]) -> Result<serde_json::Value> {
 struct BlendCase {
     dir: PathBuf,
     prepared: neuform_data::prepare::PreparedShape,
-    general: neuform_model::checkpoint::LoadedModel,
+    generalizable: neuform_model::checkpoint::LoadedModel,
     overfitted: neuform_method::overfit::Overfitted,
     overfit_seconds: f64,
     query_points: usize,
@@ -305,21 +305,22 @@ impl BlendCase {
             &neuform_data::partnet::read_shape(&shape_dir)?,
             &PrepareOptions::default(),
         )?;
-        let general = neuform_model::checkpoint::load_model(&crate::model::shipped_model("chair"), tch::Device::Cpu)
-            .map_err(anyhow::Error::msg)?;
+        let generalizable =
+            neuform_model::checkpoint::load_model(&crate::model::shipped_model("chair"), tch::Device::Cpu)
+                .map_err(anyhow::Error::msg)?;
         let options = OverfitOptions { steps, ..Default::default() };
         let t = Instant::now();
         let overfitted =
-            overfit(&general, &OverfitTarget::from_prepared(&prepared, tch::Device::Cpu), &options, |_, _| {})
+            overfit(&generalizable, &OverfitTarget::from_prepared(&prepared, tch::Device::Cpu), &options, |_, _| {})
                 .map_err(anyhow::Error::msg)?;
         let overfit_seconds = t.elapsed().as_secs_f64();
-        Ok(Self { dir, prepared, general, overfitted, overfit_seconds, query_points: options.query_points })
+        Ok(Self { dir, prepared, generalizable, overfitted, overfit_seconds, query_points: options.query_points })
     }
 
     fn edited(&self) -> Result<neuform_method::compose::Composition<'_>> {
         let edits: neuform_method::EditFile = toml::from_str(crate::method::DEMO_EDIT)?;
         let (c, _) = neuform_method::compose::Composition::edit(
-            &self.general,
+            &self.generalizable,
             &self.overfitted,
             &edits,
             neuform_method::Policy::All,

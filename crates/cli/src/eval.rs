@@ -208,17 +208,15 @@ fn lost_names(c: &CaseScores, v: &VariantScores) -> String {
 /// Loads the overfitted file at `path` when it was made with this model,
 /// these options and this part set; otherwise overfits `target` and saves it.
 fn cached_overfit(
-    general: &LoadedModel,
+    generalizable: &LoadedModel,
     prepared: &PreparedShape,
     options: &OverfitOptions,
     path: &Path,
 ) -> Result<Overfitted> {
-    if let Ok(o) = Overfitted::load(path, general) {
-        if o.record.options == *options && o.check_shape(&prepared.id, &prepared.cuboids).is_ok() {
-            return Ok(o);
-        }
+    if let Some(o) = Overfitted::load_matching(path, generalizable, prepared, options) {
+        return Ok(o);
     }
-    let o = overfit_with_progress(general, prepared, options)?;
+    let o = overfit_with_progress(generalizable, prepared, options)?;
     o.save(path).map_err(anyhow::Error::msg)?;
     Ok(o)
 }
@@ -259,7 +257,7 @@ fn run_protocol(a: &EvalArgs, protocol: Protocol) -> Result<()> {
     let dirs = shape_dirs(&a.data, a.count)?;
     let first = neuform_data::partnet::read_shape(&dirs[0])?;
     let category = first.category.clone();
-    let general = model_for(&a.model, &category, a.cuda)?;
+    let generalizable = model_for(&a.model, &category, a.cuda)?;
     let overfit_options = OverfitOptions { steps: a.steps, ..Default::default() };
     if !(a.sample_fraction > 0.0 && a.sample_fraction <= 1.0) {
         bail!("--sample-fraction {} must lie in (0, 1]", a.sample_fraction);
@@ -310,7 +308,7 @@ fn run_protocol(a: &EvalArgs, protocol: Protocol) -> Result<()> {
     let next = std::sync::atomic::AtomicUsize::new(0);
     let results: Vec<std::sync::Mutex<Option<Result<Option<ShapeResult>>>>> =
         dirs.iter().map(|_| Default::default()).collect();
-    let (model_dir, device) = (general.dir.clone(), general.vs.device());
+    let (model_dir, device) = (generalizable.dir.clone(), generalizable.vs.device());
     // Precision is per thread (`neuform --precision`): the workers take the caller's.
     let precision = neuform_model::precision::current();
     std::thread::scope(|scope| -> Result<()> {
@@ -319,14 +317,14 @@ fn run_protocol(a: &EvalArgs, protocol: Protocol) -> Result<()> {
                 let (ctx, next, results, bar, dirs, model_dir) = (&ctx, &next, &results, &bar, &dirs, &model_dir);
                 scope.spawn(move || -> Result<()> {
                     neuform_model::precision::set(precision);
-                    let general =
+                    let generalizable =
                         neuform_model::checkpoint::load_model(model_dir, device).map_err(anyhow::Error::msg)?;
                     loop {
                         let k = next.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
                         if k >= dirs.len() {
                             return Ok(());
                         }
-                        *results[k].lock().unwrap() = Some(eval_shape(ctx, &general, k, &dirs[k]));
+                        *results[k].lock().unwrap() = Some(eval_shape(ctx, &generalizable, k, &dirs[k]));
                         bar.inc(1);
                     }
                 })
@@ -380,8 +378,8 @@ fn run_protocol(a: &EvalArgs, protocol: Protocol) -> Result<()> {
         .collect();
     let report = Report {
         protocol: protocol.title().into(),
-        model: general.dir.display().to_string(),
-        model_hash: general.hash.clone(),
+        model: generalizable.dir.display().to_string(),
+        model_hash: generalizable.hash.clone(),
         category,
         overfit: overfit_options,
         options,
@@ -428,7 +426,7 @@ struct ShapeResult {
 }
 
 /// Overfits (or loads) and scores the `k`-th shape; `None` when it is skipped.
-fn eval_shape(ctx: &ShapeContext, general: &LoadedModel, k: usize, dir: &Path) -> Result<Option<ShapeResult>> {
+fn eval_shape(ctx: &ShapeContext, generalizable: &LoadedModel, k: usize, dir: &Path) -> Result<Option<ShapeResult>> {
     let ShapeContext { a, protocol, category, overfit_options, options, variants, .. } = *ctx;
     let mut seconds;
     let shape = neuform_data::partnet::read_shape(dir)?;
@@ -436,13 +434,13 @@ fn eval_shape(ctx: &ShapeContext, general: &LoadedModel, k: usize, dir: &Path) -
         bail!("{}: a {} among {}s; one category per run", dir.display(), shape.category, category);
     }
     let prepared = neuform_data::prepare::prepare_shape(&shape, &Default::default())?;
-    if prepared.cuboids.len() > general.config.model.max_parts {
+    if prepared.cuboids.len() > generalizable.config.model.max_parts {
         bars().suspend(|| {
             tracing::warn!(
                 "{}: {} parts, more than the model's {}; skipped",
                 prepared.id,
                 prepared.cuboids.len(),
-                general.config.model.max_parts
+                generalizable.config.model.max_parts
             )
         });
         return Ok(None);
@@ -451,11 +449,13 @@ fn eval_shape(ctx: &ShapeContext, general: &LoadedModel, k: usize, dir: &Path) -
     let mut scored: Vec<CaseScores> = Vec::new();
     match protocol {
         Protocol::Reconstruct => {
-            let o = cached_overfit(general, &prepared, overfit_options, &overfit_path(""))?;
+            let o = cached_overfit(generalizable, &prepared, overfit_options, &overfit_path(""))?;
             seconds = o.record.seconds;
-            scored.push(score_reconstruction(general, &o, &prepared, variants, options).map_err(anyhow::Error::msg)?);
+            scored.push(
+                score_reconstruction(generalizable, &o, &prepared, variants, options).map_err(anyhow::Error::msg)?,
+            );
             picture(
-                general,
+                generalizable,
                 &o,
                 None,
                 Some(prepared.surface.clone()),
@@ -472,19 +472,20 @@ fn eval_shape(ctx: &ShapeContext, general: &LoadedModel, k: usize, dir: &Path) -
                 no_edit_applies(&prepared, category);
                 return Ok(None);
             }
-            let o = cached_overfit(general, &prepared, overfit_options, &overfit_path(""))?;
+            let o = cached_overfit(generalizable, &prepared, overfit_options, &overfit_path(""))?;
             seconds = o.record.seconds;
             for (j, (label, edit)) in edits.iter().enumerate() {
                 scored.push(
-                    score_edit(general, &o, &prepared, &procedural, label, edit, variants, options)
+                    score_edit(generalizable, &o, &prepared, &procedural, label, edit, variants, options)
                         .map_err(anyhow::Error::msg)?,
                 );
                 if protocol == Protocol::Ablate {
-                    scored.extend(ablations(general, &o, &prepared, &procedural, label, edit, options)?);
+                    scored.extend(ablations(generalizable, &o, &prepared, &procedural, label, edit, options)?);
                 }
-                let (_, edited) = Composition::edit(general, &o, edit, Policy::All).map_err(anyhow::Error::msg)?;
+                let (_, edited) =
+                    Composition::edit(generalizable, &o, edit, Policy::All).map_err(anyhow::Error::msg)?;
                 picture(
-                    general,
+                    generalizable,
                     &o,
                     Some(edit),
                     Some(truth_mesh(&procedural, &prepared, &edited.maps, a.truth_resolution)),
@@ -504,23 +505,15 @@ fn eval_shape(ctx: &ShapeContext, general: &LoadedModel, k: usize, dir: &Path) -
                 let edited = edit.apply(&prepared.cuboids, &prepared.part_names)?;
                 let target_shape = edited_target(&prepared, &edited);
                 let suffix = if edits.len() == 1 { "-edited".to_string() } else { format!("-edited-{j}") };
-                let o = cached_overfit(general, &target_shape, overfit_options, &overfit_path(&suffix))?;
+                let o = cached_overfit(generalizable, &target_shape, overfit_options, &overfit_path(&suffix))?;
                 seconds += o.record.seconds;
                 scored.push(
-                    score_undo(general, &o, &prepared, &edited, &format!("undo {label}"), variants, options)
+                    score_undo(generalizable, &o, &prepared, &edited, &format!("undo {label}"), variants, options)
                         .map_err(anyhow::Error::msg)?,
                 );
-                let n = prepared.cuboids.len();
-                let comp = Composition::new(
-                    general,
-                    vec![&o],
-                    (0..n).map(|j| (0, j)).collect(),
-                    prepared.cuboids.clone(),
-                    (0..n).map(Some).collect(),
-                    edited.changed.clone(),
-                    Policy::All,
-                )
-                .map_err(anyhow::Error::msg)?;
+                // The edited shape's overfitted network, its parts back where they were.
+                let comp = Composition::placed(generalizable, &o, &prepared.cuboids, &edited.changed, Policy::All)
+                    .map_err(anyhow::Error::msg)?;
                 sheet_of(
                     &comp,
                     Some(prepared.surface.clone()),
@@ -564,7 +557,7 @@ fn picture_name(id: &str, k: usize, of: usize) -> String {
 /// trained with; only lambda's radius changes).
 #[allow(clippy::too_many_arguments)]
 fn ablations(
-    general: &LoadedModel,
+    generalizable: &LoadedModel,
     o: &Overfitted,
     prepared: &PreparedShape,
     procedural: &ProceduralShape,
@@ -574,7 +567,7 @@ fn ablations(
 ) -> Result<Vec<CaseScores>> {
     let mut out = Vec::new();
     // Regions are split by the standard field (policy all, the model's rho) for every row.
-    let (standard, edited) = Composition::edit(general, o, edit, Policy::All).map_err(anyhow::Error::msg)?;
+    let (standard, edited) = Composition::edit(generalizable, o, edit, Policy::All).map_err(anyhow::Error::msg)?;
     let truth_shape = neuform_method::evaluate::edited_truth(procedural, prepared, &edited.maps);
     let rows: [(&str, Policy, Option<f64>); 3] = [
         ("neuform (policy changed)", Policy::Changed, None),
@@ -582,7 +575,7 @@ fn ablations(
         ("neuform (blending rho 0.5)", Policy::All, Some(0.5)),
     ];
     for (name, policy, rho) in rows {
-        let (mut comp, _) = Composition::edit(general, o, edit, policy).map_err(anyhow::Error::msg)?;
+        let (mut comp, _) = Composition::edit(generalizable, o, edit, policy).map_err(anyhow::Error::msg)?;
         if let Some(r) = rho {
             comp.field.rho = r;
         }
@@ -611,7 +604,7 @@ fn ablations(
             changed_parts: Vec::new(),
             joint_fraction: f64::NAN,
             truth_pieces: truth.surface.pieces(neuform_method::evaluate::PIECE_MIN_AREA_SHARE),
-            part_names: comp.names.clone(),
+            part_names: comp.names(),
             variants: scores,
         });
     }
@@ -620,7 +613,7 @@ fn ablations(
 
 /// A case's picture: truth, generalizable, NeuForm, overfitted (meshes at 96^3).
 fn picture(
-    general: &LoadedModel,
+    generalizable: &LoadedModel,
     o: &Overfitted,
     edit: Option<&neuform_method::EditFile>,
     truth: Option<TriMesh>,
@@ -628,8 +621,8 @@ fn picture(
     path: &Path,
 ) -> Result<()> {
     let comp = match edit {
-        Some(e) => Composition::edit(general, o, e, Policy::All).map_err(anyhow::Error::msg)?.0,
-        None => Composition::unedited(general, o, Policy::All).map_err(anyhow::Error::msg)?,
+        Some(e) => Composition::edit(generalizable, o, e, Policy::All).map_err(anyhow::Error::msg)?.0,
+        None => Composition::unedited(generalizable, o, Policy::All).map_err(anyhow::Error::msg)?,
     };
     sheet_of(&comp, truth, resolution, path)
 }
@@ -637,16 +630,16 @@ fn picture(
 fn sheet_of(comp: &Composition, truth: Option<TriMesh>, resolution: usize, path: &Path) -> Result<()> {
     let mut meshes: Vec<TriMesh> = Vec::new();
     if let Some(mut t) = truth {
-        output::label_by_nearest(&mut t, &comp.cuboids);
+        output::label_by_nearest(&mut t, &comp.cuboids());
         meshes.push(t);
     }
     for v in [Variant::Generalizable, Variant::NeuForm(BlendMode::Parameters), Variant::Overfitted] {
         let (mut m, _) = output::extract(&comp.field(v), comp.extent(), resolution.min(96));
-        output::label_by_nearest(&mut m, &comp.cuboids);
+        output::label_by_nearest(&mut m, &comp.cuboids());
         meshes.push(m);
     }
     let refs: Vec<&TriMesh> = meshes.iter().collect();
-    write_png(path, &output::comparison_sheet(&refs, &comp.cuboids, 256))?;
+    write_png(path, &output::comparison_sheet(&refs, &comp.cuboids(), 256))?;
     Ok(())
 }
 

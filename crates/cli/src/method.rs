@@ -7,7 +7,7 @@ use clap::Args;
 use neuform_data::prepare::PreparedShape;
 use neuform_geometry::render::write_png;
 use neuform_geometry::{FolderWriter, TriMesh};
-use neuform_method::compose::{Composition, Placement, Swap, Variant};
+use neuform_method::compose::{Composition, CompositionSpec, Placement, SwapSpec, Variant};
 use neuform_method::edit::{EditFile, PartRef};
 use neuform_method::output;
 use neuform_method::overfit::{overfit, read_record, OverfitOptions, OverfitTarget, Overfitted};
@@ -47,13 +47,13 @@ pub fn model_for(model: &Option<PathBuf>, category: &str, cuda: bool) -> Result<
 
 /// Overfits with a progress bar; returns the result and its seconds.
 pub fn overfit_with_progress(
-    general: &LoadedModel,
+    generalizable: &LoadedModel,
     shape: &PreparedShape,
     options: &OverfitOptions,
 ) -> Result<Overfitted> {
-    let target = OverfitTarget::from_prepared(shape, general.vs.device());
+    let target = OverfitTarget::from_prepared(shape, generalizable.vs.device());
     let bar = progress(options.steps as u64, &format!("overfit {}", shape.id));
-    let result = overfit(general, &target, options, |_, loss| {
+    let result = overfit(generalizable, &target, options, |_, loss| {
         bar.inc(1);
         bar.set_message(format!("overfit {} loss {loss:.4}", shape.id));
     })
@@ -75,9 +75,9 @@ pub fn overfit_with_progress(
 
 pub fn run_overfit(a: OverfitArgs) -> Result<()> {
     let shape = neuform_data::prepare::load(&a.shape)?;
-    let general = model_for(&a.model, &shape.category, a.cuda)?;
+    let generalizable = model_for(&a.model, &shape.category, a.cuda)?;
     let options = OverfitOptions { steps: a.steps, learning_rate: a.learning_rate, ..Default::default() };
-    let result = overfit_with_progress(&general, &shape, &options)?;
+    let result = overfit_with_progress(&generalizable, &shape, &options)?;
     if let Some(parent) = a.out.parent() {
         std::fs::create_dir_all(parent)?;
     }
@@ -96,11 +96,11 @@ pub struct ResultArgs {
     #[arg(long)]
     out: PathBuf,
     /// Blending-field policy: all (the generalizable network at every joint) or changed (only near changed parts).
-    #[arg(long, default_value = "all")]
-    policy: String,
+    #[arg(long, value_enum, default_value_t = Policy::All)]
+    policy: Policy,
     /// What is blended: parameters (NeuForm), query-only, occupancy-only, or occupancy (direct blending of the two fields).
-    #[arg(long, default_value = "parameters")]
-    mode: String,
+    #[arg(long, value_enum, default_value_t = BlendMode::Parameters)]
+    mode: BlendMode,
     /// Marching-cubes resolution.
     #[arg(long, default_value_t = 128)]
     resolution: usize,
@@ -110,15 +110,10 @@ pub struct ResultArgs {
 
 impl ResultArgs {
     fn parsed(&self) -> Result<(Policy, BlendMode)> {
-        let policy = Policy::parse(&self.policy)
-            .ok_or_else(|| anyhow!("unknown --policy {:?}: expected all or changed", self.policy))?;
-        let mode = BlendMode::parse(&self.mode).ok_or_else(|| {
-            anyhow!("unknown --mode {:?}: expected parameters, query-only, occupancy-only or occupancy", self.mode)
-        })?;
         if self.resolution < 16 || self.resolution > 1024 {
             bail!("--resolution {} must lie between 16 and 1024", self.resolution);
         }
-        Ok((policy, mode))
+        Ok((self.policy, self.mode))
     }
 }
 
@@ -140,9 +135,9 @@ pub struct EditArgs {
 /// Loads the model an overfitted file names (or `model`) and the file.
 fn load_overfitted(path: &Path, model: &Option<PathBuf>, cuda: bool) -> Result<(LoadedModel, Overfitted)> {
     let record = read_record(path).map_err(anyhow::Error::msg)?;
-    let general = model_for(model, &record.category, cuda)?;
-    let o = Overfitted::load(path, &general).map_err(anyhow::Error::msg)?;
-    Ok((general, o))
+    let generalizable = model_for(model, &record.category, cuda)?;
+    let o = Overfitted::load(path, &generalizable).map_err(anyhow::Error::msg)?;
+    Ok((generalizable, o))
 }
 
 /// Timings and sizes of one written result.
@@ -187,8 +182,8 @@ fn fill_result(
     let variants = [Variant::Generalizable, Variant::NeuForm(mode), Variant::Overfitted];
     let mut meshes = Vec::new();
     let mut report = ResultReport {
-        parts: c.cuboids.len(),
-        changed_parts: c.changed().iter().map(|&i| format!("{i} {}", c.names[i])).collect(),
+        parts: c.parts().len(),
+        changed_parts: c.changed_labels(),
         policy: c.field.policy.name().into(),
         mode: mode.name().into(),
         resolution,
@@ -203,7 +198,7 @@ fn fill_result(
         if mesh.faces.is_empty() {
             bar.suspend(|| tracing::warn!("{}: the field has no inside", v.name()));
         }
-        output::label_by_nearest(&mut mesh, &c.cuboids);
+        output::label_by_nearest(&mut mesh, &c.cuboids());
         output::write_formats(dir, v.name(), &mesh)?;
         report.meshes.push((v.name().into(), mesh.faces.len(), stats.evaluations, secs));
         bar.suspend(|| {
@@ -222,7 +217,7 @@ fn fill_result(
     let start = Instant::now();
     write_png(
         &dir.join("comparison.png"),
-        &output::comparison_sheet(&[&meshes[0], &meshes[1], &meshes[2]], &c.cuboids, 320),
+        &output::comparison_sheet(&[&meshes[0], &meshes[1], &meshes[2]], &c.cuboids(), 320),
     )?;
     write_png(&dir.join("lambda_surface.png"), &output::lambda_surface(&meshes[1], c, 320))?;
     let center = c.focus();
@@ -239,12 +234,13 @@ fn fill_result(
 pub fn run_edit(a: EditArgs) -> Result<()> {
     let (policy, mode) = a.result.parsed()?;
     let edits = EditFile::read(&a.edit)?;
-    let (general, o) = load_overfitted(&a.overfit, &a.result.model, a.result.cuda)?;
+    let (generalizable, o) = load_overfitted(&a.overfit, &a.result.model, a.result.cuda)?;
     if let Some(s) = &a.shape {
         let shape = neuform_data::prepare::load(s)?;
         o.check_shape(&shape.id, &shape.cuboids).map_err(anyhow::Error::msg)?;
     }
-    let (c, _) = Composition::edit(&general, &o, &edits, policy).map_err(anyhow::Error::msg)?;
+    let spec = CompositionSpec { edits: edits.edits.clone(), ..CompositionSpec::of(&o) };
+    let c = Composition::from_spec(&generalizable, &spec, policy).map_err(anyhow::Error::msg)?;
     let extra = [("edit.toml", edits.to_toml().into_bytes())];
     let (report, _) = write_result(&c, mode, a.result.resolution, &a.result.out, &extra)?;
     tracing::info!(
@@ -256,32 +252,15 @@ pub fn run_edit(a: EditArgs) -> Result<()> {
     Ok(())
 }
 
-/// A mix recipe file: the recipient and its swaps.
-#[derive(Serialize, Deserialize, Debug, Clone)]
-#[serde(deny_unknown_fields)]
-pub struct MixRecipe {
-    pub recipient: PathBuf,
-    #[serde(rename = "swap")]
-    pub swaps: Vec<SwapEntry>,
-}
-
-#[derive(Serialize, Deserialize, Debug, Clone)]
-#[serde(deny_unknown_fields)]
-pub struct SwapEntry {
-    /// The donor's overfitted file.
-    pub donor: PathBuf,
-    /// The donor's parts (indices or names).
-    pub parts: Vec<PartRef>,
-    /// The recipient's parts they replace.
-    pub replace: Vec<PartRef>,
-    #[serde(default)]
-    pub placement: Placement,
-}
+/// A mix recipe file: the recipient (an overfitted file), its swaps and
+/// the edits of the mixed shape.
+pub type MixRecipe = CompositionSpec<PathBuf>;
 
 #[derive(Args)]
 pub struct MixArgs {
-    /// A recipe file (TOML): `recipient = "a.safetensors"` and `[[swap]]`
-    /// tables with donor, parts, replace and placement (fit or donor).
+    /// A recipe file (TOML): `recipient = "a.safetensors"`, `[[swap]]`
+    /// tables with donor, parts, replace and placement (fit or donor), and
+    /// optionally `[[edit]]` tables (as in an edit file) for the mixed shape.
     #[arg(long, conflicts_with_all = ["recipient", "donor"])]
     recipe: Option<PathBuf>,
     /// The recipient's overfitted file (for one swap without a recipe).
@@ -297,8 +276,8 @@ pub struct MixArgs {
     #[arg(long, value_delimiter = ',')]
     replace: Vec<String>,
     /// fit (into the replaced parts' box) or donor (where they were in the donor).
-    #[arg(long, default_value = "fit")]
-    placement: String,
+    #[arg(long, value_enum, default_value_t = Placement::Fit)]
+    placement: Placement,
     /// An edit file applied to the mixed shape; its part indices are the mixed
     /// shape's (the recipient's kept parts in order, then the donors' parts).
     /// NeuForm Studio saves such a file beside its mix recipe.
@@ -326,12 +305,12 @@ impl MixArgs {
         if self.parts.is_empty() {
             bail!("--parts names the donor's parts to take");
         }
-        let placement = Placement::parse(&self.placement)
-            .ok_or_else(|| anyhow!("unknown --placement {:?}: expected fit or donor", self.placement))?;
+        let placement = self.placement;
         let replace = if self.replace.is_empty() { &self.parts } else { &self.replace };
         Ok(MixRecipe {
             recipient: recipient.clone(),
-            swaps: vec![SwapEntry {
+            edits: Vec::new(),
+            swaps: vec![SwapSpec {
                 donor: donor.clone(),
                 parts: part_refs(&self.parts),
                 replace: part_refs(replace),
@@ -343,28 +322,17 @@ impl MixArgs {
 
 pub fn run_mix(a: MixArgs) -> Result<()> {
     let (policy, mode) = a.result.parsed()?;
-    let recipe = a.recipe()?;
-    let (general, recipient) = load_overfitted(&recipe.recipient, &a.result.model, a.result.cuda)?;
-    let donors: Vec<Overfitted> = recipe
-        .swaps
-        .iter()
-        .map(|s| Overfitted::load(&s.donor, &general).map_err(anyhow::Error::msg))
-        .collect::<Result<_>>()?;
-    let swaps: Vec<Swap> = recipe
-        .swaps
-        .iter()
-        .zip(&donors)
-        .map(|(s, d)| Swap { donor: d, parts: s.parts.clone(), replace: s.replace.clone(), placement: s.placement })
-        .collect();
-    let mut c = Composition::mix(&general, &recipient, &swaps, policy).map_err(anyhow::Error::msg)?;
-    let mut extra = vec![("recipe.toml", toml::to_string_pretty(&recipe)?.into_bytes())];
+    let mut recipe = a.recipe()?;
     if let Some(path) = &a.edit {
-        let edits = EditFile::read(path)?;
-        c = c.edited(&edits, policy).map_err(anyhow::Error::msg)?.0;
-        extra.push(("edit.toml", edits.to_toml().into_bytes()));
+        recipe.edits.extend(EditFile::read(path)?.edits);
     }
+    let record = read_record(&recipe.recipient).map_err(anyhow::Error::msg)?;
+    let generalizable = model_for(&a.result.model, &record.category, a.result.cuda)?;
+    let loaded = recipe.try_map(|path| Overfitted::load(path, &generalizable).map_err(anyhow::Error::msg))?;
+    let c = Composition::from_spec(&generalizable, &loaded.as_ref(), policy).map_err(anyhow::Error::msg)?;
+    let extra = [("recipe.toml", toml::to_string_pretty(&recipe)?.into_bytes())];
     write_result(&c, mode, a.result.resolution, &a.result.out, &extra)?;
-    tracing::info!("mixed into {} -> {}", recipient.record.shape_id, a.result.out.display());
+    tracing::info!("mixed into {} -> {}", record.shape_id, a.result.out.display());
     Ok(())
 }
 
@@ -442,32 +410,32 @@ pub fn run_demo(a: DemoArgs) -> Result<()> {
     }
 
     // 2. The shipped model, and each chair overfitted.
-    let general = model_for(&None, "chair", a.cuda)?;
+    let generalizable = model_for(&None, "chair", a.cuda)?;
     let options = OverfitOptions { steps: a.steps, ..Default::default() };
     let start = Instant::now();
-    let o = overfit_with_progress(&general, shape, &options)?;
+    let o = overfit_with_progress(&generalizable, shape, &options)?;
     time(&format!("overfit {} ({} steps)", shape.id, a.steps), start);
     o.save(&out.join(format!("{}.overfit.safetensors", shape.id))).map_err(anyhow::Error::msg)?;
     let start = Instant::now();
-    let d = overfit_with_progress(&general, donor_shape, &options)?;
+    let d = overfit_with_progress(&generalizable, donor_shape, &options)?;
     time(&format!("overfit {} ({} steps)", donor_shape.id, a.steps), start);
     d.save(&out.join(format!("{}.overfit.safetensors", donor_shape.id))).map_err(anyhow::Error::msg)?;
 
     // 3. Reconstruction, the edit and the part swap.
     let start = Instant::now();
-    let c = Composition::unedited(&general, &o, Policy::All).map_err(anyhow::Error::msg)?;
+    let c = Composition::unedited(&generalizable, &o, Policy::All).map_err(anyhow::Error::msg)?;
     let (recon, _) = write_result(&c, BlendMode::Parameters, a.resolution, &out.join("reconstruction"), &[])?;
     time("reconstruction: three meshes and pictures", start);
     let start = Instant::now();
     let edits: EditFile = toml::from_str(DEMO_EDIT).expect("the demo's edit parses");
     neuform_geometry::write_atomic(&out.join("edit.toml"), DEMO_EDIT.as_bytes())?;
-    let (c, _) = Composition::edit(&general, &o, &edits, Policy::All).map_err(anyhow::Error::msg)?;
+    let (c, _) = Composition::edit(&generalizable, &o, &edits, Policy::All).map_err(anyhow::Error::msg)?;
     let (edit, _) = write_result(&c, BlendMode::Parameters, a.resolution, &out.join("edit"), &[])?;
     time("edit: three meshes and pictures", start);
     let start = Instant::now();
     let back = vec![PartRef::Name("chair_back".into())];
-    let swaps = [Swap { donor: &d, parts: back.clone(), replace: back, placement: Placement::Fit }];
-    let c = Composition::mix(&general, &o, &swaps, Policy::All).map_err(anyhow::Error::msg)?;
+    let swaps = [SwapSpec { donor: &d, parts: back.clone(), replace: back, placement: Placement::Fit }];
+    let c = Composition::mix(&generalizable, &o, &swaps, Policy::All).map_err(anyhow::Error::msg)?;
     let (mix, _) = write_result(&c, BlendMode::Parameters, a.resolution, &out.join("mix"), &[])?;
     time("mix: three meshes and pictures", start);
 

@@ -79,6 +79,11 @@ pub fn pick_structures(
     Ok(ids.into_iter().take(count).map(|id| dir.join(category).join(format!("{id}.txt"))).collect())
 }
 
+/// The most parts a shape from a structure may have: the models' default
+/// `max_parts` (`neuform_model::ModelConfig`, which this crate cannot see);
+/// a training folder with one larger shape is refused whole by `neuform train`.
+pub const MAX_STRUCTURE_PARTS: usize = 16;
+
 /// A shape from the ShapeAssembly program at `program`: executed, its boxes
 /// named and filled ([`crate::procedural::structure`]), written under `out`
 /// as `<category>-sa<id>` (kept when it exists). `seed` draws its geometry.
@@ -107,6 +112,9 @@ pub fn synth_structure(
     let height = if category == "table" { rng.random_range(0.65..0.8) } else { rng.random_range(0.8..1.0) };
     let mut shape = from_structure(category, &leaves, &roles, height, rng.random()).map_err(fail)?;
     shape.seed = id.parse().unwrap_or(seed);
+    if shape.parts.len() > MAX_STRUCTURE_PARTS {
+        return Err(fail(format!("{} parts, more than the models' {MAX_STRUCTURE_PARTS}", shape.parts.len())));
+    }
     // Some programs are odd fits (a part floating beside the rest): a
     // training shape that falls apart would teach floating parts.
     let surface = labelled_surface(&shape, resolution);

@@ -11,8 +11,15 @@ use glam::DVec3;
 use neuform_geometry::kernel::triweight;
 use neuform_geometry::Cuboid;
 
+use crate::compose::{ComposedPart, PartSource};
+
+/// A composed part of the recipient's shape (its own source, index `j`).
+fn part(j: usize, cuboid: Cuboid, origin: Option<usize>, changed: bool) -> ComposedPart {
+    ComposedPart::new(PartSource { shape: 0, part: j }, cuboid, String::new(), origin, changed)
+}
+
 /// Which cuboids make the set `S` of Eq. 6.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq, serde::Serialize, serde::Deserialize, clap::ValueEnum)]
 #[serde(rename_all = "lowercase")]
 pub enum Policy {
     /// Every cuboid of the original and the edited part set (an unchanged one
@@ -25,14 +32,6 @@ pub enum Policy {
 }
 
 impl Policy {
-    pub fn parse(s: &str) -> Option<Self> {
-        match s {
-            "all" => Some(Policy::All),
-            "changed" => Some(Policy::Changed),
-            _ => None,
-        }
-    }
-
     pub fn name(self) -> &'static str {
         match self {
             Policy::All => "all",
@@ -66,29 +65,18 @@ pub struct BlendingField {
 }
 
 impl BlendingField {
-    /// `changed[i]` says whether edited part `i` differs from its origin (a
-    /// part without origin always counts as changed). An original part is
-    /// changed unless an unchanged edited part comes from it.
-    pub fn new(
-        original: &[Cuboid],
-        edited: &[Cuboid],
-        origin: &[Option<usize>],
-        changed: &[bool],
-        policy: Policy,
-        rho: f64,
-    ) -> Self {
-        assert!(
-            edited.len() == origin.len() && edited.len() == changed.len(),
-            "one origin and one changed flag per edited part"
-        );
+    /// The field of `original` edited into `parts` (each knows its origin
+    /// and whether it changed). An original part is changed unless an
+    /// unchanged composed part comes from it.
+    pub fn new(original: &[Cuboid], parts: &[ComposedPart], policy: Policy, rho: f64) -> Self {
         let kept: std::collections::HashSet<usize> =
-            origin.iter().zip(changed).filter(|(_, &c)| !c).filter_map(|(o, _)| *o).collect();
+            parts.iter().filter(|p| !p.changed()).filter_map(|p| p.origin()).collect();
         Self {
             original: original.to_vec(),
             original_changed: (0..original.len()).map(|j| !kept.contains(&j)).collect(),
-            edited: edited.to_vec(),
-            origin: origin.to_vec(),
-            edited_changed: origin.iter().zip(changed).map(|(o, &c)| c || o.is_none()).collect(),
+            edited: parts.iter().map(|p| *p.cuboid()).collect(),
+            origin: parts.iter().map(|p| p.origin()).collect(),
+            edited_changed: parts.iter().map(|p| p.changed()).collect(),
             policy,
             rho,
         }
@@ -96,8 +84,8 @@ impl BlendingField {
 
     /// The field of an unedited shape.
     pub fn unedited(cuboids: &[Cuboid], policy: Policy, rho: f64) -> Self {
-        let origin: Vec<Option<usize>> = (0..cuboids.len()).map(Some).collect();
-        Self::new(cuboids, cuboids, &origin, &vec![false; cuboids.len()], policy, rho)
+        let parts: Vec<ComposedPart> = cuboids.iter().enumerate().map(|(j, c)| part(j, *c, Some(j), false)).collect();
+        Self::new(cuboids, &parts, policy, rho)
     }
 
     /// `lambda(x)` in [0, 1].
@@ -170,8 +158,13 @@ mod tests {
     #[test]
     fn a_moved_cuboid_calls_the_generalizable_network_where_it_was_and_is() {
         let c = two_boxes();
-        let moved = vec![c[0], c[1].translated(DVec3::new(0.0, 2.0, 0.0))];
-        let f = BlendingField::new(&c, &moved, &[Some(0), Some(1)], &[false, true], Policy::Changed, 0.35);
+        let moved = [c[0], c[1].translated(DVec3::new(0.0, 2.0, 0.0))];
+        let f = BlendingField::new(
+            &c,
+            &[part(0, moved[0], Some(0), false), part(1, moved[1], Some(1), true)],
+            Policy::Changed,
+            0.35,
+        );
         assert!(f.has_changes());
         // Where the right cube used to be (now empty), lambda is 1.
         assert_eq!(f.lambda(DVec3::new(0.55, 0.0, 0.0)), 1.0);
@@ -181,17 +174,32 @@ mod tests {
         assert_eq!(f.lambda(DVec3::new(-0.9, 0.0, 0.0)), 0.0);
         // A part stretched where it was keeps its own (overfitted) inside:
         // its original place is not held against it.
-        let stretched = vec![c[0], Cuboid { size: DVec3::new(1.0, 1.6, 1.0), ..c[1] }];
-        let g = BlendingField::new(&c, &stretched, &[Some(0), Some(1)], &[false, true], Policy::Changed, 0.35);
+        let stretched = [c[0], Cuboid { size: DVec3::new(1.0, 1.6, 1.0), ..c[1] }];
+        let g = BlendingField::new(
+            &c,
+            &[part(0, stretched[0], Some(0), false), part(1, stretched[1], Some(1), true)],
+            Policy::Changed,
+            0.35,
+        );
         assert_eq!(g.lambda(DVec3::new(0.9, 0.0, 0.0)), 0.0);
         // Near its joint with the other cube, the generalizable network decides.
         assert!(g.lambda(DVec3::new(0.1, 0.0, 0.0)) > 0.5);
         // A donor's part standing in for the right cube keeps its inside; a
         // part with no origin does not (the right cube's place counts there).
-        let donor = vec![c[0], Cuboid::axis_aligned(DVec3::new(0.55, 0.0, 0.0), DVec3::splat(0.5))];
-        let m = BlendingField::new(&c, &donor, &[Some(0), Some(1)], &[false, true], Policy::Changed, 0.35);
+        let donor = [c[0], Cuboid::axis_aligned(DVec3::new(0.55, 0.0, 0.0), DVec3::splat(0.5))];
+        let m = BlendingField::new(
+            &c,
+            &[part(0, donor[0], Some(0), false), part(1, donor[1], Some(1), true)],
+            Policy::Changed,
+            0.35,
+        );
         assert_eq!(m.lambda(DVec3::new(0.6, 0.0, 0.0)), 0.0);
-        let m = BlendingField::new(&c, &donor, &[Some(0), None], &[false, true], Policy::Changed, 0.35);
+        let m = BlendingField::new(
+            &c,
+            &[part(0, donor[0], Some(0), false), part(1, donor[1], None, true)],
+            Policy::Changed,
+            0.35,
+        );
         assert_eq!(m.lambda(DVec3::new(0.6, 0.0, 0.0)), 1.0);
     }
 }

@@ -9,7 +9,8 @@
 //! overfitted network of the shape the nearest part came from.
 
 use crate::blending_field::{BlendingField, Policy};
-use crate::edit::{resolve, scale_about, EditFile, EditedParts, PartRef};
+pub use crate::edit::PartSource;
+use crate::edit::{resolve, scale_about, Edit, EditFile, EditedParts, PartRef};
 use crate::overfit::Overfitted;
 use glam::DVec3;
 use neuform_geometry::marching::BatchField;
@@ -46,7 +47,7 @@ impl Variant {
 }
 
 /// How a donor's parts are put in place of the recipient's.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize, Default)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize, Default, clap::ValueEnum)]
 #[serde(rename_all = "lowercase")]
 pub enum Placement {
     /// Moved and scaled so that their bounding box is that of the parts they replace.
@@ -56,38 +57,148 @@ pub enum Placement {
     Donor,
 }
 
-impl Placement {
-    pub fn parse(s: &str) -> Option<Self> {
-        match s {
-            "fit" => Some(Placement::Fit),
-            "donor" => Some(Placement::Donor),
-            _ => None,
-        }
+/// One part of a composition: where it comes from, where it is now, and
+/// how it relates to the recipient's parts (which the blending field of
+/// Eq. 6 compares it with).
+#[derive(Clone, Debug, PartialEq)]
+pub struct ComposedPart {
+    source: PartSource,
+    cuboid: Cuboid,
+    name: String,
+    origin: Option<usize>,
+    changed: bool,
+}
+
+impl ComposedPart {
+    /// `origin = Some(j)`: the part is (or, a donor's, stands in for) the
+    /// recipient's part `j`; `changed`: it differs from it (edited, or a
+    /// donor's). A part without origin always counts as changed.
+    pub fn new(source: PartSource, cuboid: Cuboid, name: String, origin: Option<usize>, changed: bool) -> Self {
+        Self { source, cuboid, name, origin, changed: changed || origin.is_none() }
     }
+
+    /// Part `j` of the recipient as it is.
+    fn kept(j: usize, cuboid: Cuboid, name: String) -> Self {
+        Self::new(PartSource { shape: 0, part: j }, cuboid, name, Some(j), false)
+    }
+
+    pub fn source(&self) -> PartSource {
+        self.source
+    }
+    pub fn cuboid(&self) -> &Cuboid {
+        &self.cuboid
+    }
+    pub fn name(&self) -> &str {
+        &self.name
+    }
+    pub fn origin(&self) -> Option<usize> {
+        self.origin
+    }
+    pub fn changed(&self) -> bool {
+        self.changed
+    }
+}
+
+/// A composition as a user writes it: a recipient, parts swapped in from
+/// donors (paper, "Shape Mixing"), then edits of the result (Eq. 5's
+/// cuboid transformations; part indices are the mixed shape's: the
+/// recipient's kept parts in order, then each swap's parts). `S` names a
+/// shape: an overfitted file for `neuform mix`, a shape folder for the
+/// Studio, the loaded [`Overfitted`] for [`Composition::from_spec`]. The
+/// TOML form is a mix recipe: `recipient = ...`, `[[swap]]` and `[[edit]]`
+/// tables.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct CompositionSpec<S> {
+    pub recipient: S,
+    #[serde(default, rename = "swap", skip_serializing_if = "Vec::is_empty")]
+    pub swaps: Vec<SwapSpec<S>>,
+    #[serde(default, rename = "edit", skip_serializing_if = "Vec::is_empty")]
+    pub edits: Vec<Edit>,
 }
 
 /// One part swap of a mix: the donor's `parts` take the place of the
 /// recipient's `replace`.
-pub struct Swap<'a> {
-    pub donor: &'a Overfitted,
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct SwapSpec<S> {
+    pub donor: S,
+    /// The donor's parts (indices or names).
     pub parts: Vec<PartRef>,
+    /// The recipient's parts they replace.
     pub replace: Vec<PartRef>,
+    #[serde(default)]
     pub placement: Placement,
 }
 
+impl<S> CompositionSpec<S> {
+    /// The recipient alone, unedited.
+    pub fn of(recipient: S) -> Self {
+        Self { recipient, swaps: Vec::new(), edits: Vec::new() }
+    }
+
+    /// The recipient, then each swap's donor ([`PartSource::shape`] indexes this).
+    pub fn shapes(&self) -> impl Iterator<Item = &S> {
+        std::iter::once(&self.recipient).chain(self.swaps.iter().map(|s| &s.donor))
+    }
+
+    /// The same composition with its shapes named another way (e.g. loaded).
+    pub fn try_map<T, E>(&self, mut f: impl FnMut(&S) -> Result<T, E>) -> Result<CompositionSpec<T>, E> {
+        Ok(CompositionSpec {
+            recipient: f(&self.recipient)?,
+            swaps: self
+                .swaps
+                .iter()
+                .map(|s| {
+                    Ok(SwapSpec {
+                        donor: f(&s.donor)?,
+                        parts: s.parts.clone(),
+                        replace: s.replace.clone(),
+                        placement: s.placement,
+                    })
+                })
+                .collect::<Result<_, E>>()?,
+            edits: self.edits.clone(),
+        })
+    }
+
+    /// The same composition with its shapes named another way.
+    pub fn map<T>(&self, mut f: impl FnMut(&S) -> T) -> CompositionSpec<T> {
+        match self.try_map(|s| Ok::<_, std::convert::Infallible>(f(s))) {
+            Ok(spec) => spec,
+            Err(never) => match never {},
+        }
+    }
+
+    pub fn as_ref(&self) -> CompositionSpec<&S> {
+        CompositionSpec {
+            recipient: &self.recipient,
+            swaps: self
+                .swaps
+                .iter()
+                .map(|s| SwapSpec {
+                    donor: &s.donor,
+                    parts: s.parts.clone(),
+                    replace: s.replace.clone(),
+                    placement: s.placement,
+                })
+                .collect(),
+            edits: self.edits.clone(),
+        }
+    }
+
+    pub fn edit_file(&self) -> EditFile {
+        EditFile { edits: self.edits.clone() }
+    }
+}
+
 pub struct Composition<'a> {
-    pub general: &'a LoadedModel,
+    pub generalizable: &'a LoadedModel,
+    /// The recipient (or edited shape), then each swap's donor.
     pub overfits: Vec<&'a Overfitted>,
-    /// Per part: (overfitted shape, its part index).
-    pub sources: Vec<(usize, usize)>,
-    pub cuboids: Vec<Cuboid>,
-    pub names: Vec<String>,
+    parts: Vec<ComposedPart>,
     /// The recipient's (or edited shape's) original cuboids.
     pub original: Vec<Cuboid>,
-    /// `origin[i] = Some(j)`: part `i` is (or stands in for) original part `j`.
-    pub origin: Vec<Option<usize>>,
-    /// Whether part `i` differs from its origin (edited, or a donor's).
-    pub changed: Vec<bool>,
     pub field: BlendingField,
     blended: Blended<'a>,
 }
@@ -95,6 +206,17 @@ pub struct Composition<'a> {
 fn codes(cuboids: &[Cuboid], device: tch::Device) -> Tensor {
     let flat: Vec<f32> = cuboids.iter().flat_map(|c| c.code().map(|x| x as f32)).collect();
     Tensor::from_slice(&flat).view([cuboids.len() as i64, 12]).to(device)
+}
+
+/// Every part of `overfit` as it is, as the first shape of a composition.
+pub fn parts_of(overfit: &Overfitted) -> Vec<ComposedPart> {
+    overfit
+        .cuboids()
+        .into_iter()
+        .zip(&overfit.record.part_names)
+        .enumerate()
+        .map(|(j, (c, name))| ComposedPart::kept(j, c, name.clone()))
+        .collect()
 }
 
 /// Half the side of the origin-centred cube that holds `c` with a margin.
@@ -108,65 +230,68 @@ fn reach(c: &Cuboid) -> f64 {
 }
 
 impl<'a> Composition<'a> {
-    /// `origin[i] = Some(j)`: part `i` is (or, a donor's, stands in for)
-    /// part `j` of the first overfitted shape; `changed[i]`: it differs from it.
     pub fn new(
-        general: &'a LoadedModel,
+        generalizable: &'a LoadedModel,
         overfits: Vec<&'a Overfitted>,
-        sources: Vec<(usize, usize)>,
-        cuboids: Vec<Cuboid>,
-        origin: Vec<Option<usize>>,
-        changed: Vec<bool>,
+        parts: Vec<ComposedPart>,
         policy: Policy,
     ) -> Result<Self, String> {
         if overfits.is_empty() {
             return Err("a composition needs an overfitted shape".into());
         }
-        if cuboids.len() > general.config.model.max_parts {
-            return Err(format!("{} parts; the model supports {}", cuboids.len(), general.config.model.max_parts));
+        if parts.len() > generalizable.config.model.max_parts {
+            return Err(format!("{} parts; the model supports {}", parts.len(), generalizable.config.model.max_parts));
         }
         for o in &overfits {
-            if o.record.model_hash != general.hash {
+            if o.record.model_hash != generalizable.hash {
                 return Err(format!("the overfitted shape {} was made from another model", o.record.shape_id));
             }
         }
-        for (i, c) in cuboids.iter().enumerate() {
-            let reach = reach(c);
+        for (i, p) in parts.iter().enumerate() {
+            let PartSource { shape, part } = p.source;
+            if shape >= overfits.len() || part >= overfits[shape].record.part_names.len() {
+                return Err(format!("part {i} comes from part {part} of shape {shape}, which does not exist"));
+            }
+            let reach = reach(&p.cuboid);
             // A non-finite corner reaches infinitely far (see `reach`).
             if reach > crate::output::MAX_EXTENT {
-                let (k, j) = sources[i];
                 return Err(format!(
                     "part {i} ({}) would reach {reach:.3} from the centre; edits may take parts at most {:.3} from it \
                      (the unedited shape fits in {:.2})",
-                    overfits[k].record.part_names[j],
+                    p.name,
                     crate::output::MAX_EXTENT,
                     crate::output::NORMALISED_EXTENT
                 ));
             }
         }
-        let device = general.vs.device();
+        let device = generalizable.vs.device();
         let rows = |pick: &dyn Fn(&Overfitted) -> &Tensor| -> Tensor {
-            Tensor::stack(&sources.iter().map(|&(k, j)| pick(overfits[k]).get(j as i64)).collect::<Vec<_>>(), 0)
+            Tensor::stack(
+                &parts.iter().map(|p| pick(overfits[p.source.shape]).get(p.source.part as i64)).collect::<Vec<_>>(),
+                0,
+            )
         };
         let features = rows(&|o| &o.features);
         let frozen = rows(&|o| &o.latents);
+        let cuboids: Vec<Cuboid> = parts.iter().map(|p| p.cuboid).collect();
         let code = codes(&cuboids, device);
-        let latents = tch::no_grad(|| general.net.mix_parts(&features, &code));
-        let source_nets: Vec<usize> = sources.iter().map(|s| s.0).collect();
+        let latents = tch::no_grad(|| generalizable.net.mix_parts(&features, &code));
+        let source_nets: Vec<usize> = parts.iter().map(|p| p.source.shape).collect();
         // The overfitted side sees each part as it was in its own shape: the
         // query point's local coordinates are divided by the part's stretch,
         // so that an edit's transformation is applied to the overfitted
         // occupancy (paper, Section "Overfitted Shape Representation").
-        let frozen_sizes: Vec<Cuboid> = sources.iter().map(|&(k, j)| overfits[k].cuboids()[j]).collect();
-        let stretch: Vec<f32> = frozen_sizes
+        let stretch: Vec<f32> = parts
             .iter()
-            .zip(&cuboids)
-            .flat_map(|(f, c)| (f.size / c.size.max(DVec3::splat(1e-9))).to_array().map(|v| v as f32))
+            .flat_map(|p| {
+                let frozen = overfits[p.source.shape].cuboids()[p.source.part];
+                (frozen.size / p.cuboid.size.max(DVec3::splat(1e-9))).to_array().map(|v| v as f32)
+            })
             .collect();
-        let stretch = Tensor::from_slice(&stretch).view([cuboids.len() as i64, 3]).to(device);
+        let stretch = Tensor::from_slice(&stretch).view([parts.len() as i64, 3]).to(device);
         let modes = overfits.iter().map(|o| o.record.options.nearest_weights).collect();
         let blended = Blended::new(
-            &general.net,
+            &generalizable.net,
             overfits.iter().map(|o| &o.net).collect(),
             modes,
             &code,
@@ -176,89 +301,107 @@ impl<'a> Composition<'a> {
             &stretch,
         )?;
         let original = overfits[0].cuboids();
-        let field = BlendingField::new(&original, &cuboids, &origin, &changed, policy, general.config.model.rho);
-        let names = sources.iter().map(|&(k, j)| overfits[k].record.part_names[j].clone()).collect();
-        Ok(Self { general, overfits, sources, cuboids, names, original, origin, changed, field, blended })
+        let field = BlendingField::new(&original, &parts, policy, generalizable.config.model.rho);
+        Ok(Self { generalizable, overfits, parts, original, field, blended })
     }
 
     /// The shape of `overfit` as it is (a reconstruction).
-    pub fn unedited(general: &'a LoadedModel, overfit: &'a Overfitted, policy: Policy) -> Result<Self, String> {
-        let n = overfit.record.part_names.len();
-        Self::new(
-            general,
-            vec![overfit],
-            (0..n).map(|j| (0, j)).collect(),
-            overfit.cuboids(),
-            (0..n).map(Some).collect(),
-            vec![false; n],
-            policy,
-        )
+    pub fn unedited(generalizable: &'a LoadedModel, overfit: &'a Overfitted, policy: Policy) -> Result<Self, String> {
+        Self::new(generalizable, vec![overfit], parts_of(overfit), policy)
+    }
+
+    /// The parts of `overfit` placed at `cuboids` (one per part, in order),
+    /// `changed` saying which differ from the overfitted shape's own: the
+    /// inverse protocol's undoing of an edit.
+    pub fn placed(
+        generalizable: &'a LoadedModel,
+        overfit: &'a Overfitted,
+        cuboids: &[Cuboid],
+        changed: &[bool],
+        policy: Policy,
+    ) -> Result<Self, String> {
+        let own = parts_of(overfit);
+        if cuboids.len() != own.len() || changed.len() != own.len() {
+            return Err(format!(
+                "{} cuboids for the {} parts of {}",
+                cuboids.len(),
+                own.len(),
+                overfit.record.shape_id
+            ));
+        }
+        let parts = own
+            .into_iter()
+            .zip(cuboids.iter().zip(changed))
+            .map(|(p, (&cuboid, &changed))| ComposedPart { cuboid, changed, ..p })
+            .collect();
+        Self::new(generalizable, vec![overfit], parts, policy)
     }
 
     /// The shape of `overfit` with `edits` applied.
     pub fn edit(
-        general: &'a LoadedModel,
+        generalizable: &'a LoadedModel,
         overfit: &'a Overfitted,
         edits: &EditFile,
         policy: Policy,
     ) -> Result<(Self, EditedParts), String> {
-        let n = overfit.record.part_names.len();
-        Self::with_edits(
-            general,
-            vec![overfit],
-            (0..n).map(|j| (0, j)).collect(),
-            &overfit.cuboids(),
-            (0..n).map(Some).collect(),
-            &vec![false; n],
-            edits,
-            policy,
-        )
+        Self::with_edits(generalizable, vec![overfit], parts_of(overfit), edits, policy)
+    }
+
+    /// The composition a spec describes: its swaps (if any), then its edits.
+    pub fn from_spec(
+        generalizable: &'a LoadedModel,
+        spec: &CompositionSpec<&'a Overfitted>,
+        policy: Policy,
+    ) -> Result<Self, String> {
+        let edits = spec.edit_file();
+        if spec.swaps.is_empty() {
+            return Ok(Self::edit(generalizable, spec.recipient, &edits, policy)?.0);
+        }
+        let mixed = Self::mix(generalizable, spec.recipient, &spec.swaps, policy)?;
+        if edits.edits.is_empty() {
+            Ok(mixed)
+        } else {
+            Ok(mixed.edited(&edits, policy)?.0)
+        }
     }
 
     /// This composition (an edit or a mix) with `edits` applied on top: part
     /// indices and names are this composition's.
     pub fn edited(&self, edits: &EditFile, policy: Policy) -> Result<(Self, EditedParts), String> {
-        Self::with_edits(
-            self.general,
-            self.overfits.clone(),
-            self.sources.clone(),
-            &self.cuboids,
-            self.origin.clone(),
-            &self.changed,
-            edits,
-            policy,
-        )
+        Self::with_edits(self.generalizable, self.overfits.clone(), self.parts.clone(), edits, policy)
     }
 
-    #[allow(clippy::too_many_arguments)]
     fn with_edits(
-        general: &'a LoadedModel,
+        generalizable: &'a LoadedModel,
         overfits: Vec<&'a Overfitted>,
-        sources: Vec<(usize, usize)>,
-        cuboids: &[Cuboid],
-        origin: Vec<Option<usize>>,
-        changed: &[bool],
+        parts: Vec<ComposedPart>,
         edits: &EditFile,
         policy: Policy,
     ) -> Result<(Self, EditedParts), String> {
-        let names: Vec<String> = sources.iter().map(|&(k, j)| overfits[k].record.part_names[j].clone()).collect();
-        let edited = edits.apply(cuboids, &names).map_err(|e| e.to_string())?;
-        let changed = edited.changed.iter().zip(changed).map(|(a, b)| *a || *b).collect();
-        let c = Self::new(general, overfits, sources, edited.cuboids.clone(), origin, changed, policy)?;
+        let cuboids: Vec<Cuboid> = parts.iter().map(|p| p.cuboid).collect();
+        let names: Vec<String> = parts.iter().map(|p| p.name.clone()).collect();
+        let sources: Vec<PartSource> = parts.iter().map(|p| p.source).collect();
+        let edited = edits.apply_in(&cuboids, &names, &sources).map_err(|e| e.to_string())?;
+        let parts = parts
+            .into_iter()
+            .zip(edited.cuboids.iter().zip(&edited.changed))
+            .map(|(p, (&cuboid, &changed))| ComposedPart { cuboid, changed: p.changed || changed, ..p })
+            .collect();
+        let c = Self::new(generalizable, overfits, parts, policy)?;
         Ok((c, edited))
     }
 
     /// The recipient's parts with donors' parts in place of some of them.
     pub fn mix(
-        general: &'a LoadedModel,
+        generalizable: &'a LoadedModel,
         recipient: &'a Overfitted,
-        swaps: &[Swap<'a>],
+        swaps: &[SwapSpec<&'a Overfitted>],
         policy: Policy,
     ) -> Result<Self, String> {
         let original = recipient.cuboids();
         let names = &recipient.record.part_names;
         let mut removed = Vec::new();
-        let mut added: Vec<((usize, usize), Cuboid, Option<usize>)> = Vec::new();
+        let mut added: Vec<ComposedPart> = Vec::new();
         let mut overfits = vec![recipient];
         for (k, s) in swaps.iter().enumerate() {
             let label = |m: String| format!("swap {} (donor {}): {m}", k + 1, s.donor.record.shape_id);
@@ -284,39 +427,47 @@ impl<'a> Composition<'a> {
                         .collect()
                 }
             };
-            let index = overfits.len();
+            let shape = overfits.len();
             overfits.push(s.donor);
             // Each donor part stands in for the replaced part nearest to it.
-            for (&p, c) in parts.iter().zip(placed) {
+            for (&part, cuboid) in parts.iter().zip(placed) {
                 let stand_in = replace.iter().copied().min_by(|&a, &b| {
-                    (original[a].center - c.center).length().total_cmp(&(original[b].center - c.center).length())
+                    (original[a].center - cuboid.center)
+                        .length()
+                        .total_cmp(&(original[b].center - cuboid.center).length())
                 });
-                added.push(((index, p), c, stand_in));
+                let name = s.donor.record.part_names[part].clone();
+                added.push(ComposedPart::new(PartSource { shape, part }, cuboid, name, stand_in, true));
             }
             removed.extend(replace);
         }
-        let mut sources = Vec::new();
-        let mut cuboids = Vec::new();
-        let mut origin = Vec::new();
-        let mut changed = Vec::new();
-        for (j, c) in original.iter().enumerate().filter(|(j, _)| !removed.contains(j)) {
-            sources.push((0, j));
-            cuboids.push(*c);
-            origin.push(Some(j));
-            changed.push(false);
-        }
-        for (src, c, stand_in) in added {
-            sources.push(src);
-            cuboids.push(c);
-            origin.push(stand_in);
-            changed.push(true);
-        }
-        Self::new(general, overfits, sources, cuboids, origin, changed, policy)
+        let parts =
+            parts_of(recipient).into_iter().filter(|p| !removed.contains(&p.source.part)).chain(added).collect();
+        Self::new(generalizable, overfits, parts, policy)
+    }
+
+    pub fn parts(&self) -> &[ComposedPart] {
+        &self.parts
+    }
+
+    /// The composed parts' cuboids, in order.
+    pub fn cuboids(&self) -> Vec<Cuboid> {
+        self.parts.iter().map(|p| p.cuboid).collect()
+    }
+
+    /// The composed parts' names, in order.
+    pub fn names(&self) -> Vec<String> {
+        self.parts.iter().map(|p| p.name.clone()).collect()
     }
 
     /// The parts that changed (edited, or a donor's).
     pub fn changed(&self) -> Vec<usize> {
-        (0..self.changed.len()).filter(|&i| self.changed[i]).collect()
+        (0..self.parts.len()).filter(|&i| self.parts[i].changed).collect()
+    }
+
+    /// "index name" of each changed part, as the reports list them.
+    pub fn changed_labels(&self) -> Vec<String> {
+        self.changed().into_iter().map(|i| format!("{i} {}", self.parts[i].name)).collect()
     }
 
     /// Where pictures of the blending field look: the centre of the changed
@@ -324,9 +475,9 @@ impl<'a> Composition<'a> {
     pub fn focus(&self) -> DVec3 {
         let changed = self.changed();
         let pick: Vec<&Cuboid> = if changed.is_empty() {
-            self.cuboids.iter().collect()
+            self.parts.iter().map(|p| &p.cuboid).collect()
         } else {
-            changed.iter().map(|&i| &self.cuboids[i]).collect()
+            changed.iter().map(|&i| &self.parts[i].cuboid).collect()
         };
         pick.iter().map(|c| c.center).sum::<DVec3>() / pick.len().max(1) as f64
     }
@@ -335,7 +486,7 @@ impl<'a> Composition<'a> {
     /// normalised cube's 1.05, grown to hold every cuboid with a margin when
     /// an edit takes parts out of it (longer legs would be cut off at its floor).
     pub fn extent(&self) -> f64 {
-        self.cuboids.iter().map(reach).fold(crate::output::NORMALISED_EXTENT, f64::max)
+        self.parts.iter().map(|p| reach(&p.cuboid)).fold(crate::output::NORMALISED_EXTENT, f64::max)
     }
 
     pub fn lambda(&self, x: DVec3) -> f64 {
@@ -344,7 +495,7 @@ impl<'a> Composition<'a> {
 
     /// Logits at `points` (world, normalised frame).
     pub fn logits(&self, points: &[DVec3], variant: Variant) -> Vec<f64> {
-        let device = self.general.vs.device();
+        let device = self.generalizable.vs.device();
         let (lambda, mode): (Vec<f32>, BlendMode) = {
             let _s = profile::span("lambda (Rust, per point)");
             match variant {
@@ -374,10 +525,10 @@ impl<'a> Composition<'a> {
 
 /// Points per evaluation of a composition. The blended path splits a batch
 /// by part and by lambda (0, between, 1), so its products see a few
-/// thousand rows at most; larger batches amortise libtorch's fixed cost per
-/// operation: NeuForm's blended evaluation of 100k points ran at 22.3k
-/// points/s in batches of 16,384 and at FILLED in batches of 65,536 (`neuform
-/// bench --which blend`, 2 threads). Memory stays small (tens of MB).
+/// thousand rows at most; larger batches were meant to amortise libtorch's
+/// fixed cost per operation, but did not measurably (BENCHMARKS.md: 22.3k
+/// points/s in batches of 16,384, 22.4k in batches of 65,536, `neuform bench
+/// --which blend`, 2 threads). Memory stays small (tens of MB).
 pub const BATCH: usize = 65_536;
 
 /// A [`Composition`] as a marching-cubes field (negative inside).
@@ -393,5 +544,68 @@ impl BatchField for CompositionField<'_> {
                 *oi = -v;
             }
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    const RECIPE: &str = r#"recipient = "a.safetensors"
+
+[[swap]]
+donor = "b.safetensors"
+parts = ["chair_back"]
+replace = ["chair_back"]
+
+[[swap]]
+donor = "c.safetensors"
+parts = [0, 1]
+replace = ["leg"]
+placement = "donor"
+
+[[edit]]
+parts = [{ shape = 2, part = 1 }]
+scale = [1.0, 1.2, 1.0]
+"#;
+
+    #[test]
+    fn a_mix_recipe_is_a_composition_spec_and_writes_back_the_same() {
+        let spec: CompositionSpec<String> = toml::from_str(RECIPE).unwrap();
+        assert_eq!(spec.shapes().collect::<Vec<_>>(), ["a.safetensors", "b.safetensors", "c.safetensors"]);
+        assert_eq!(spec.swaps[0].placement, Placement::Fit);
+        assert_eq!(spec.swaps[1].placement, Placement::Donor);
+        assert_eq!(spec.edits[0].parts, [PartRef::Source(PartSource { shape: 2, part: 1 })]);
+        let again: CompositionSpec<String> = toml::from_str(&toml::to_string_pretty(&spec).unwrap()).unwrap();
+        assert_eq!(again, spec);
+        // Shapes renamed keep everything else; a failing rename stops at the first error.
+        let lengths = spec.map(|s| s.len());
+        assert_eq!(lengths.recipient, 13);
+        assert_eq!(lengths.swaps[1].parts, spec.swaps[1].parts);
+        assert_eq!(lengths.edits, spec.edits);
+        let failed = spec.try_map(|s| if s.starts_with('b') { Err(s.clone()) } else { Ok(()) });
+        assert_eq!(failed.unwrap_err(), "b.safetensors");
+        // An edit-only spec writes no empty swap list; unknown keys are refused.
+        let alone = toml::to_string_pretty(&CompositionSpec::of("a.safetensors".to_string())).unwrap();
+        assert_eq!(alone.trim(), r#"recipient = "a.safetensors""#);
+        let e = toml::from_str::<CompositionSpec<String>>("recipient = \"a\"\nswaps = []\n").unwrap_err();
+        assert!(e.to_string().contains("swaps"), "{e}");
+    }
+
+    #[test]
+    fn a_part_without_origin_counts_as_changed() {
+        let c = Cuboid::axis_aligned(DVec3::ZERO, DVec3::ONE);
+        let kept = ComposedPart::kept(3, c, "leg".into());
+        assert_eq!((kept.source(), kept.origin(), kept.changed()), (PartSource { shape: 0, part: 3 }, Some(3), false));
+        let foreign = ComposedPart::new(PartSource { shape: 1, part: 0 }, c, "leg".into(), None, false);
+        assert!(foreign.changed());
+    }
+
+    #[test]
+    fn reach_is_the_farthest_corner_with_a_margin_and_infinite_for_nan() {
+        let c = Cuboid::axis_aligned(DVec3::new(0.5, 0.0, 0.0), DVec3::new(0.2, 0.4, 0.2));
+        assert!((reach(&c) - (0.6 + 0.05)).abs() < 1e-12);
+        let nan = Cuboid { center: DVec3::new(f64::NAN, 0.0, 0.0), ..c };
+        assert_eq!(reach(&nan), f64::INFINITY);
     }
 }

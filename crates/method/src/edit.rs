@@ -32,13 +32,31 @@ pub enum EditError {
     File { path: String, message: String },
 }
 
-/// A part named by its index in the part set or by its PartNet name (all
-/// parts of that name).
+/// A part named by its index in the part set, by its PartNet name (all
+/// parts of that name), or by where it comes from (`{ shape = 1, part = 3
+/// }`: in a mix, the first swap's donor's part 3), which stays the same
+/// part when later swaps change the mixed shape's order.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(untagged)]
 pub enum PartRef {
     Index(usize),
     Name(String),
+    Source(PartSource),
+}
+
+/// Where a composed part comes from: `shape` is the overfitted shape's
+/// place in the composition (0 the recipient or edited shape, `k` the
+/// donor of the `k`-th swap), `part` its part index there.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct PartSource {
+    pub shape: usize,
+    pub part: usize,
+}
+
+/// The sources of a plain shape's parts: its own, in order.
+fn own_sources(n: usize) -> Vec<PartSource> {
+    (0..n).map(|part| PartSource { shape: 0, part }).collect()
 }
 
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
@@ -100,11 +118,21 @@ impl EditFile {
     /// first: a missing part, a scale of zero or less, a NaN or a zero
     /// rotation axis is an error before any work.
     pub fn apply(&self, cuboids: &[Cuboid], names: &[String]) -> Result<EditedParts, EditError> {
+        self.apply_in(cuboids, names, &own_sources(cuboids.len()))
+    }
+
+    /// [`EditFile::apply`] to a composed part set whose parts come from `sources`.
+    pub fn apply_in(
+        &self,
+        cuboids: &[Cuboid],
+        names: &[String],
+        sources: &[PartSource],
+    ) -> Result<EditedParts, EditError> {
         let mut current = cuboids.to_vec();
         for (k, e) in self.edits.iter().enumerate() {
             let invalid = |m: String| EditError::Invalid(format!("edit {}: {m}", k + 1));
             e.validate().map_err(invalid)?;
-            let mut selected = resolve(&e.parts, names).map_err(invalid)?;
+            let mut selected = resolve_in(&e.parts, names, sources).map_err(invalid)?;
             let mut mirrored = Vec::new();
             if e.symmetric {
                 for &i in &selected {
@@ -214,12 +242,6 @@ pub struct EditedParts {
     pub maps: Vec<DAffine3>,
 }
 
-impl EditedParts {
-    pub fn changed_parts(&self) -> Vec<usize> {
-        (0..self.changed.len()).filter(|&i| self.changed[i]).collect()
-    }
-}
-
 fn same_cuboid(a: &Cuboid, b: &Cuboid) -> bool {
     (a.center - b.center).abs().max_element() < 1e-9
         && (a.size - b.size).abs().max_element() < 1e-9
@@ -228,6 +250,11 @@ fn same_cuboid(a: &Cuboid, b: &Cuboid) -> bool {
 
 /// The parts `refs` name; an error for an index out of range or a name no part has.
 pub fn resolve(refs: &[PartRef], names: &[String]) -> Result<Vec<usize>, String> {
+    resolve_in(refs, names, &own_sources(names.len()))
+}
+
+/// [`resolve`] in a composed part set whose parts come from `sources`.
+pub fn resolve_in(refs: &[PartRef], names: &[String], sources: &[PartSource]) -> Result<Vec<usize>, String> {
     if refs.is_empty() {
         return Err("no parts named".into());
     }
@@ -242,6 +269,16 @@ pub fn resolve(refs: &[PartRef], names: &[String]) -> Result<Vec<usize>, String>
                     names.len().saturating_sub(1)
                 ))
             }
+            PartRef::Source(source) => match sources.iter().position(|s| s == source) {
+                Some(i) => out.push(i),
+                None => {
+                    return Err(format!(
+                        "no part comes from part {} of shape {} (the composition's shapes: 0 the recipient, \
+                         k the k-th swap's donor; a replaced part is gone)",
+                        source.part, source.shape
+                    ))
+                }
+            },
             PartRef::Name(n) => {
                 let found: Vec<usize> = names.iter().enumerate().filter(|(_, m)| *m == n).map(|(i, _)| i).collect();
                 if found.is_empty() {
@@ -493,6 +530,17 @@ mod tests {
         let e = resolve(&[PartRef::Name("armrest".into())], &names).unwrap_err();
         assert!(e.contains("armrest") && e.contains("chair_arm"), "{e}");
         assert!(resolve(&[PartRef::Index(5)], &names).unwrap_err().contains("does not exist"));
+        // By source: in a mix whose recipient lost part 1 to a donor's part 0.
+        let sources =
+            [PartSource { shape: 0, part: 0 }, PartSource { shape: 0, part: 2 }, PartSource { shape: 1, part: 0 }];
+        let from = |shape, part| PartRef::Source(PartSource { shape, part });
+        assert_eq!(resolve_in(&[from(1, 0), from(0, 2)], &names[..3], &sources).unwrap(), vec![1, 2]);
+        assert!(resolve_in(&[from(0, 1)], &names[..3], &sources)
+            .unwrap_err()
+            .contains("no part comes from part 1 of shape 0"));
+        let parsed: Edit =
+            toml::from_str("parts = [2, \"leg\", { shape = 1, part = 0 }]\nscale = [1.0, 1.2, 1.0]").unwrap();
+        assert_eq!(parsed.parts, [PartRef::Index(2), PartRef::Name("leg".into()), from(1, 0)]);
     }
 
     #[test]
@@ -501,8 +549,7 @@ mod tests {
         let file: EditFile =
             toml::from_str("[[edit]]\nparts = [\"leg\"]\nscale = [1.0, 1.5, 1.0]\npivot = \"top\"\n").unwrap();
         let e = file.apply(&c, &names).unwrap();
-        assert_eq!(e.changed_parts(), vec![1, 2]);
-        assert!(!e.changed[0]);
+        assert_eq!(e.changed, [false, true, true, false, false]);
         for i in [1, 2] {
             let top = |q: &Cuboid| q.corners().iter().map(|p| p.y).fold(f64::NEG_INFINITY, f64::max);
             let bottom = |q: &Cuboid| q.corners().iter().map(|p| p.y).fold(f64::INFINITY, f64::min);
@@ -520,7 +567,7 @@ mod tests {
         let (c, names) = chair();
         let file: EditFile = toml::from_str("[[edit]]\nparts = [3]\ntranslate = [-0.1, 0.05, 0.0]\nrotate = { axis = [0.0, 0.0, 1.0], degrees = 10.0 }\nsymmetric = true\n").unwrap();
         let e = file.apply(&c, &names).unwrap();
-        assert_eq!(e.changed_parts(), vec![3, 4]);
+        assert_eq!(e.changed, [false, false, false, true, true]);
         let (a, b) = (&e.cuboids[3], &e.cuboids[4]);
         assert!((a.center * MIRROR - b.center).length() < 1e-12, "{:?} vs {:?}", a.center, b.center);
         // Every corner of one is the mirror image of a corner of the other.

@@ -170,11 +170,12 @@ impl Reach {
 /// of a turned one.
 pub fn edited_axes(comp: &Composition) -> Vec<(usize, usize)> {
     let mut out = Vec::new();
-    for (i, c) in comp.cuboids.iter().enumerate() {
-        let Some(o) = comp.origin[i].map(|j| &comp.original[j]) else { continue };
-        if !comp.changed[i] {
+    for (i, part) in comp.parts().iter().enumerate() {
+        let Some(o) = part.origin().map(|j| &comp.original[j]) else { continue };
+        if !part.changed() {
             continue;
         }
+        let c = part.cuboid();
         let turned = (c.rotation - o.rotation).abs().to_cols_array().iter().any(|v| *v > 1e-6);
         let moved = c.world_dir_to_local(c.center - o.center);
         for k in 0..3 {
@@ -556,11 +557,12 @@ pub fn score(
     let within = 0.01f64.max(2.0 * output::NORMALISED_EXTENT / options.resolution.max(1) as f64);
     let truth_joint: Vec<bool> = truth_surface.iter().map(|&p| mask.is_joint(p)).collect();
     let axes = edited_axes(comp);
+    let cuboids = comp.cuboids();
     let nearest = |points: &[DVec3]| -> Vec<u32> {
         if axes.is_empty() {
             return Vec::new();
         }
-        points.iter().map(|&p| output::nearest_cuboid(&comp.cuboids, p)).collect()
+        points.iter().map(|&p| output::nearest_cuboid(&cuboids, p)).collect()
     };
     let truth_nearest = nearest(&truth_surface);
     let mut out = Vec::new();
@@ -619,14 +621,9 @@ pub fn score(
         tracing::debug!("{}: emd {:.1} s", v.name(), start.elapsed().as_secs_f64());
         let sdf_x100 = Regions::new(region_sdf(true, options.sdf_joint), region_sdf(false, options.sdf_non_joint));
         tracing::debug!("{}: sdf {:.1} s", v.name(), start.elapsed().as_secs_f64());
-        let reach = reach((&surface, &nearest(&surface)), Some((&truth_surface, &truth_nearest)), &comp.cuboids, &axes);
-        let coverage = part_coverage(
-            &truth_surface[..covered],
-            &truth_parts[..covered],
-            distance.as_ref(),
-            comp.cuboids.len(),
-            within,
-        );
+        let reach = reach((&surface, &nearest(&surface)), Some((&truth_surface, &truth_nearest)), &cuboids, &axes);
+        let coverage =
+            part_coverage(&truth_surface[..covered], &truth_parts[..covered], distance.as_ref(), cuboids.len(), within);
         let mut scores = VariantScores {
             variant: v.name().into(),
             iou,
@@ -654,25 +651,25 @@ fn case(comp: &Composition, truth: &Truth, id: &str, label: &str, variants: Vec<
     CaseScores {
         shape: id.into(),
         edit: label.into(),
-        changed_parts: comp.changed().iter().map(|&i| format!("{i} {}", comp.names[i])).collect(),
+        changed_parts: comp.changed_labels(),
         joint_fraction: truth.volume.iter().filter(|v| comp.field.is_joint(v.0)).count() as f64
             / truth.volume.len().max(1) as f64,
         truth_pieces: truth.surface.pieces(PIECE_MIN_AREA_SHARE),
-        part_names: comp.names.clone(),
+        part_names: comp.names(),
         variants,
     }
 }
 
 /// Scores the reconstruction of a prepared shape (the paper's Table 1 protocol).
 pub fn score_reconstruction(
-    general: &LoadedModel,
+    generalizable: &LoadedModel,
     overfit: &Overfitted,
     prepared: &PreparedShape,
     variants: &[Variant],
     options: &EvalOptions,
 ) -> Result<CaseScores, String> {
     overfit.check_shape(&prepared.id, &prepared.cuboids)?;
-    let comp = Composition::unedited(general, overfit, Policy::All)?;
+    let comp = Composition::unedited(generalizable, overfit, Policy::All)?;
     let mut rng = case_rng(options, &prepared.id);
     let truth = Truth::prepared(prepared, options.volume_points, &mut rng);
     let scores = score(&comp, &comp.field, &truth, variants, options, &mut rng)?;
@@ -682,7 +679,7 @@ pub fn score_reconstruction(
 /// Scores one edit of one procedural shape against its exact edited truth.
 #[allow(clippy::too_many_arguments)]
 pub fn score_edit(
-    general: &LoadedModel,
+    generalizable: &LoadedModel,
     overfit: &Overfitted,
     prepared: &PreparedShape,
     procedural: &ProceduralShape,
@@ -700,7 +697,7 @@ pub fn score_edit(
             prepared.cuboids.len()
         ));
     }
-    let (comp, edited) = Composition::edit(general, overfit, edit, Policy::All)?;
+    let (comp, edited) = Composition::edit(generalizable, overfit, edit, Policy::All)?;
     let mut rng = case_rng(options, &prepared.id);
     let start = std::time::Instant::now();
     let truth = Truth::procedural(
@@ -766,7 +763,7 @@ pub fn edited_target(p: &PreparedShape, edited: &EditedParts) -> PreparedShape {
 /// the edit is undone (every part back to its original cuboid) and the
 /// result compared with the original prepared shape.
 pub fn score_undo(
-    general: &LoadedModel,
+    generalizable: &LoadedModel,
     overfit: &Overfitted,
     original: &PreparedShape,
     edited: &EditedParts,
@@ -775,16 +772,7 @@ pub fn score_undo(
     options: &EvalOptions,
 ) -> Result<CaseScores, String> {
     overfit.check_shape(&original.id, &edited.cuboids)?;
-    let n = original.cuboids.len();
-    let comp = Composition::new(
-        general,
-        vec![overfit],
-        (0..n).map(|j| (0, j)).collect(),
-        original.cuboids.clone(),
-        (0..n).map(Some).collect(),
-        edited.changed.clone(),
-        Policy::All,
-    )?;
+    let comp = Composition::placed(generalizable, overfit, &original.cuboids, &edited.changed, Policy::All)?;
     let mut rng = case_rng(options, &original.id);
     let truth = Truth::prepared(original, options.volume_points, &mut rng);
     let scores = score(&comp, &comp.field, &truth, variants, options, &mut rng)?;

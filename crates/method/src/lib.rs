@@ -12,7 +12,7 @@ pub mod output;
 pub mod overfit;
 
 pub use blending_field::{BlendingField, Policy};
-pub use compose::{Composition, Placement, Swap, Variant};
+pub use compose::{ComposedPart, Composition, CompositionSpec, PartSource, Placement, SwapSpec, Variant};
 pub use edit::{EditFile, EditedParts};
 pub use neuform_model::blend::BlendMode;
 pub use overfit::{overfit, OverfitOptions, Overfitted};

@@ -17,10 +17,10 @@
 use crate::blending_field::{BlendingField, Policy};
 use neuform_data::prepare::PreparedShape;
 use neuform_geometry::{Cuboid, DVec3};
+use neuform_model::adam::Adam;
 use neuform_model::checkpoint::LoadedModel;
 use neuform_model::dataset::{iou, TrainShape};
 use neuform_model::network::{nearest_weights, triweight, NearestWeights, NeuFormNet};
-use neuform_model::train::Adam;
 use rand::{RngExt, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 use serde::{Deserialize, Serialize};
@@ -119,11 +119,11 @@ impl<'a> OverfitTarget<'a> {
     }
 }
 
-/// A fresh copy of `general` (weights copied) on its device.
-fn copy_of(general: &LoadedModel) -> Result<(nn::VarStore, NeuFormNet), String> {
-    let mut vs = nn::VarStore::new(general.vs.device());
-    let net = NeuFormNet::new(&vs.root(), &general.config.model);
-    vs.copy(&general.vs).map_err(|e| format!("cannot copy the model: {e}"))?;
+/// A fresh copy of `generalizable` (weights copied) on its device.
+fn copy_of(generalizable: &LoadedModel) -> Result<(nn::VarStore, NeuFormNet), String> {
+    let mut vs = nn::VarStore::new(generalizable.vs.device());
+    let net = NeuFormNet::new(&vs.root(), &generalizable.config.model);
+    vs.copy(&generalizable.vs).map_err(|e| format!("cannot copy the model: {e}"))?;
     Ok((vs, net))
 }
 
@@ -149,27 +149,27 @@ pub fn annealed_weights(signed_distance: &Tensor, rho: f64, t: f64, mode: Neares
 }
 
 /// The state overfitting starts from: `target`'s part latents frozen and
-/// an unchanged copy of `general` as its networks, so that every variant
+/// an unchanged copy of `generalizable` as its networks, so that every variant
 /// shows the generalizable network. What an interactive editor shows while
 /// the shape is being overfitted. Its record says 0 steps.
 pub fn untrained(
-    general: &LoadedModel,
+    generalizable: &LoadedModel,
     target: &OverfitTarget,
     options: &OverfitOptions,
 ) -> Result<Overfitted, String> {
-    if target.cuboids.len() > general.config.model.max_parts {
+    if target.cuboids.len() > generalizable.config.model.max_parts {
         return Err(format!(
             "shape {} has {} parts; the model supports {}",
             target.id,
             target.cuboids.len(),
-            general.config.model.max_parts
+            generalizable.config.model.max_parts
         ));
     }
-    let (features, latents) = frozen_latents(general, target);
-    let (vs, net) = copy_of(general)?;
+    let (features, latents) = frozen_latents(generalizable, target);
+    let (vs, net) = copy_of(generalizable)?;
     let record = OverfitRecord {
         format_version: FORMAT_VERSION,
-        model_hash: general.hash.clone(),
+        model_hash: generalizable.hash.clone(),
         shape_id: target.id.to_string(),
         category: target.category.to_string(),
         part_names: target.names.to_vec(),
@@ -186,11 +186,11 @@ pub fn untrained(
 }
 
 /// The encoder's per-part features and the mixed part latents of `target`, frozen for overfitting.
-fn frozen_latents(general: &LoadedModel, target: &OverfitTarget) -> (Tensor, Tensor) {
+fn frozen_latents(generalizable: &LoadedModel, target: &OverfitTarget) -> (Tensor, Tensor) {
     let s = &target.shape;
     tch::no_grad(|| {
-        let g = general.net.encode_parts(&s.part_points);
-        let p = general.net.mix_parts(&g, &s.cuboids);
+        let g = generalizable.net.encode_parts(&s.part_points);
+        let p = generalizable.net.mix_parts(&g, &s.cuboids);
         (g, p)
     })
 }
@@ -198,10 +198,10 @@ fn frozen_latents(general: &LoadedModel, target: &OverfitTarget) -> (Tensor, Ten
 /// Fewer inside points than this outside the joints and overfitting is refused.
 pub const MIN_INSIDE_POINTS: i64 = 100;
 
-/// Overfits copies of `general`'s f^x and f^o to `target`. `on_step` sees
+/// Overfits copies of `generalizable`'s f^x and f^o to `target`. `on_step` sees
 /// (step, loss) after each step.
 pub fn overfit(
-    general: &LoadedModel,
+    generalizable: &LoadedModel,
     target: &OverfitTarget,
     options: &OverfitOptions,
     mut on_step: impl FnMut(usize, f64),
@@ -212,8 +212,8 @@ pub fn overfit(
     }
     let start = std::time::Instant::now();
     let s = &target.shape;
-    let Overfitted { vs, net, features, latents, mut record } = untrained(general, target, options)?;
-    let field = BlendingField::unedited(target.cuboids, Policy::All, general.config.model.rho);
+    let Overfitted { vs, net, features, latents, mut record } = untrained(generalizable, target, options)?;
+    let field = BlendingField::unedited(target.cuboids, Policy::All, generalizable.config.model.rho);
     let (uniform, uniform_occ, du) = non_joint(&s.uniform, &s.uniform_occupancy, &field, options.joint_threshold);
     let (near, near_occ, dn) = non_joint(&s.near, &s.near_occupancy, &field, options.joint_threshold);
     if uniform.size()[0] == 0 || near.size()[0] == 0 {
@@ -235,7 +235,7 @@ pub fn overfit(
     let mut rng = ChaCha8Rng::seed_from_u64(options.seed);
     let nu = ((options.query_points as f64) * options.uniform_fraction).round() as usize;
     let nn_ = options.query_points - nu;
-    let rho = general.config.model.rho;
+    let rho = generalizable.config.model.rho;
     let all_points = Tensor::cat(&[&uniform, &near], 0);
     let all_occ = Tensor::cat(&[&uniform_occ, &near_occ], 0);
     let evaluate_iou = |net: &NeuFormNet, t: f64| {
@@ -337,9 +337,9 @@ impl Overfitted {
         neuform_geometry::write_atomic(path, &bytes).map_err(|e| e.to_string())
     }
 
-    /// Reads a file made from `general`; refuses one made from another
+    /// Reads a file made from `generalizable`; refuses one made from another
     /// model, a corrupt one, or one of another format.
-    pub fn load(path: &Path, general: &LoadedModel) -> Result<Self, String> {
+    pub fn load(path: &Path, generalizable: &LoadedModel) -> Result<Self, String> {
         let bad = |m: String| format!("{}: {m}", path.display());
         let bytes = std::fs::read(path).map_err(|e| bad(e.to_string()))?;
         let st =
@@ -357,15 +357,15 @@ impl Overfitted {
                 record.format_version
             )));
         }
-        if record.model_hash != general.hash {
+        if record.model_hash != generalizable.hash {
             return Err(bad(format!(
                 "made from another generalizable model (its hash {}, the model at {} has {}): overfit the shape again with this model",
                 record.model_hash,
-                general.dir.display(),
-                general.hash
+                generalizable.dir.display(),
+                generalizable.hash
             )));
         }
-        let (vs, net) = copy_of(general)?;
+        let (vs, net) = copy_of(generalizable)?;
         let read = |name: &str| -> Result<Tensor, String> {
             let t = st.tensor(name).map_err(|e| bad(format!("{name}: {e}")))?;
             if t.dtype() != safetensors::Dtype::F32 {
@@ -378,7 +378,7 @@ impl Overfitted {
                 return Err(bad(format!("{name} holds a non-finite value ({} at index {k})", values[k])));
             }
             let shape: Vec<i64> = t.shape().iter().map(|&d| d as i64).collect();
-            Ok(Tensor::from_slice(&values).view(shape.as_slice()).to(general.vs.device()))
+            Ok(Tensor::from_slice(&values).view(shape.as_slice()).to(generalizable.vs.device()))
         };
         let mut vars = vs.variables();
         let mut expected = 0;
@@ -401,7 +401,7 @@ impl Overfitted {
             )));
         }
         let n = record.frozen_cuboids.len() as i64;
-        let d = general.config.model.width;
+        let d = generalizable.config.model.width;
         let features = read("frozen.features")?;
         let latents = read("frozen.latents")?;
         if features.size() != [n, d] || latents.size() != [n, d] || record.part_names.len() as i64 != n {
@@ -412,6 +412,18 @@ impl Overfitted {
             )));
         }
         Ok(Self { vs, net, features, latents, record })
+    }
+
+    /// A cached overfitted file, when it was made with this model and these
+    /// options from this part set (`None` otherwise: overfit again).
+    pub fn load_matching(
+        path: &Path,
+        generalizable: &LoadedModel,
+        prepared: &PreparedShape,
+        options: &OverfitOptions,
+    ) -> Option<Self> {
+        let o = Self::load(path, generalizable).ok()?;
+        (o.record.options == *options && o.check_shape(&prepared.id, &prepared.cuboids).is_ok()).then_some(o)
     }
 
     /// Refuses to blend with a shape other than the one overfitted: the

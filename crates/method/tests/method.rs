@@ -3,7 +3,7 @@
 
 use glam::DVec3;
 use neuform_data::prepare::{prepare_shape, PrepareOptions, PreparedShape};
-use neuform_method::compose::{Composition, Placement, Swap, Variant};
+use neuform_method::compose::{Composition, CompositionSpec, Placement, SwapSpec, Variant};
 use neuform_method::edit::{EditFile, PartRef};
 use neuform_method::overfit::{overfit, OverfitOptions, OverfitTarget, Overfitted};
 use neuform_method::{BlendMode, Policy};
@@ -73,26 +73,26 @@ fn grid_points() -> Vec<DVec3> {
 #[test]
 fn overfitting_fits_the_shape_and_its_file_round_trips_and_refuses_mismatches() {
     let tmp = tempfile::tempdir().unwrap();
-    let general = tiny_model(&tmp.path().join("model"), 1);
+    let generalizable = tiny_model(&tmp.path().join("model"), 1);
     let shape = chair(tmp.path(), 3);
     let target = OverfitTarget::from_prepared(&shape, Device::Cpu);
     let mut losses = Vec::new();
-    let o = overfit(&general, &target, &quick(60), |_, l| losses.push(l)).unwrap();
+    let o = overfit(&generalizable, &target, &quick(60), |_, l| losses.push(l)).unwrap();
     assert_eq!(losses.len(), 60);
     let first: f64 = losses[..10].iter().sum::<f64>() / 10.0;
     let last: f64 = losses[50..].iter().sum::<f64>() / 10.0;
     assert!(last < first, "loss {first} -> {last}");
     assert!(o.record.joint_points_left_out > 0 && o.record.training_points > 0);
-    assert_eq!(o.record.model_hash, general.hash);
+    assert_eq!(o.record.model_hash, generalizable.hash);
 
     let path = tmp.path().join("chair.safetensors");
     o.save(&path).unwrap();
-    let back = Overfitted::load(&path, &general).unwrap();
+    let back = Overfitted::load(&path, &generalizable).unwrap();
     assert_eq!(back.record, o.record);
     let points = grid_points();
     let (a, b) = (
-        Composition::unedited(&general, &o, Policy::All).unwrap(),
-        Composition::unedited(&general, &back, Policy::All).unwrap(),
+        Composition::unedited(&generalizable, &o, Policy::All).unwrap(),
+        Composition::unedited(&generalizable, &back, Policy::All).unwrap(),
     );
     for v in [Variant::Overfitted, Variant::NeuForm(BlendMode::Parameters)] {
         assert_eq!(a.logits(&points, v), b.logits(&points, v), "{v:?} after a round trip");
@@ -104,7 +104,7 @@ fn overfitting_fits_the_shape_and_its_file_round_trips_and_refuses_mismatches() 
     let other_shape = chair(tmp.path(), 4);
     assert!(o.check_shape(&other_shape.id, &other_shape.cuboids).unwrap_err().contains("was made from shape"));
     std::fs::write(tmp.path().join("junk.safetensors"), b"not a file").unwrap();
-    assert!(Overfitted::load(&tmp.path().join("junk.safetensors"), &general)
+    assert!(Overfitted::load(&tmp.path().join("junk.safetensors"), &generalizable)
         .err()
         .unwrap()
         .contains("junk.safetensors"));
@@ -116,17 +116,17 @@ fn overfitting_fits_the_shape_and_its_file_round_trips_and_refuses_mismatches() 
     });
     let nan = tmp.path().join("nan.safetensors");
     back.save(&nan).unwrap();
-    let err = Overfitted::load(&nan, &general).err().unwrap();
+    let err = Overfitted::load(&nan, &generalizable).err().unwrap();
     assert!(err.contains("occupancy.") && err.contains("non-finite"), "{err}");
     // Without ground truth outside joints nothing can be fitted.
     let none = OverfitOptions { joint_threshold: 0.0, ..quick(5) };
-    assert!(overfit(&general, &target, &none, |_, _| {}).err().unwrap().contains("joint region"));
+    assert!(overfit(&generalizable, &target, &none, |_, _| {}).err().unwrap().contains("joint region"));
     // Nor without an inside point outside them (a real chair whose points
     // lay 84% in joints reported "IoU 0.000 -> 1.000" and gave an empty mesh).
     let mut hollow = OverfitTarget::from_prepared(&shape, Device::Cpu);
     hollow.shape.uniform_occupancy = hollow.shape.uniform_occupancy.zeros_like();
     hollow.shape.near_occupancy = hollow.shape.near_occupancy.zeros_like();
-    let err = overfit(&general, &hollow, &quick(5), |_, _| {}).err().unwrap();
+    let err = overfit(&generalizable, &hollow, &quick(5), |_, _| {}).err().unwrap();
     assert!(err.contains("0 inside training points outside the joint regions"), "{err}");
 }
 
@@ -136,11 +136,11 @@ fn the_overfitted_occupancy_moves_and_stretches_with_its_cuboids() {
     // by t, or scaling every part about the origin, keeps which cuboid is
     // nearest, so the whole overfitted field must move or scale with them.
     let tmp = tempfile::tempdir().unwrap();
-    let general = tiny_model(&tmp.path().join("model"), 1);
+    let generalizable = tiny_model(&tmp.path().join("model"), 1);
     let shape = chair(tmp.path(), 3);
-    let o = overfit(&general, &OverfitTarget::from_prepared(&shape, Device::Cpu), &quick(10), |_, _| {}).unwrap();
+    let o = overfit(&generalizable, &OverfitTarget::from_prepared(&shape, Device::Cpu), &quick(10), |_, _| {}).unwrap();
     let all: Vec<PartRef> = (0..shape.cuboids.len()).map(PartRef::Index).collect();
-    let base = Composition::unedited(&general, &o, Policy::All).unwrap();
+    let base = Composition::unedited(&generalizable, &o, Policy::All).unwrap();
     let points = grid_points();
     let before = base.logits(&points, Variant::Overfitted);
     let t = DVec3::new(0.1, -0.05, 0.2);
@@ -151,7 +151,7 @@ fn the_overfitted_occupancy_moves_and_stretches_with_its_cuboids() {
             ..Default::default()
         }],
     };
-    let (c, _) = Composition::edit(&general, &o, &moved, Policy::All).unwrap();
+    let (c, _) = Composition::edit(&generalizable, &o, &moved, Policy::All).unwrap();
     let shifted: Vec<DVec3> = points.iter().map(|p| *p + t).collect();
     let after = c.logits(&shifted, Variant::Overfitted);
     let worst = before.iter().zip(&after).map(|(a, b)| (a - b).abs()).fold(0.0, f64::max);
@@ -164,7 +164,7 @@ fn the_overfitted_occupancy_moves_and_stretches_with_its_cuboids() {
             ..Default::default()
         }],
     };
-    let (c, _) = Composition::edit(&general, &o, &scaled, Policy::All).unwrap();
+    let (c, _) = Composition::edit(&generalizable, &o, &scaled, Policy::All).unwrap();
     let stretched: Vec<DVec3> = points.iter().map(|p| *p * 1.3).collect();
     let after = c.logits(&stretched, Variant::Overfitted);
     let worst = before.iter().zip(&after).map(|(a, b)| (a - b).abs()).fold(0.0, f64::max);
@@ -178,14 +178,14 @@ fn the_overfitted_occupancy_moves_and_stretches_with_its_cuboids() {
 #[test]
 fn blends_stay_between_and_mixes_use_each_parts_own_shape() {
     let tmp = tempfile::tempdir().unwrap();
-    let general = tiny_model(&tmp.path().join("model"), 1);
+    let generalizable = tiny_model(&tmp.path().join("model"), 1);
     let a = chair(tmp.path(), 3);
     let b = chair(tmp.path(), 23);
-    let oa = overfit(&general, &OverfitTarget::from_prepared(&a, Device::Cpu), &quick(10), |_, _| {}).unwrap();
-    let ob = overfit(&general, &OverfitTarget::from_prepared(&b, Device::Cpu), &quick(10), |_, _| {}).unwrap();
+    let oa = overfit(&generalizable, &OverfitTarget::from_prepared(&a, Device::Cpu), &quick(10), |_, _| {}).unwrap();
+    let ob = overfit(&generalizable, &OverfitTarget::from_prepared(&b, Device::Cpu), &quick(10), |_, _| {}).unwrap();
     let points = grid_points();
     // With no edit, lambda = 0 points are the overfitted network's, lambda = 1 the generalizable one's.
-    let c = Composition::unedited(&general, &oa, Policy::All).unwrap();
+    let c = Composition::unedited(&generalizable, &oa, Policy::All).unwrap();
     let (n, g, o) = (
         c.logits(&points, Variant::NeuForm(BlendMode::Parameters)),
         c.logits(&points, Variant::Generalizable),
@@ -206,28 +206,46 @@ fn blends_stay_between_and_mixes_use_each_parts_own_shape() {
     let between = points.iter().filter(|p| (0.0..1.0).contains(&c.lambda(**p)) && c.lambda(**p) > 0.0).count();
     assert!(zeros > 0 && between + ones > 0, "{zeros} points at 0, {between} between, {ones} at 1");
     // The changed policy with no edit is the overfitted network everywhere.
-    let c = Composition::unedited(&general, &oa, Policy::Changed).unwrap();
+    let c = Composition::unedited(&generalizable, &oa, Policy::Changed).unwrap();
     let same = c.logits(&points, Variant::NeuForm(BlendMode::Parameters));
     assert!(same.iter().zip(&o).all(|(x, y)| (x - y).abs() < 1e-5));
 
     // Mix b's back into a.
     let back = vec![PartRef::Name("chair_back".into())];
-    let swaps = [Swap { donor: &ob, parts: back.clone(), replace: back.clone(), placement: Placement::Fit }];
-    let m = Composition::mix(&general, &oa, &swaps, Policy::All).unwrap();
-    let donor_parts: Vec<usize> = (0..m.sources.len()).filter(|&i| m.sources[i].0 == 1).collect();
+    let swaps = [SwapSpec { donor: &ob, parts: back.clone(), replace: back.clone(), placement: Placement::Fit }];
+    let m = Composition::mix(&generalizable, &oa, &swaps, Policy::All).unwrap();
+    let donor_parts: Vec<usize> = (0..m.parts().len()).filter(|&i| m.parts()[i].source().shape == 1).collect();
     assert_eq!(donor_parts.len(), 1);
     let i = donor_parts[0];
-    assert_eq!(m.names[i], "chair_back");
+    assert_eq!(m.parts()[i].name(), "chair_back");
     assert_eq!(m.changed(), vec![i]);
-    // Fit placement: the donor's back fills the recipient's back box.
+    // The recipient's kept parts come first, in order, then the donor's.
+    assert_eq!(i, m.parts().len() - 1);
     let ab = a.part_names.iter().position(|n| n == "chair_back").unwrap();
-    assert!((m.cuboids[i].center - a.cuboids[ab].center).length() < 1e-9);
+    let kept: Vec<usize> = m.parts()[..i].iter().map(|p| p.source().part).collect();
+    assert_eq!(kept, (0..a.part_names.len()).filter(|&j| j != ab).collect::<Vec<_>>());
+    // Fit placement: the donor's back fills the recipient's back box.
+    assert!((m.parts()[i].cuboid().center - a.cuboids[ab].center).length() < 1e-9);
+    // The same mix as a spec, with an edit of the mixed shape on top: the
+    // edit applies to the mixed shape's parts (the donor's back moves).
+    let lift: EditFile = toml::from_str(&format!("[[edit]]\nparts = [{i}]\ntranslate = [0.0, 0.05, 0.0]\n")).unwrap();
+    let spec = CompositionSpec { swaps: swaps.to_vec(), edits: lift.edits.clone(), ..CompositionSpec::of(&oa) };
+    let e = Composition::from_spec(&generalizable, &spec, Policy::All).unwrap();
+    let moved = e.parts()[i].cuboid().center - m.parts()[i].cuboid().center;
+    assert!((moved - DVec3::new(0.0, 0.05, 0.0)).length() < 1e-9, "{moved}");
+    assert_eq!(e.changed(), vec![i]);
+    let same = m.edited(&lift, Policy::All).unwrap().0;
+    assert_eq!(same.parts(), e.parts());
     // Inside the donor's back, away from joints, the donor's overfitted
     // network decides: the same as b's own, where b's back was (a fitted
     // copy of it, mapped by the placement).
     assert!(m.logits(&points, Variant::NeuForm(BlendMode::Parameters)).iter().all(|v| v.is_finite()));
     // Bad swaps are refused.
-    let bad =
-        [Swap { donor: &ob, parts: vec![PartRef::Name("wing".into())], replace: back, placement: Placement::Donor }];
-    assert!(Composition::mix(&general, &oa, &bad, Policy::All).err().unwrap().contains("wing"));
+    let bad = [SwapSpec {
+        donor: &ob,
+        parts: vec![PartRef::Name("wing".into())],
+        replace: back,
+        placement: Placement::Donor,
+    }];
+    assert!(Composition::mix(&generalizable, &oa, &bad, Policy::All).err().unwrap().contains("wing"));
 }

@@ -43,7 +43,7 @@ use tch::{Kind, Tensor};
 
 /// What follows the blending factor; the rest stays the generalizable
 /// network's (the paper's ablations, supplement "Additional Ablations").
-#[derive(Clone, Copy, Debug, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq, serde::Serialize, serde::Deserialize, clap::ValueEnum)]
 #[serde(rename_all = "kebab-case")]
 pub enum BlendMode {
     /// NeuForm: f^x and f^o parameters, aggregation weights and latents.
@@ -68,10 +68,6 @@ impl BlendMode {
             BlendMode::OccupancyOnly => "occupancy-only",
             BlendMode::Occupancy => "occupancy",
         }
-    }
-
-    pub fn parse(s: &str) -> Option<Self> {
-        Self::ALL.into_iter().find(|m| m.name() == s)
     }
 }
 
@@ -99,13 +95,13 @@ fn layer_norm_affine(n: &nn::LayerNorm) -> (&Tensor, &Tensor) {
 }
 
 impl BlockTerms {
-    fn new(over: &CrossBlock, general: &CrossBlock, memory_hat: &Tensor, memory: &Tensor) -> Self {
+    fn new(overfitted: &CrossBlock, generalizable: &CrossBlock, memory_hat: &Tensor, memory: &Tensor) -> Self {
         let center = |m: &Tensor| m - m.mean_dim([-1i64].as_slice(), true, Kind::Float);
         let (ch, c) = (center(memory_hat), center(memory));
         let mean = |t: Tensor| t.mean_dim([-1i64].as_slice(), false, Kind::Float);
         let variance = Tensor::stack(&[mean(&ch * &ch), mean(&ch * &c), mean(&c * &c)], 0);
-        let (gh, bh) = layer_norm_affine(&over.norm_memory);
-        let (g, b) = layer_norm_affine(&general.norm_memory);
+        let (gh, bh) = layer_norm_affine(&overfitted.norm_memory);
+        let (g, b) = layer_norm_affine(&generalizable.norm_memory);
         let a0 = &ch * gh;
         let a1 = &c * gh + &ch * g;
         let a2 = &c * g;
@@ -120,12 +116,12 @@ impl BlockTerms {
                 0,
             )
         };
-        let (vh, v) = (&over.attention.v, &general.attention.v);
+        let (vh, v) = (&overfitted.attention.v, &generalizable.attention.v);
         let (vbh, vb) = (vh.bs.as_ref().unwrap(), v.bs.as_ref().unwrap());
         let value_shift =
             Tensor::stack(&[no_bias(vh, bh) + vbh, no_bias(vh, b) + no_bias(v, bh) + vbh + vb, no_bias(v, b) + vb], 0);
         Self {
-            keys: cubic(&over.attention.k, &general.attention.k),
+            keys: cubic(&overfitted.attention.k, &generalizable.attention.k),
             values: cubic(vh, v),
             value_shift,
             variance,
@@ -137,7 +133,7 @@ impl BlockTerms {
 /// A linear layer of the overfitted network and the same layer of the
 /// generalizable one, applied together: `(1 - lambda) lo(x) + lambda lg(x)`
 /// with one matrix product of the two weight matrices side by side (one
-/// pass over `x`, one cast under bf16), then `lg(x) + nu (lo(x) - lg(x))`.
+/// pass overfitted `x`, one cast under bf16), then `lg(x) + nu (lo(x) - lg(x))`.
 struct PairLinear {
     /// (in, 2 out): `[W_o^T | W_g^T]`, and its bfloat16 copy.
     weights: Tensor,
@@ -176,8 +172,8 @@ struct PairedLayers {
 }
 
 impl PairedLayers {
-    fn new(over: &NeuFormNet, general: &NeuFormNet) -> Self {
-        let (qo, qg) = (&over.query, &general.query);
+    fn new(overfitted: &NeuFormNet, generalizable: &NeuFormNet) -> Self {
+        let (qo, qg) = (&overfitted.query, &generalizable.query);
         Self {
             encode: PairLinear::new(&qo.encode, &qg.encode),
             mix: PairLinear::new(&qo.mix, &qg.mix),
@@ -195,8 +191,8 @@ impl PairedLayers {
                 })
                 .collect(),
             occupancy: [
-                PairLinear::new(&over.occupancy.a, &general.occupancy.a),
-                PairLinear::new(&over.occupancy.b, &general.occupancy.b),
+                PairLinear::new(&overfitted.occupancy.a, &generalizable.occupancy.a),
+                PairLinear::new(&overfitted.occupancy.b, &generalizable.occupancy.b),
             ],
         }
     }
@@ -218,7 +214,7 @@ fn where_(m: &Tensor) -> Tensor {
 /// A generalizable network and overfitted copies of it, ready to evaluate
 /// blends on one (possibly edited or mixed) part set.
 pub struct Blended<'a> {
-    general: &'a NeuFormNet,
+    generalizable: &'a NeuFormNet,
     overfits: Vec<&'a NeuFormNet>,
     frames: CuboidFrames,
     /// Part `i` belongs to overfitted network `sources[i]`.
@@ -245,10 +241,10 @@ impl<'a> Blended<'a> {
     /// (`p^P`), `frozen_latents` (n, d) the frozen latents of its parts
     /// (`p_bar^{P_bar}`, each from its own shape), and `sources[i]` the
     /// overfitted network of part `i`. All overfitted networks must be
-    /// copies of `general` (same config).
+    /// copies of `generalizable` (same config).
     ///
     /// `stretch` (n, 3) maps a part's local coordinates to those the
-    /// overfitted network knows: the frozen cuboid's size over the current
+    /// overfitted network knows: the frozen cuboid's size overfitted the current
     /// one, per local axis. An edit's transformation of a cuboid then
     /// applies to the overfitted occupancy (paper: `sigma_hat_{P'}(x) =
     /// sigma_hat_P(T_i^{-1}(x))`), while the generalizable network sees the
@@ -256,7 +252,7 @@ impl<'a> Blended<'a> {
     /// like every other input of the blend.
     #[allow(clippy::too_many_arguments)]
     pub fn new(
-        general: &'a NeuFormNet,
+        generalizable: &'a NeuFormNet,
         overfits: Vec<&'a NeuFormNet>,
         nearest_modes: Vec<NearestWeights>,
         cuboids: &Tensor,
@@ -282,13 +278,13 @@ impl<'a> Blended<'a> {
             return Err(format!("part source {s} names no overfitted network (there are {})", overfits.len()));
         }
         for o in &overfits {
-            if o.config != general.config {
+            if o.config != generalizable.config {
                 return Err("an overfitted network's config differs from the generalizable one's".into());
             }
         }
         tch::no_grad(|| {
-            let memory = general.query.memories(general_latents);
-            let general_kv = general.query.attention_memories(general_latents);
+            let memory = generalizable.query.memories(general_latents);
+            let general_kv = generalizable.query.attention_memories(general_latents);
             let mut overfit_kv = Vec::new();
             let mut terms = Vec::new();
             for o in &overfits {
@@ -298,15 +294,15 @@ impl<'a> Blended<'a> {
                     o.query
                         .blocks
                         .iter()
-                        .zip(&general.query.blocks)
+                        .zip(&generalizable.query.blocks)
                         .map(|(bo, bg)| BlockTerms::new(bo, bg, &memory_hat, &memory))
                         .collect(),
                 );
             }
             let idx: Vec<i64> = sources.iter().map(|&s| s as i64).collect();
-            let paired = overfits.iter().map(|o| PairedLayers::new(o, general)).collect();
+            let paired = overfits.iter().map(|o| PairedLayers::new(o, generalizable)).collect();
             Ok(Self {
-                general,
+                generalizable,
                 overfits,
                 frames: CuboidFrames::from_codes(cuboids),
                 sources: Tensor::from_slice(&idx).to(cuboids.device()),
@@ -334,9 +330,9 @@ impl<'a> Blended<'a> {
             BlendMode::QueryOnly => self.logits_split(x, lambda, &lambda.ones_like()),
             BlendMode::OccupancyOnly => self.logits_split(x, &lambda.ones_like(), lambda),
             BlendMode::Occupancy => {
-                let hat = self.logits_split(x, &lambda.zeros_like(), &lambda.zeros_like()).sigmoid();
-                let gen = self.logits_split(x, &lambda.ones_like(), &lambda.ones_like()).sigmoid();
-                let p: Tensor = (1.0 - lambda) * hat + lambda * gen;
+                let overfitted_p = self.logits_split(x, &lambda.zeros_like(), &lambda.zeros_like()).sigmoid();
+                let generalizable_p = self.logits_split(x, &lambda.ones_like(), &lambda.ones_like()).sigmoid();
+                let p: Tensor = (1.0 - lambda) * overfitted_p + lambda * generalizable_p;
                 let p = p.clamp(1e-7, 1.0 - 1e-7);
                 let q: Tensor = 1.0 - &p;
                 (&p / q).log()
@@ -350,7 +346,7 @@ impl<'a> Blended<'a> {
         let local = self.frames.local(x);
         let local_hat = &local * self.stretch.unsqueeze(0);
         let sd = self.frames.signed_distance(&local);
-        let kernel = triweight(&sd, self.general.config.rho);
+        let kernel = triweight(&sd, self.generalizable.config.rho);
         let nearest = sd.argmin(1, false);
         let n = self.parts() as i64;
         let source = self.sources.index_select(0, &nearest);
@@ -359,11 +355,11 @@ impl<'a> Blended<'a> {
         let mut hat = Tensor::zeros_like(&kernel);
         for (k, &mode) in self.nearest_modes.iter().enumerate() {
             let mine = source.eq(k as i64).to_kind(Kind::Float).unsqueeze(-1);
-            hat += nearest_weights(&sd, &own_sd, self.general.config.rho, mode) * mine;
+            hat += nearest_weights(&sd, &own_sd, self.generalizable.config.rho, mode) * mine;
         }
         let lq = lambda_query.unsqueeze(-1);
         let weights: Tensor = (1.0 - &lq) * &hat + &lq * &kernel;
-        let width = self.general.config.width;
+        let width = self.generalizable.config.width;
         let mut aggregated = Tensor::zeros([x.size()[0], width], (Kind::Float, x.device()));
         let pure_general = lambda_query.ge(1.0);
         let pure_overfit = lambda_query.le(0.0);
@@ -381,7 +377,10 @@ impl<'a> Blended<'a> {
             };
             let idx = where_(&active.logical_and(&pure_general));
             if idx.size()[0] > 0 {
-                add(idx.shallow_clone(), self.general.query.forward(&li.index_select(0, &idx), i, &self.general_kv));
+                add(
+                    idx.shallow_clone(),
+                    self.generalizable.query.forward(&li.index_select(0, &idx), i, &self.general_kv),
+                );
             }
             for k in 0..self.overfits.len() {
                 let mine = active.logical_and(&source.eq(k as i64)).logical_and(&pure_general.logical_not());
@@ -407,8 +406,11 @@ impl<'a> Blended<'a> {
         let mut logits = Tensor::zeros([x.size()[0]], (Kind::Float, x.device()));
         let gen_idx = where_(&lambda_occupancy.ge(1.0));
         if gen_idx.size()[0] > 0 {
-            logits =
-                logits.index_copy(0, &gen_idx, &self.general.occupancy.forward(&aggregated.index_select(0, &gen_idx)));
+            logits = logits.index_copy(
+                0,
+                &gen_idx,
+                &self.generalizable.occupancy.forward(&aggregated.index_select(0, &gen_idx)),
+            );
         }
         for k in 0..self.overfits.len() {
             let mine = source.eq(k as i64).logical_and(&lambda_occupancy.lt(1.0));
@@ -432,7 +434,7 @@ impl<'a> Blended<'a> {
     /// `q~_i(x)` of part `i` at local points (P, 3) whose factors `lambda`
     /// (P) lie strictly between 0 and 1, blending overfitted network `k`.
     fn query_blended(&self, k: usize, i: i64, local: &Tensor, lambda: &Tensor) -> Tensor {
-        let (go, gg) = (&self.overfits[k].query, &self.general.query);
+        let (go, gg) = (&self.overfits[k].query, &self.generalizable.query);
         let p = local.size()[0];
         let mu = lambda.unsqueeze(-1);
         let nu: Tensor = 1.0 - &mu;

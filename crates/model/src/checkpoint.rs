@@ -11,10 +11,45 @@
 //! moment leaves the last whole checkpoint readable (at most one save's
 //! steps lost), and a file that matches neither is refused, never mixed in.
 
+use crate::adam::Adam;
 use crate::config::Config;
-use crate::train::{Adam, TrainState};
+use serde::{Deserialize, Serialize};
 use std::path::{Path, PathBuf};
 use tch::{nn, Tensor};
+
+/// One epoch's record in the training curve.
+#[derive(Clone, Debug, Serialize, Deserialize, PartialEq)]
+pub struct EpochRecord {
+    pub epoch: usize,
+    pub step: u64,
+    pub seconds: f64,
+    pub train_loss: f64,
+    pub validation_iou: f64,
+    /// Mean IoU on the edited configurations of the validation shapes (none
+    /// when the data has none).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub edited_validation_iou: Option<f64>,
+    pub learning_rate: f64,
+}
+
+/// Where training stands; saved in every checkpoint.
+#[derive(Clone, Debug, Default, Serialize, Deserialize, PartialEq)]
+pub struct TrainState {
+    /// Epochs completed.
+    pub epoch: usize,
+    /// Optimizer steps taken in all.
+    pub step: u64,
+    /// Steps taken within the current epoch.
+    pub step_in_epoch: usize,
+    /// Sum of the current epoch's losses so far (for its mean).
+    pub epoch_loss_sum: f64,
+    pub seconds: f64,
+    pub curve: Vec<EpochRecord>,
+    /// The checkpoint whose weights this run started from (`Start::Init`),
+    /// with their content hash.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub initialised_from: Option<String>,
+}
 
 pub struct Checkpoint {
     pub dir: PathBuf,

@@ -1,6 +1,7 @@
 //! NeuForm's networks on tch (libtorch 2.11): the generalizable part-aware
 //! occupancy network, its training and checkpoints.
 
+pub mod adam;
 pub mod blend;
 pub mod checkpoint;
 pub mod config;

@@ -17,7 +17,7 @@ use tch::{nn, Device, Kind, Tensor};
 fn networks(copies: usize) -> (nn::VarStore, NeuFormNet, Vec<(nn::VarStore, NeuFormNet)>) {
     tch::manual_seed(7);
     let vs = nn::VarStore::new(Device::Cpu);
-    let general = NeuFormNet::new(&vs.root(), &tiny());
+    let generalizable = NeuFormNet::new(&vs.root(), &tiny());
     tch::no_grad(|| {
         for (_, mut v) in vs.variables() {
             let _ = v.g_add_(&(v.randn_like() * 0.2));
@@ -37,7 +37,7 @@ fn networks(copies: usize) -> (nn::VarStore, NeuFormNet, Vec<(nn::VarStore, NeuF
         });
         overfits.push((ovs, o));
     }
-    (vs, general, overfits)
+    (vs, generalizable, overfits)
 }
 
 /// The paper's definition, literally: for one point, a network whose f^x
@@ -102,17 +102,25 @@ fn points_and_factors(count: i64) -> (Tensor, Vec<f64>) {
 
 #[test]
 fn blended_evaluation_matches_the_interpolated_network() {
-    let (gvs, general, overfits) = networks(1);
+    let (gvs, generalizable, overfits) = networks(1);
     let (ovs, over) = &overfits[0];
     let parts = random_parts(5, 40);
-    let gen_latents = tch::no_grad(|| general.context(&parts).latents);
+    let gen_latents = tch::no_grad(|| generalizable.context(&parts).latents);
     // Frozen latents of another configuration (the original one of an edit).
-    let frozen = tch::no_grad(|| general.context(&random_parts(5, 40)).latents);
+    let frozen = tch::no_grad(|| generalizable.context(&random_parts(5, 40)).latents);
     let stretch = Tensor::rand([5, 3], (Kind::Float, Device::Cpu)) * 0.7 + 0.7;
     for nearest in [NearestWeights::Kernel, NearestWeights::OneHot] {
-        let blended =
-            Blended::new(&general, vec![over], vec![nearest], &parts.cuboids, &gen_latents, &frozen, &[0; 5], &stretch)
-                .unwrap();
+        let blended = Blended::new(
+            &generalizable,
+            vec![over],
+            vec![nearest],
+            &parts.cuboids,
+            &gen_latents,
+            &frozen,
+            &[0; 5],
+            &stretch,
+        )
+        .unwrap();
         let (x, lambda) = points_and_factors(40);
         let lt = Tensor::from_slice(&lambda).to_kind(Kind::Float);
         for mode in [BlendMode::Parameters, BlendMode::QueryOnly, BlendMode::OccupancyOnly] {
@@ -159,15 +167,15 @@ fn blended_evaluation_matches_the_interpolated_network() {
 
 #[test]
 fn mixing_uses_the_overfitted_network_of_the_nearest_part() {
-    let (gvs, general, overfits) = networks(2);
+    let (gvs, generalizable, overfits) = networks(2);
     let parts = random_parts(4, 40);
-    let gen_latents = tch::no_grad(|| general.context(&parts).latents);
-    let frozen = tch::no_grad(|| general.context(&random_parts(4, 40)).latents);
+    let gen_latents = tch::no_grad(|| generalizable.context(&parts).latents);
+    let frozen = tch::no_grad(|| generalizable.context(&random_parts(4, 40)).latents);
     let sources = [0, 1, 1, 0];
     let stretch = Tensor::rand([4, 3], (Kind::Float, Device::Cpu)) * 0.7 + 0.7;
     let modes = vec![NearestWeights::Kernel, NearestWeights::OneHot];
     let blended = Blended::new(
-        &general,
+        &generalizable,
         overfits.iter().map(|(_, n)| n).collect(),
         modes.clone(),
         &parts.cuboids,
@@ -204,7 +212,7 @@ fn mixing_uses_the_overfitted_network_of_the_nearest_part() {
     }
     assert!(
         Blended::new(
-            &general,
+            &generalizable,
             vec![&overfits[0].1],
             vec![NearestWeights::Kernel],
             &parts.cuboids,
@@ -225,14 +233,14 @@ fn mixing_uses_the_overfitted_network_of_the_nearest_part() {
 #[test]
 fn bf16_logits_stay_close_to_f32() {
     use neuform_model::precision::{scoped, Precision};
-    let (_gvs, general, overfits) = networks(1);
+    let (_gvs, generalizable, overfits) = networks(1);
     let (_ovs, over) = &overfits[0];
     let parts = random_parts(5, 40);
-    let ctx = tch::no_grad(|| general.context(&parts));
-    let frozen = tch::no_grad(|| general.context(&random_parts(5, 40)).latents);
+    let ctx = tch::no_grad(|| generalizable.context(&parts));
+    let frozen = tch::no_grad(|| generalizable.context(&random_parts(5, 40)).latents);
     let stretch = Tensor::ones([5, 3], (Kind::Float, Device::Cpu));
     let blended = Blended::new(
-        &general,
+        &generalizable,
         vec![over],
         vec![NearestWeights::Kernel],
         &parts.cuboids,
@@ -249,9 +257,9 @@ fn bf16_logits_stay_close_to_f32() {
             let _p = scoped(Precision::Bf16);
             blended.logits(&x, &lt, BlendMode::Parameters)
         }),
-        (tch::no_grad(|| general.logits(&ctx, &x)), {
+        (tch::no_grad(|| generalizable.logits(&ctx, &x)), {
             let _p = scoped(Precision::Bf16);
-            tch::no_grad(|| general.logits(&ctx, &x))
+            tch::no_grad(|| generalizable.logits(&ctx, &x))
         }),
     ];
     for (exact, half) in pairs {

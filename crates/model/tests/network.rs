@@ -6,10 +6,12 @@ use common::{random_parts, serial, tiny};
 use neuform_data::partnet::read_shape;
 use neuform_data::prepare::{prepare_shape, PrepareOptions};
 use neuform_data::synth::synth_shape;
+use neuform_model::adam::Adam;
+use neuform_model::checkpoint::TrainState;
 use neuform_model::checkpoint::{self, Checkpoint};
 use neuform_model::dataset::TrainShape;
 use neuform_model::network::{NeuFormNet, PartSet};
-use neuform_model::train::{self, batch_loss, Adam};
+use neuform_model::train::{self, batch_loss};
 use neuform_model::{Config, ModelConfig, TrainConfig};
 use tch::{nn, Device, Kind, Tensor};
 
@@ -216,7 +218,7 @@ fn resume_equals_uninterrupted_training() {
 }
 
 /// Trains for exactly `steps` steps, leaving a checkpoint there.
-fn train_steps(data: Vec<TrainShape>, config: &Config, out: &std::path::Path, steps: u64) -> train::TrainState {
+fn train_steps(data: Vec<TrainShape>, config: &Config, out: &std::path::Path, steps: u64) -> TrainState {
     let mut c = config.clone();
     c.train.max_steps = steps;
     train::train(data, &c, out, train::Start::Fresh, |_| {}).unwrap()
@@ -229,7 +231,7 @@ fn the_shipped_models_load_and_a_damaged_copy_is_refused() {
     let models = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../../models");
     assert!(checkpoint::load_model(&models.join("table"), Device::Cpu).is_ok());
     let shipped = models.join("chair");
-    let general = checkpoint::load_model(&shipped, Device::Cpu).unwrap();
+    let generalizable = checkpoint::load_model(&shipped, Device::Cpu).unwrap();
     let tmp = tempfile::tempdir().unwrap();
     for f in ["config.toml", "state.json"] {
         std::fs::copy(shipped.join(f), tmp.path().join(f)).unwrap();
@@ -252,8 +254,8 @@ fn the_shipped_models_load_and_a_damaged_copy_is_refused() {
     assert!(e.contains("config.toml") && e.contains("is not the file state.json names"), "{e}");
     // The same weights under another rho are another network: another hash,
     // so overfitted files of the one are not taken for the other's.
-    let mut config = general.config.model.clone();
+    let mut config = generalizable.config.model.clone();
     config.rho = 0.5;
-    assert_ne!(checkpoint::content_hash(&general.vs, &config), general.hash);
-    assert_eq!(checkpoint::content_hash(&general.vs, &general.config.model), general.hash);
+    assert_ne!(checkpoint::content_hash(&generalizable.vs, &config), generalizable.hash);
+    assert_eq!(checkpoint::content_hash(&generalizable.vs, &generalizable.config.model), generalizable.hash);
 }

@@ -2,16 +2,14 @@
 //! Every error is a 4xx or 5xx with `{"error": message, "code": ...}`,
 //! which the page shows as it is.
 
-use crate::engine::{Cancel, Engine};
-use crate::paths::DataRoot;
+use crate::engine::{Cancel, CompositionSpec, Engine, EngineError, ExtractSpec, SaveSpec, ShapeInfo};
+use crate::paths::{DataRoot, PathError};
 use axum::body::Bytes;
 use axum::extract::{DefaultBodyLimit, Query, State};
 use axum::http::{header, HeaderValue, StatusCode};
 use axum::response::{IntoResponse, Response};
 use axum::routing::{get, post};
 use axum::{Json, Router};
-use neuform_method::compose::Placement;
-use neuform_method::edit::{Edit, PartRef};
 use serde::{Deserialize, Serialize};
 use std::collections::HashMap;
 use std::sync::{Arc, Mutex};
@@ -48,6 +46,26 @@ impl ApiError {
     }
 }
 
+impl From<EngineError> for ApiError {
+    fn from(e: EngineError) -> Self {
+        let message = e.to_string();
+        match e {
+            EngineError::Invalid(_) => Self::unprocessable(message),
+            EngineError::NotReady(_) => Self::conflict("not_ready", message),
+            EngineError::Superseded => Self::conflict("superseded", message),
+            EngineError::NotFound(_) => Self::not_found(message),
+            EngineError::Forbidden(_) => Self::forbidden(message),
+            EngineError::Internal(_) => Self::internal(message),
+        }
+    }
+}
+
+impl From<PathError> for ApiError {
+    fn from(e: PathError) -> Self {
+        EngineError::from(e).into()
+    }
+}
+
 impl IntoResponse for ApiError {
     fn into_response(self) -> Response {
         (self.status, Json(serde_json::json!({ "error": self.message, "code": self.code }))).into_response()
@@ -58,76 +76,6 @@ impl IntoResponse for ApiError {
 /// answers with plain text the page could not show as well).
 fn parse<T: serde::de::DeserializeOwned>(body: &Bytes) -> Result<T, ApiError> {
     serde_json::from_slice(body).map_err(|e| ApiError::bad_request(format!("invalid request: {e}")))
-}
-
-/// The shape, its edits (the `[[edit]]` entries of an edit file) and its swaps.
-#[derive(Clone, Debug, Deserialize, Serialize)]
-#[serde(deny_unknown_fields)]
-pub struct CompositionSpec {
-    /// The shape folder, relative to the data folder.
-    pub shape: String,
-    #[serde(default)]
-    pub edits: Vec<Edit>,
-    #[serde(default)]
-    pub swaps: Vec<SwapSpec>,
-}
-
-#[derive(Clone, Debug, Deserialize, Serialize)]
-#[serde(deny_unknown_fields)]
-pub struct SwapSpec {
-    /// The donor shape folder.
-    pub donor: String,
-    pub parts: Vec<PartRef>,
-    pub replace: Vec<PartRef>,
-    #[serde(default)]
-    pub placement: Placement,
-}
-
-#[derive(Clone, Debug, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct ExtractSpec {
-    pub composition: CompositionSpec,
-    /// neuform, generalizable or overfitted.
-    pub variant: String,
-    pub resolution: usize,
-    /// A preview (true) is extracted without the refinement that finds parts
-    /// thinner than the coarse cells (`output::extract_preview`): faster, for dragging.
-    #[serde(default)]
-    pub preview: bool,
-    /// Requests of one channel replace each other: a newer one cancels an older one.
-    #[serde(default)]
-    pub channel: Option<String>,
-}
-
-#[derive(Clone, Debug, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct SaveSpec {
-    pub composition: CompositionSpec,
-    pub variant: String,
-    /// The folder name under `<shape>/studio/`.
-    pub name: String,
-}
-
-#[derive(Clone, Debug, Serialize)]
-pub struct PartInfo {
-    pub name: String,
-    pub center: [f64; 3],
-    pub size: [f64; 3],
-    /// Column-major 3x3: the cuboid's local axes.
-    pub rotation: [f64; 9],
-    /// (shape folder, part index) it comes from.
-    pub source: (String, usize),
-    pub changed: bool,
-    /// Its mirror-image partner across x = 0, if any.
-    pub partner: Option<usize>,
-}
-
-#[derive(Clone, Debug, Serialize)]
-pub struct ShapeInfo {
-    pub shape: String,
-    pub id: String,
-    pub category: String,
-    pub parts: Vec<PartInfo>,
 }
 
 /// What the page needs to know about the server.
@@ -461,9 +409,8 @@ async fn save(State(s): Shared, body: Bytes) -> Result<Json<serde_json::Value>, 
 /// Shapes inside the data folder, and bounds on the lists' lengths (each
 /// edit is checked for NaN, zero or absurd scales by the edit module).
 fn check_composition(s: &AppState, c: &CompositionSpec) -> Result<(), ApiError> {
-    s.root.shape_dir(&c.shape)?;
-    for w in &c.swaps {
-        s.root.shape_dir(&w.donor)?;
+    for shape in c.shapes() {
+        s.root.shape_dir(shape)?;
     }
     if c.edits.len() > 1000 || c.swaps.len() > 16 {
         return Err(ApiError::unprocessable(format!(

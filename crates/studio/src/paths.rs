@@ -1,8 +1,20 @@
 //! The data folder: every path the API takes is relative to it and must
 //! stay inside it (no `..`, no absolute paths, no symbolic links out).
 
-use crate::api::ApiError;
 use std::path::{Component, Path, PathBuf};
+
+/// A path the API was given that it cannot take.
+#[derive(Debug, thiserror::Error)]
+pub enum PathError {
+    /// Outside the data folder (`..`, absolute, linked out).
+    #[error("{0}")]
+    Forbidden(String),
+    #[error("{0}")]
+    NotFound(String),
+    /// Not a usable name.
+    #[error("{0}")]
+    Invalid(String),
+}
 
 /// The canonical data folder, and the server's cache (prepared shapes,
 /// overfitted networks, thumbnails): `.neuform-studio` inside it unless
@@ -41,8 +53,8 @@ impl DataRoot {
 
     /// `rel` inside the folder: an existing path whose canonical form lies
     /// under the folder. Anything else is a 4xx naming `rel`.
-    pub fn resolve(&self, rel: &str) -> Result<PathBuf, ApiError> {
-        let forbidden = || ApiError::forbidden(format!("{rel:?} is not a path inside the data folder"));
+    pub fn resolve(&self, rel: &str) -> Result<PathBuf, PathError> {
+        let forbidden = || PathError::Forbidden(format!("{rel:?} is not a path inside the data folder"));
         if rel.is_empty() || rel.len() > 1024 || rel.contains('\0') || rel.contains('\\') {
             return Err(forbidden());
         }
@@ -53,7 +65,7 @@ impl DataRoot {
         let full = self.0.join(path);
         let canonical = full
             .canonicalize()
-            .map_err(|_| ApiError::not_found(format!("{rel:?} does not exist in the data folder")))?;
+            .map_err(|_| PathError::NotFound(format!("{rel:?} does not exist in the data folder")))?;
         if !canonical.starts_with(&self.0) {
             return Err(forbidden());
         }
@@ -61,10 +73,10 @@ impl DataRoot {
     }
 
     /// A shape folder (PartNet layout: with `meta.json`) inside the folder.
-    pub fn shape_dir(&self, rel: &str) -> Result<PathBuf, ApiError> {
+    pub fn shape_dir(&self, rel: &str) -> Result<PathBuf, PathError> {
         let dir = self.resolve(rel)?;
         if !dir.join("meta.json").is_file() {
-            return Err(ApiError::not_found(format!("{rel:?} is not a shape folder (no meta.json)")));
+            return Err(PathError::NotFound(format!("{rel:?} is not a shape folder (no meta.json)")));
         }
         Ok(dir)
     }
@@ -104,9 +116,9 @@ pub fn file_stem(rel: &str) -> String {
 }
 
 /// A name for saved results: letters, digits, `-` and `_`, up to 64.
-pub fn check_name(name: &str) -> Result<(), ApiError> {
+pub fn check_name(name: &str) -> Result<(), PathError> {
     if name.is_empty() || name.len() > 64 || !name.chars().all(|c| c.is_ascii_alphanumeric() || c == '-' || c == '_') {
-        return Err(ApiError::unprocessable(format!("name {name:?}: use 1 to 64 letters, digits, - or _")));
+        return Err(PathError::Invalid(format!("name {name:?}: use 1 to 64 letters, digits, - or _")));
     }
     Ok(())
 }
@@ -124,10 +136,10 @@ mod tests {
         assert!(root.resolve("a/b").is_ok());
         for bad in ["../secret.txt", "a/../../secret.txt", "/etc/passwd", "", "./a", "a\\..\\..\\secret.txt"] {
             let e = root.resolve(bad).unwrap_err();
-            assert_eq!(e.status.as_u16(), 403, "{bad}");
+            assert!(matches!(e, PathError::Forbidden(_)), "{bad}: {e:?}");
         }
         std::os::unix::fs::symlink(tmp.path().join("secret.txt"), root.path().join("link")).unwrap();
-        assert_eq!(root.resolve("link").unwrap_err().status.as_u16(), 403);
-        assert_eq!(root.resolve("missing").unwrap_err().status.as_u16(), 404);
+        assert!(matches!(root.resolve("link").unwrap_err(), PathError::Forbidden(_)));
+        assert!(matches!(root.resolve("missing").unwrap_err(), PathError::NotFound(_)));
     }
 }

@@ -72,7 +72,7 @@ fn mesh_header(bytes: &[u8]) -> Value {
 }
 
 fn extract(shape: &str, edits: Value, variant: &str, resolution: usize) -> Value {
-    json!({ "composition": { "shape": shape, "edits": edits }, "variant": variant, "resolution": resolution })
+    json!({ "composition": { "recipient": shape, "edit": edits }, "variant": variant, "resolution": resolution })
 }
 
 async fn wait_overfitted(app: &Router, shape: &str) {
@@ -210,7 +210,7 @@ async fn every_endpoint_answers_and_bad_input_gets_a_4xx_with_a_message() {
         let (s, b) = post(&app, "/api/extract", extract("chair-000003", edits, "neuform", 24)).await;
         assert!(error_of(s, &b, 422).contains(want), "{want}: {}", String::from_utf8_lossy(&b));
     }
-    let (s, b) = call(&app, "POST", "/api/extract", Some(br#"{"composition":{"shape":"chair-000003","edits":[{"parts":[1],"translate":[NaN,0,0]}]},"variant":"neuform","resolution":24}"#.to_vec())).await;
+    let (s, b) = call(&app, "POST", "/api/extract", Some(br#"{"composition":{"recipient":"chair-000003","edit":[{"parts":[1],"translate":[NaN,0,0]}]},"variant":"neuform","resolution":24}"#.to_vec())).await;
     error_of(s, &b, 400);
     let (s, b) = post(&app, "/api/extract", extract("chair-000003", json!([]), "sideways", 24)).await;
     assert!(error_of(s, &b, 422).contains("sideways"));
@@ -221,7 +221,7 @@ async fn every_endpoint_answers_and_bad_input_gets_a_4xx_with_a_message() {
 
     // Mixing: the donor must be overfitted for NeuForm's view; its parts come marked with their source.
     post(&app, "/api/open", json!({ "shape": "chair-000023" })).await;
-    let mix = |parts: Value| json!({ "composition": { "shape": "chair-000003", "swaps": [{ "donor": "chair-000023", "parts": parts, "replace": ["chair_back"] }], "edits": longer_legs }, "variant": "neuform", "resolution": 24 });
+    let mix = |parts: Value| json!({ "composition": { "recipient": "chair-000003", "swap": [{ "donor": "chair-000023", "parts": parts, "replace": ["chair_back"] }], "edit": longer_legs }, "variant": "neuform", "resolution": 24 });
     wait_overfitted(&app, "chair-000023").await;
     let (s, b) = post(&app, "/api/extract", mix(json!(["chair_back"]))).await;
     assert_eq!(s, StatusCode::OK, "{}", String::from_utf8_lossy(&b));
@@ -234,7 +234,7 @@ async fn every_endpoint_answers_and_bad_input_gets_a_4xx_with_a_message() {
     assert!(error_of(s, &b, 422).contains("propeller"));
 
     // Saving: the edit file `neuform edit` reads, a mix recipe, the meshes; downloads; bad names.
-    let save = |name: &str| json!({ "composition": { "shape": "chair-000003", "edits": longer_legs, "swaps": [{ "donor": "chair-000023", "parts": ["chair_back"], "replace": ["chair_back"] }] }, "variant": "neuform", "name": name });
+    let save = |name: &str| json!({ "composition": { "recipient": "chair-000003", "edit": longer_legs, "swap": [{ "donor": "chair-000023", "parts": ["chair_back"], "replace": ["chair_back"] }] }, "variant": "neuform", "name": name });
     let (s, b) = post(&app, "/api/save", save("longer-legs")).await;
     assert_eq!(s, StatusCode::OK, "{}", String::from_utf8_lossy(&b));
     let files: Vec<String> =
@@ -281,7 +281,7 @@ async fn every_endpoint_answers_and_bad_input_gets_a_4xx_with_a_message() {
     post(&app, "/api/procedural", json!({ "category": "chair", "seed": 23 })).await;
     std::os::unix::fs::symlink(&outside, data.join("chair-000023/studio")).unwrap();
     let mut linked = save("linked");
-    linked["composition"] = json!({ "shape": "chair-000023", "edits": [] });
+    linked["composition"] = json!({ "recipient": "chair-000023", "edit": [] });
     let (s, b) = post(&app, "/api/save", linked).await;
     assert!(error_of(s, &b, 403).contains("not a path inside the data folder"));
     assert_eq!(std::fs::read_dir(&outside).unwrap().count(), 0, "nothing written outside");

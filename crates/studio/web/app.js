@@ -1,6 +1,7 @@
 // NeuForm Studio's page. The document being edited is {edits, swaps}: the
-// `[[edit]]` entries of an edit file (part indices of the composed shape)
-// and the part swaps of a mix. Every change pushes the document on the undo
+// `[[edit]]` entries of an edit file (parts named by where they come from,
+// `{shape, part}`) and the part swaps of a mix, sent as a composition
+// `{recipient, edit, swap}` (a mix recipe's entries). Every change pushes the document on the undo
 // stack and asks the server for a mesh: a coarse preview while a gizmo is
 // dragged, the refined mesh when it is released. Requests share one
 // channel, so the server drops a stale one when a newer one arrives; the
@@ -229,7 +230,7 @@ const WORLD = [new THREE.Vector3(1, 0, 0), new THREE.Vector3(0, 1, 0), new THREE
 function gizmoEdit() {
   const i = S.selected;
   // Moves and rotations keep the pivot of the panel too (top: legs grow downwards).
-  const e = { parts: [i], pivot: $('pivot').value, symmetric: pairOn() };
+  const e = { parts: [S.parts[i].from], pivot: $('pivot').value, symmetric: pairOn() };
   const mode = gizmo.getMode();
   if (mode === 'translate') {
     const d = proxy.position.clone().sub(dragBase.position);
@@ -277,7 +278,7 @@ gizmo.addEventListener('objectChange', () => {
 
 function exactEdit() {
   const n = (id) => Number($(id).value);
-  const e = { parts: [S.selected], pivot: $('pivot').value, symmetric: pairOn() };
+  const e = { parts: [S.parts[S.selected].from], pivot: $('pivot').value, symmetric: pairOn() };
   const t = ['tx', 'ty', 'tz'].map(n), s = ['sx', 'sy', 'sz'].map(n), a = ['rx', 'ry', 'rz'].map(n);
   if (t.some((v) => v !== 0)) e.translate = t;
   if (s.some((v) => v !== 1)) e.scale = s;
@@ -319,7 +320,7 @@ $('reset').onclick = () => setDoc({ edits: [], swaps: [] });
 
 // ---------- requests ----------
 function composition(extra) {
-  return { shape: S.shape, edits: extra ? [...S.doc.edits, extra] : S.doc.edits, swaps: S.doc.swaps };
+  return { recipient: S.shape, edit: extra ? [...S.doc.edits, extra] : S.doc.edits, swap: S.doc.swaps };
 }
 
 /// Asks for a mesh; `kind` is 'preview' or 'refined'. Answers that arrive
@@ -501,24 +502,14 @@ $('donor').onchange = async () => {
   } catch (e) { banner(e.message, true); }
 };
 
-/// The composed parts' sources after `swaps` (as the server composes them:
-/// the recipient's kept parts in order, then each swap's donor parts).
-function sourcesAfter(swaps) {
-  const removed = new Set(swaps.flatMap((s) => s.replace));
-  const out = S.info.parts.map((_, j) => [S.shape, j]).filter(([, j]) => !removed.has(j));
-  for (const s of swaps) for (const p of s.parts) out.push([s.donor, p]);
-  return out;
-}
-
 $('replace').onclick = () => {
   const target = S.parts[S.selected];
   const swaps = [...S.doc.swaps, { donor: S.donor.shape, parts: [S.donorPart], replace: [target.source[1]] }];
-  // Edits name parts by index in the composed shape: carry them over by source.
-  const before = sourcesAfter(S.doc.swaps), after = sourcesAfter(swaps);
-  const key = (s) => s.join('\u0000');
-  const index = new Map(after.map((s, i) => [key(s), i]));
+  // Edits name parts by where they come from ({shape, part}), which a swap
+  // leaves as they were; only the replaced part's own edits go.
+  const gone = (p) => p.shape === 0 && p.part === target.source[1];
   const edits = S.doc.edits
-    .map((e) => ({ ...e, parts: e.parts.map((p) => index.get(key(before[p]))).filter((p) => p !== undefined) }))
+    .map((e) => ({ ...e, parts: e.parts.filter((p) => !gone(p)) }))
     .filter((e) => e.parts.length);
   S.selected = null;
   setDoc({ edits, swaps });

@@ -372,6 +372,20 @@ mod tests {
         std::fs::write(data.join("chair/104.txt"), crate::shapeassembly::hand_written::NESTED).unwrap();
         let e = crate::synth::synth_structure(&data.join("chair/104.txt"), "chair", 0, &out, 64).unwrap_err();
         assert!(e.to_string().contains("falls apart"), "{e}");
+        // More parts than the models take (a chair on 17 legs) is refused.
+        let centipede = "Assembly Program_0 {
+            bbox = Cuboid(0.6, 1.0, 0.6, True)
+            cube0 = Cuboid(0.6, 0.06, 0.6, True)
+            cube1 = Cuboid(0.02, 0.45, 0.05, True)
+            cube2 = Cuboid(0.6, 0.49, 0.05, True)
+            attach(cube0, bbox, 0.5, 0.0, 0.5, 0.5, 0.45, 0.5)
+            squeeze(cube1, bbox, cube0, bot, 0.02, 0.5)
+            translate(cube1, X, 16, 0.95)
+            attach(cube2, cube0, 0.5, 0.0, 0.5, 0.5, 1.0, 0.05)
+        }";
+        std::fs::write(data.join("chair/105.txt"), centipede).unwrap();
+        let e = crate::synth::synth_structure(&data.join("chair/105.txt"), "chair", 0, &out, 64).unwrap_err();
+        assert!(e.to_string().contains("19 parts, more than the models' 16"), "{e}");
         // A missing program is an error naming it.
         let e = crate::synth::synth_structure(&data.join("chair/103.txt"), "chair", 0, &out, 64).unwrap_err();
         assert!(e.to_string().contains("103.txt"), "{e}");

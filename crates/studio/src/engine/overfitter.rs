@@ -1,0 +1,79 @@
+//! The background overfitting thread: its own copy of the model, one shape
+//! at a time, its progress in [`Jobs`] for the page and its results on disk.
+
+use super::EngineOptions;
+use neuform_data::prepare::PreparedShape;
+use neuform_method::overfit::OverfitTarget;
+use neuform_model::checkpoint::load_model;
+use serde::Serialize;
+use std::collections::HashMap;
+use std::path::PathBuf;
+use std::sync::{mpsc, Arc, Mutex};
+
+/// Overfitting progress of one shape, as the page shows it.
+#[derive(Clone, Serialize, Debug, PartialEq)]
+#[serde(tag = "state", rename_all = "lowercase")]
+pub enum JobStatus {
+    Queued,
+    Running { step: usize, steps: usize },
+    Done { seconds: f64 },
+    Failed { error: String },
+}
+
+pub type Jobs = Arc<Mutex<HashMap<String, JobStatus>>>;
+
+/// The background overfitting thread, with its own copy of the model.
+pub struct Overfitter {
+    sender: mpsc::Sender<(String, Arc<PreparedShape>, PathBuf)>,
+}
+
+impl Overfitter {
+    pub(super) fn start(options: EngineOptions, jobs: Jobs) -> anyhow::Result<Self> {
+        let (sender, receiver) = mpsc::channel::<(String, Arc<PreparedShape>, PathBuf)>();
+        let precision = neuform_model::precision::current();
+        std::thread::Builder::new().name("neuform-overfit".into()).spawn(move || {
+            // The caller's precision (`neuform --precision`): it is per thread.
+            neuform_model::precision::set(precision);
+            let generalizable = match load_model(&options.model_dir, tch::Device::Cpu) {
+                Ok(g) => g,
+                Err(e) => {
+                    tracing::error!("the overfitting thread cannot load the model: {e}");
+                    return;
+                }
+            };
+            for (shape, prepared, path) in receiver {
+                let set = |s: JobStatus| {
+                    jobs.lock().unwrap().insert(shape.clone(), s);
+                };
+                let steps = options.overfit.steps;
+                set(JobStatus::Running { step: 0, steps });
+                let target = OverfitTarget::from_prepared(&prepared, generalizable.vs.device());
+                let result = neuform_method::overfit(&generalizable, &target, &options.overfit, |step, _| {
+                    set(JobStatus::Running { step: step + 1, steps })
+                })
+                .and_then(|o| {
+                    if let Some(parent) = path.parent() {
+                        std::fs::create_dir_all(parent).map_err(|e| e.to_string())?;
+                    }
+                    o.save(&path)?;
+                    Ok(o.record.seconds)
+                });
+                match result {
+                    Ok(seconds) => {
+                        tracing::info!("{shape}: overfitted in {seconds:.1} s -> {}", path.display());
+                        set(JobStatus::Done { seconds });
+                    }
+                    Err(error) => {
+                        tracing::error!("{shape}: overfitting failed: {error}");
+                        set(JobStatus::Failed { error });
+                    }
+                }
+            }
+        })?;
+        Ok(Self { sender })
+    }
+
+    pub(super) fn queue(&self, shape: String, prepared: Arc<PreparedShape>, path: PathBuf) {
+        let _ = self.sender.send((shape, prepared, path));
+    }
+}

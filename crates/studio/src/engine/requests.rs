@@ -1,0 +1,58 @@
+//! The engine's requests and answers (the API's JSON bodies are these).
+
+use serde::{Deserialize, Serialize};
+
+/// A composition as the page sends it: the recipient and donors are shape
+/// folders relative to the data folder; the same `recipient`, `swap` and
+/// `edit` entries as a mix recipe.
+pub type CompositionSpec = neuform_method::CompositionSpec<String>;
+
+#[derive(Clone, Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ExtractSpec {
+    pub composition: CompositionSpec,
+    /// neuform, generalizable or overfitted.
+    pub variant: String,
+    pub resolution: usize,
+    /// A preview (true) is extracted without the refinement that finds parts
+    /// thinner than the coarse cells (`output::extract_preview`): faster, for dragging.
+    #[serde(default)]
+    pub preview: bool,
+    /// Requests of one channel replace each other: a newer one cancels an older one.
+    #[serde(default)]
+    pub channel: Option<String>,
+}
+
+#[derive(Clone, Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct SaveSpec {
+    pub composition: CompositionSpec,
+    pub variant: String,
+    /// The folder name under `<shape>/studio/`.
+    pub name: String,
+}
+
+#[derive(Clone, Debug, Serialize)]
+pub struct PartInfo {
+    pub name: String,
+    pub center: [f64; 3],
+    pub size: [f64; 3],
+    /// Column-major 3x3: the cuboid's local axes.
+    pub rotation: [f64; 9],
+    /// (shape folder, part index) it comes from.
+    pub source: (String, usize),
+    /// The same as an edit names it (`{shape, part}`, the shape by its
+    /// place in the composition): it stays valid when a swap is added.
+    pub from: neuform_method::PartSource,
+    pub changed: bool,
+    /// Its mirror-image partner across x = 0, if any.
+    pub partner: Option<usize>,
+}
+
+#[derive(Clone, Debug, Serialize)]
+pub struct ShapeInfo {
+    pub shape: String,
+    pub id: String,
+    pub category: String,
+    pub parts: Vec<PartInfo>,
+}
