@@ -143,7 +143,7 @@ impl<S> CompositionSpec<S> {
     }
 
     /// The same composition with its shapes named another way (e.g. loaded).
-    pub fn try_map<T, E>(&self, mut f: impl FnMut(&S) -> Result<T, E>) -> Result<CompositionSpec<T>, E> {
+    pub fn try_map<'s, T, E>(&'s self, mut f: impl FnMut(&'s S) -> Result<T, E>) -> Result<CompositionSpec<T>, E> {
         Ok(CompositionSpec {
             recipient: f(&self.recipient)?,
             swaps: self
@@ -163,7 +163,7 @@ impl<S> CompositionSpec<S> {
     }
 
     /// The same composition with its shapes named another way.
-    pub fn map<T>(&self, mut f: impl FnMut(&S) -> T) -> CompositionSpec<T> {
+    pub fn map<'s, T>(&'s self, mut f: impl FnMut(&'s S) -> T) -> CompositionSpec<T> {
         match self.try_map(|s| Ok::<_, std::convert::Infallible>(f(s))) {
             Ok(spec) => spec,
             Err(never) => match never {},
@@ -171,20 +171,7 @@ impl<S> CompositionSpec<S> {
     }
 
     pub fn as_ref(&self) -> CompositionSpec<&S> {
-        CompositionSpec {
-            recipient: &self.recipient,
-            swaps: self
-                .swaps
-                .iter()
-                .map(|s| SwapSpec {
-                    donor: &s.donor,
-                    parts: s.parts.clone(),
-                    replace: s.replace.clone(),
-                    placement: s.placement,
-                })
-                .collect(),
-            edits: self.edits.clone(),
-        }
+        self.map(|s| s)
     }
 
     pub fn edit_file(&self) -> EditFile {
@@ -281,10 +268,11 @@ impl<'a> Composition<'a> {
         // query point's local coordinates are divided by the part's stretch,
         // so that an edit's transformation is applied to the overfitted
         // occupancy (paper, Section "Overfitted Shape Representation").
+        let frozen_cuboids: Vec<Vec<Cuboid>> = overfits.iter().map(|o| o.cuboids()).collect();
         let stretch: Vec<f32> = parts
             .iter()
             .flat_map(|p| {
-                let frozen = overfits[p.source.shape].cuboids()[p.source.part];
+                let frozen = frozen_cuboids[p.source.shape][p.source.part];
                 (frozen.size / p.cuboid.size.max(DVec3::splat(1e-9))).to_array().map(|v| v as f32)
             })
             .collect();
@@ -300,7 +288,7 @@ impl<'a> Composition<'a> {
             &source_nets,
             &stretch,
         )?;
-        let original = overfits[0].cuboids();
+        let original = frozen_cuboids.into_iter().next().expect("checked: at least one overfitted shape");
         let field = BlendingField::new(&original, &parts, policy, generalizable.config.model.rho);
         Ok(Self { generalizable, overfits, parts, original, field, blended })
     }
