@@ -79,7 +79,7 @@ pub fn run(a: BenchArgs) -> Result<()> {
 
 /// Winding-number queries per second on a procedural chair's surface.
 fn winding() -> Result<serde_json::Value> {
-    let shape = generate("chair", 2).map_err(anyhow::Error::msg)?;
+    let shape = generate("chair", 2)?;
     let mesh = labelled_surface(&shape, 160);
     let t = Instant::now();
     let w = WindingNumber::new(&mesh);
@@ -306,13 +306,11 @@ impl BlendCase {
             &PrepareOptions::default(),
         )?;
         let generalizable =
-            neuform_model::checkpoint::load_model(&crate::model::shipped_model("chair"), tch::Device::Cpu)
-                .map_err(anyhow::Error::msg)?;
+            neuform_model::checkpoint::load_model(&crate::model::shipped_model("chair"), tch::Device::Cpu)?;
         let options = OverfitOptions { steps, ..Default::default() };
         let t = Instant::now();
         let overfitted =
-            overfit(&generalizable, &OverfitTarget::from_prepared(&prepared, tch::Device::Cpu), &options, |_, _| {})
-                .map_err(anyhow::Error::msg)?;
+            overfit(&generalizable, &OverfitTarget::from_prepared(&prepared, tch::Device::Cpu), &options, |_, _| {})?;
         let overfit_seconds = t.elapsed().as_secs_f64();
         Ok(Self { dir, prepared, generalizable, overfitted, overfit_seconds, query_points: options.query_points })
     }
@@ -324,8 +322,7 @@ impl BlendCase {
             &self.overfitted,
             &edits,
             neuform_method::Policy::All,
-        )
-        .map_err(anyhow::Error::msg)?;
+        )?;
         Ok(c)
     }
 

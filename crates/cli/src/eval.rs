@@ -8,14 +8,13 @@ use crate::method::{model_for, overfit_with_progress};
 use anyhow::{bail, Context, Result};
 use clap::{Args, Subcommand};
 use neuform_data::prepare::PreparedShape;
-use neuform_data::procedural::ProceduralShape;
 use neuform_geometry::render::write_png;
 use neuform_geometry::TriMesh;
 use neuform_method::compose::Variant;
 use neuform_method::edit::EditCases;
 use neuform_method::evaluate::{
-    edited_target, hard_edits, pick_edit, score_edit, score_reconstruction, score_undo, truth_mesh, CaseScores,
-    EvalOptions, Regions, VariantScores,
+    edited_target, hard_edits, pick_edit, score_edit, score_reconstruction, score_undo, CaseScores, EvalOptions,
+    GeneratedShape, Regions, VariantScores,
 };
 use neuform_method::output;
 use neuform_method::overfit::{OverfitOptions, Overfitted};
@@ -217,7 +216,7 @@ fn cached_overfit(
         return Ok(o);
     }
     let o = overfit_with_progress(generalizable, prepared, options)?;
-    o.save(path).map_err(anyhow::Error::msg)?;
+    o.save(path)?;
     Ok(o)
 }
 
@@ -317,8 +316,7 @@ fn run_protocol(a: &EvalArgs, protocol: Protocol) -> Result<()> {
                 let (ctx, next, results, bar, dirs, model_dir) = (&ctx, &next, &results, &bar, &dirs, &model_dir);
                 scope.spawn(move || -> Result<()> {
                     neuform_model::precision::set(precision);
-                    let generalizable =
-                        neuform_model::checkpoint::load_model(model_dir, device).map_err(anyhow::Error::msg)?;
+                    let generalizable = neuform_model::checkpoint::load_model(model_dir, device)?;
                     loop {
                         let k = next.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
                         if k >= dirs.len() {
@@ -451,9 +449,7 @@ fn eval_shape(ctx: &ShapeContext, generalizable: &LoadedModel, k: usize, dir: &P
         Protocol::Reconstruct => {
             let o = cached_overfit(generalizable, &prepared, overfit_options, &overfit_path(""))?;
             seconds = o.record.seconds;
-            scored.push(
-                score_reconstruction(generalizable, &o, &prepared, variants, options).map_err(anyhow::Error::msg)?,
-            );
+            scored.push(score_reconstruction(generalizable, &o, &prepared, variants, options)?);
             picture(
                 generalizable,
                 &o,
@@ -474,21 +470,18 @@ fn eval_shape(ctx: &ShapeContext, generalizable: &LoadedModel, k: usize, dir: &P
             }
             let o = cached_overfit(generalizable, &prepared, overfit_options, &overfit_path(""))?;
             seconds = o.record.seconds;
+            let generated = GeneratedShape { prepared: &prepared, procedural: &procedural };
             for (j, (label, edit)) in edits.iter().enumerate() {
-                scored.push(
-                    score_edit(generalizable, &o, &prepared, &procedural, label, edit, variants, options)
-                        .map_err(anyhow::Error::msg)?,
-                );
+                scored.push(score_edit(generalizable, &o, generated, (label, edit), variants, options)?);
                 if protocol == Protocol::Ablate {
-                    scored.extend(ablations(generalizable, &o, &prepared, &procedural, label, edit, options)?);
+                    scored.extend(ablations(generalizable, &o, generated, (label, edit), options)?);
                 }
-                let (_, edited) =
-                    Composition::edit(generalizable, &o, edit, Policy::All).map_err(anyhow::Error::msg)?;
+                let (_, edited) = Composition::edit(generalizable, &o, edit, Policy::All)?;
                 picture(
                     generalizable,
                     &o,
                     Some(edit),
-                    Some(truth_mesh(&procedural, &prepared, &edited.maps, a.truth_resolution)),
+                    Some(generated.truth_mesh(&edited.maps, a.truth_resolution)),
                     a.resolution,
                     &a.out.join(picture_name(&prepared.id, j, edits.len())),
                 )?;
@@ -507,13 +500,17 @@ fn eval_shape(ctx: &ShapeContext, generalizable: &LoadedModel, k: usize, dir: &P
                 let suffix = if edits.len() == 1 { "-edited".to_string() } else { format!("-edited-{j}") };
                 let o = cached_overfit(generalizable, &target_shape, overfit_options, &overfit_path(&suffix))?;
                 seconds += o.record.seconds;
-                scored.push(
-                    score_undo(generalizable, &o, &prepared, &edited, &format!("undo {label}"), variants, options)
-                        .map_err(anyhow::Error::msg)?,
-                );
+                scored.push(score_undo(
+                    generalizable,
+                    &o,
+                    &prepared,
+                    &edited,
+                    &format!("undo {label}"),
+                    variants,
+                    options,
+                )?);
                 // The edited shape's overfitted network, its parts back where they were.
-                let comp = Composition::placed(generalizable, &o, &prepared.cuboids, &edited.changed, Policy::All)
-                    .map_err(anyhow::Error::msg)?;
+                let comp = Composition::placed(generalizable, &o, &prepared.cuboids, &edited.changed, Policy::All)?;
                 sheet_of(
                     &comp,
                     Some(prepared.surface.clone()),
@@ -555,27 +552,25 @@ fn picture_name(id: &str, k: usize, of: usize) -> String {
 /// The ablations beyond blending modes: the `changed` policy, and the
 /// blending field's kernel radius (the networks keep the rho they were
 /// trained with; only lambda's radius changes).
-#[allow(clippy::too_many_arguments)]
 fn ablations(
     generalizable: &LoadedModel,
     o: &Overfitted,
-    prepared: &PreparedShape,
-    procedural: &ProceduralShape,
-    label: &str,
-    edit: &neuform_method::EditFile,
+    shape: GeneratedShape,
+    (label, edit): (&str, &neuform_method::EditFile),
     options: &EvalOptions,
 ) -> Result<Vec<CaseScores>> {
+    let prepared = shape.prepared;
     let mut out = Vec::new();
     // Regions are split by the standard field (policy all, the model's rho) for every row.
-    let (standard, edited) = Composition::edit(generalizable, o, edit, Policy::All).map_err(anyhow::Error::msg)?;
-    let truth_shape = neuform_method::evaluate::edited_truth(procedural, prepared, &edited.maps);
+    let (standard, edited) = Composition::edit(generalizable, o, edit, Policy::All)?;
+    let truth_shape = shape.edited_truth(&edited.maps);
     let rows: [(&str, Policy, Option<f64>); 3] = [
         ("neuform (policy changed)", Policy::Changed, None),
         ("neuform (blending rho 0.2)", Policy::All, Some(0.2)),
         ("neuform (blending rho 0.5)", Policy::All, Some(0.5)),
     ];
     for (name, policy, rho) in rows {
-        let (mut comp, _) = Composition::edit(generalizable, o, edit, policy).map_err(anyhow::Error::msg)?;
+        let (mut comp, _) = Composition::edit(generalizable, o, edit, policy)?;
         if let Some(r) = rho {
             comp.field.rho = r;
         }
@@ -595,8 +590,7 @@ fn ablations(
             &[Variant::NeuForm(BlendMode::Parameters)],
             options,
             &mut rng,
-        )
-        .map_err(anyhow::Error::msg)?;
+        )?;
         scores[0].variant = name.into();
         out.push(CaseScores {
             shape: prepared.id.clone(),
@@ -621,8 +615,8 @@ fn picture(
     path: &Path,
 ) -> Result<()> {
     let comp = match edit {
-        Some(e) => Composition::edit(generalizable, o, e, Policy::All).map_err(anyhow::Error::msg)?.0,
-        None => Composition::unedited(generalizable, o, Policy::All).map_err(anyhow::Error::msg)?,
+        Some(e) => Composition::edit(generalizable, o, e, Policy::All)?.0,
+        None => Composition::unedited(generalizable, o, Policy::All)?,
     };
     sheet_of(&comp, truth, resolution, path)
 }

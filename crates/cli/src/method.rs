@@ -56,8 +56,7 @@ pub fn overfit_with_progress(
     let result = overfit(generalizable, &target, options, |_, loss| {
         bar.inc(1);
         bar.set_message(format!("overfit {} loss {loss:.4}", shape.id));
-    })
-    .map_err(anyhow::Error::msg)?;
+    })?;
     bar.finish_and_clear();
     let r = &result.record;
     crate::data::bars().suspend(|| tracing::info!(
@@ -81,7 +80,7 @@ pub fn run_overfit(a: OverfitArgs) -> Result<()> {
     if let Some(parent) = a.out.parent() {
         std::fs::create_dir_all(parent)?;
     }
-    result.save(&a.out).map_err(anyhow::Error::msg)?;
+    result.save(&a.out)?;
     tracing::info!("wrote {}", a.out.display());
     Ok(())
 }
@@ -134,9 +133,9 @@ pub struct EditArgs {
 
 /// Loads the model an overfitted file names (or `model`) and the file.
 fn load_overfitted(path: &Path, model: &Option<PathBuf>, cuda: bool) -> Result<(LoadedModel, Overfitted)> {
-    let record = read_record(path).map_err(anyhow::Error::msg)?;
+    let record = read_record(path)?;
     let generalizable = model_for(model, &record.category, cuda)?;
-    let o = Overfitted::load(path, &generalizable).map_err(anyhow::Error::msg)?;
+    let o = Overfitted::load(path, &generalizable)?;
     Ok((generalizable, o))
 }
 
@@ -237,10 +236,10 @@ pub fn run_edit(a: EditArgs) -> Result<()> {
     let (generalizable, o) = load_overfitted(&a.overfit, &a.result.model, a.result.cuda)?;
     if let Some(s) = &a.shape {
         let shape = neuform_data::prepare::load(s)?;
-        o.check_shape(&shape.id, &shape.cuboids).map_err(anyhow::Error::msg)?;
+        o.check_shape(&shape.id, &shape.cuboids)?;
     }
     let spec = CompositionSpec { edits: edits.edits.clone(), ..CompositionSpec::of(&o) };
-    let c = Composition::from_spec(&generalizable, &spec, policy).map_err(anyhow::Error::msg)?;
+    let c = Composition::from_spec(&generalizable, &spec, policy)?;
     let extra = [("edit.toml", edits.to_toml().into_bytes())];
     let (report, _) = write_result(&c, mode, a.result.resolution, &a.result.out, &extra)?;
     tracing::info!(
@@ -326,10 +325,10 @@ pub fn run_mix(a: MixArgs) -> Result<()> {
     if let Some(path) = &a.edit {
         recipe.edits.extend(EditFile::read(path)?.edits);
     }
-    let record = read_record(&recipe.recipient).map_err(anyhow::Error::msg)?;
+    let record = read_record(&recipe.recipient)?;
     let generalizable = model_for(&a.result.model, &record.category, a.result.cuda)?;
-    let loaded = recipe.try_map(|path| Overfitted::load(path, &generalizable).map_err(anyhow::Error::msg))?;
-    let c = Composition::from_spec(&generalizable, &loaded.as_ref(), policy).map_err(anyhow::Error::msg)?;
+    let loaded = recipe.try_map(|path| Overfitted::load(path, &generalizable))?;
+    let c = Composition::from_spec(&generalizable, &loaded.as_ref(), policy)?;
     let extra = [("recipe.toml", toml::to_string_pretty(&recipe)?.into_bytes())];
     write_result(&c, mode, a.result.resolution, &a.result.out, &extra)?;
     tracing::info!("mixed into {} -> {}", record.shape_id, a.result.out.display());
@@ -415,27 +414,27 @@ pub fn run_demo(a: DemoArgs) -> Result<()> {
     let start = Instant::now();
     let o = overfit_with_progress(&generalizable, shape, &options)?;
     time(&format!("overfit {} ({} steps)", shape.id, a.steps), start);
-    o.save(&out.join(format!("{}.overfit.safetensors", shape.id))).map_err(anyhow::Error::msg)?;
+    o.save(&out.join(format!("{}.overfit.safetensors", shape.id)))?;
     let start = Instant::now();
     let d = overfit_with_progress(&generalizable, donor_shape, &options)?;
     time(&format!("overfit {} ({} steps)", donor_shape.id, a.steps), start);
-    d.save(&out.join(format!("{}.overfit.safetensors", donor_shape.id))).map_err(anyhow::Error::msg)?;
+    d.save(&out.join(format!("{}.overfit.safetensors", donor_shape.id)))?;
 
     // 3. Reconstruction, the edit and the part swap.
     let start = Instant::now();
-    let c = Composition::unedited(&generalizable, &o, Policy::All).map_err(anyhow::Error::msg)?;
+    let c = Composition::unedited(&generalizable, &o, Policy::All)?;
     let (recon, _) = write_result(&c, BlendMode::Parameters, a.resolution, &out.join("reconstruction"), &[])?;
     time("reconstruction: three meshes and pictures", start);
     let start = Instant::now();
     let edits: EditFile = toml::from_str(DEMO_EDIT).expect("the demo's edit parses");
     neuform_geometry::write_atomic(&out.join("edit.toml"), DEMO_EDIT.as_bytes())?;
-    let (c, _) = Composition::edit(&generalizable, &o, &edits, Policy::All).map_err(anyhow::Error::msg)?;
+    let (c, _) = Composition::edit(&generalizable, &o, &edits, Policy::All)?;
     let (edit, _) = write_result(&c, BlendMode::Parameters, a.resolution, &out.join("edit"), &[])?;
     time("edit: three meshes and pictures", start);
     let start = Instant::now();
     let back = vec![PartRef::Name("chair_back".into())];
     let swaps = [SwapSpec { donor: &d, parts: back.clone(), replace: back, placement: Placement::Fit }];
-    let c = Composition::mix(&generalizable, &o, &swaps, Policy::All).map_err(anyhow::Error::msg)?;
+    let c = Composition::mix(&generalizable, &o, &swaps, Policy::All)?;
     let (mix, _) = write_result(&c, BlendMode::Parameters, a.resolution, &out.join("mix"), &[])?;
     time("mix: three meshes and pictures", start);
 

@@ -72,7 +72,7 @@ pub fn run_train(a: TrainArgs) -> Result<()> {
         },
     };
     let dev = device(a.cuda);
-    let shapes = load_dir(&a.data, dev, config.model.max_parts).map_err(anyhow::Error::msg)?;
+    let shapes = load_dir(&a.data, dev, config.model.max_parts)?;
     tracing::info!(
         "{} shapes on {:?} ({} for validation), width {}",
         shapes.len(),
@@ -115,8 +115,7 @@ pub fn run_train(a: TrainArgs) -> Result<()> {
                 )
             });
         }
-    })
-    .map_err(anyhow::Error::msg)?;
+    })?;
     bar.finish_and_clear();
     tracing::info!(
         "{} epochs, {} steps, {:.0} s; checkpoint in {}",
@@ -130,7 +129,7 @@ pub fn run_train(a: TrainArgs) -> Result<()> {
 
 /// Loads a model folder, on the GPU when asked for and available.
 pub fn load_model(dir: &std::path::Path, cuda: bool) -> Result<LoadedModel> {
-    neuform_model::checkpoint::load_model(dir, device(cuda)).map_err(anyhow::Error::msg)
+    Ok(neuform_model::checkpoint::load_model(dir, device(cuda))?)
 }
 
 /// The network's occupancy as a field for marching cubes (negative inside:

@@ -11,6 +11,8 @@ pub mod procedural;
 pub enum DataError {
     #[error("shape {shape}: {message}")]
     Shape { shape: String, message: String },
+    #[error("unknown category {0:?} (expected one of {known})", known = procedural::CATEGORIES.join(", "))]
+    UnknownCategory(String),
     #[error(transparent)]
     Geometry(#[from] neuform_geometry::GeometryError),
     #[error("{0}")]

@@ -45,7 +45,7 @@ pub fn shape_name(category: &str, seed: u64) -> String {
 /// Generates `category` shape `seed` and writes it under `out`, returning
 /// its folder. An existing folder is kept (the shape is named by its seed).
 pub fn synth_shape(category: &str, seed: u64, out: &Path, resolution: usize) -> Result<PathBuf, DataError> {
-    let shape = generate(category, seed).map_err(DataError::Other)?;
+    let shape = generate(category, seed)?;
     let name = shape_name(category, seed);
     let dir = out.join(&name);
     if dir.join("meta.json").exists() {

@@ -11,12 +11,13 @@
 use crate::blending_field::{BlendingField, Policy};
 pub use crate::edit::PartSource;
 use crate::edit::{resolve, scale_about, Edit, EditFile, EditedParts, PartRef};
+use crate::error::MethodError;
 use crate::overfit::Overfitted;
 use glam::DVec3;
 use neuform_geometry::marching::BatchField;
 use neuform_geometry::mesh::Aabb;
 use neuform_geometry::Cuboid;
-use neuform_model::blend::{BlendMode, Blended};
+use neuform_model::blend::{BlendMode, Blended, BlendedParts};
 use neuform_model::checkpoint::LoadedModel;
 use neuform_model::profile;
 use serde::{Deserialize, Serialize};
@@ -222,33 +223,42 @@ impl<'a> Composition<'a> {
         overfits: Vec<&'a Overfitted>,
         parts: Vec<ComposedPart>,
         policy: Policy,
-    ) -> Result<Self, String> {
+    ) -> Result<Self, MethodError> {
         if overfits.is_empty() {
-            return Err("a composition needs an overfitted shape".into());
+            return Err(MethodError::Composition("a composition needs an overfitted shape".into()));
         }
         if parts.len() > generalizable.config.model.max_parts {
-            return Err(format!("{} parts; the model supports {}", parts.len(), generalizable.config.model.max_parts));
+            return Err(MethodError::Composition(format!(
+                "{} parts; the model supports {}",
+                parts.len(),
+                generalizable.config.model.max_parts
+            )));
         }
         for o in &overfits {
             if o.record.model_hash != generalizable.hash {
-                return Err(format!("the overfitted shape {} was made from another model", o.record.shape_id));
+                return Err(MethodError::Mismatch(format!(
+                    "the overfitted shape {} was made from another model",
+                    o.record.shape_id
+                )));
             }
         }
         for (i, p) in parts.iter().enumerate() {
             let PartSource { shape, part } = p.source;
             if shape >= overfits.len() || part >= overfits[shape].record.part_names.len() {
-                return Err(format!("part {i} comes from part {part} of shape {shape}, which does not exist"));
+                return Err(MethodError::Composition(format!(
+                    "part {i} comes from part {part} of shape {shape}, which does not exist"
+                )));
             }
             let reach = reach(&p.cuboid);
             // A non-finite corner reaches infinitely far (see `reach`).
             if reach > crate::output::MAX_EXTENT {
-                return Err(format!(
+                return Err(MethodError::Composition(format!(
                     "part {i} ({}) would reach {reach:.3} from the centre; edits may take parts at most {:.3} from it \
                      (the unedited shape fits in {:.2})",
                     p.name,
                     crate::output::MAX_EXTENT,
                     crate::output::NORMALISED_EXTENT
-                ));
+                )));
             }
         }
         let device = generalizable.vs.device();
@@ -277,16 +287,16 @@ impl<'a> Composition<'a> {
             })
             .collect();
         let stretch = Tensor::from_slice(&stretch).view([parts.len() as i64, 3]).to(device);
-        let modes = overfits.iter().map(|o| o.record.options.nearest_weights).collect();
         let blended = Blended::new(
             &generalizable.net,
-            overfits.iter().map(|o| &o.net).collect(),
-            modes,
-            &code,
-            &latents,
-            &frozen,
-            &source_nets,
-            &stretch,
+            overfits.iter().map(|o| (&o.net, o.record.options.nearest_weights)).collect(),
+            BlendedParts {
+                cuboids: &code,
+                generalizable_latents: &latents,
+                frozen_latents: &frozen,
+                sources: &source_nets,
+                stretch: &stretch,
+            },
         )?;
         let original = frozen_cuboids.into_iter().next().expect("checked: at least one overfitted shape");
         let field = BlendingField::new(&original, &parts, policy, generalizable.config.model.rho);
@@ -294,7 +304,11 @@ impl<'a> Composition<'a> {
     }
 
     /// The shape of `overfit` as it is (a reconstruction).
-    pub fn unedited(generalizable: &'a LoadedModel, overfit: &'a Overfitted, policy: Policy) -> Result<Self, String> {
+    pub fn unedited(
+        generalizable: &'a LoadedModel,
+        overfit: &'a Overfitted,
+        policy: Policy,
+    ) -> Result<Self, MethodError> {
         Self::new(generalizable, vec![overfit], parts_of(overfit), policy)
     }
 
@@ -307,15 +321,15 @@ impl<'a> Composition<'a> {
         cuboids: &[Cuboid],
         changed: &[bool],
         policy: Policy,
-    ) -> Result<Self, String> {
+    ) -> Result<Self, MethodError> {
         let own = parts_of(overfit);
         if cuboids.len() != own.len() || changed.len() != own.len() {
-            return Err(format!(
+            return Err(MethodError::Composition(format!(
                 "{} cuboids for the {} parts of {}",
                 cuboids.len(),
                 own.len(),
                 overfit.record.shape_id
-            ));
+            )));
         }
         let parts = own
             .into_iter()
@@ -331,7 +345,7 @@ impl<'a> Composition<'a> {
         overfit: &'a Overfitted,
         edits: &EditFile,
         policy: Policy,
-    ) -> Result<(Self, EditedParts), String> {
+    ) -> Result<(Self, EditedParts), MethodError> {
         Self::with_edits(generalizable, vec![overfit], parts_of(overfit), edits, policy)
     }
 
@@ -340,7 +354,7 @@ impl<'a> Composition<'a> {
         generalizable: &'a LoadedModel,
         spec: &CompositionSpec<&'a Overfitted>,
         policy: Policy,
-    ) -> Result<Self, String> {
+    ) -> Result<Self, MethodError> {
         let edits = spec.edit_file();
         if spec.swaps.is_empty() {
             return Ok(Self::edit(generalizable, spec.recipient, &edits, policy)?.0);
@@ -355,7 +369,7 @@ impl<'a> Composition<'a> {
 
     /// This composition (an edit or a mix) with `edits` applied on top: part
     /// indices and names are this composition's.
-    pub fn edited(&self, edits: &EditFile, policy: Policy) -> Result<(Self, EditedParts), String> {
+    pub fn edited(&self, edits: &EditFile, policy: Policy) -> Result<(Self, EditedParts), MethodError> {
         Self::with_edits(self.generalizable, self.overfits.clone(), self.parts.clone(), edits, policy)
     }
 
@@ -365,11 +379,11 @@ impl<'a> Composition<'a> {
         parts: Vec<ComposedPart>,
         edits: &EditFile,
         policy: Policy,
-    ) -> Result<(Self, EditedParts), String> {
+    ) -> Result<(Self, EditedParts), MethodError> {
         let cuboids: Vec<Cuboid> = parts.iter().map(|p| p.cuboid).collect();
         let names: Vec<String> = parts.iter().map(|p| p.name.clone()).collect();
         let sources: Vec<PartSource> = parts.iter().map(|p| p.source).collect();
-        let edited = edits.apply_in(&cuboids, &names, &sources).map_err(|e| e.to_string())?;
+        let edited = edits.apply_in(&cuboids, &names, &sources)?;
         let parts = parts
             .into_iter()
             .zip(edited.cuboids.iter().zip(&edited.changed))
@@ -385,14 +399,16 @@ impl<'a> Composition<'a> {
         recipient: &'a Overfitted,
         swaps: &[SwapSpec<&'a Overfitted>],
         policy: Policy,
-    ) -> Result<Self, String> {
+    ) -> Result<Self, MethodError> {
         let original = recipient.cuboids();
         let names = &recipient.record.part_names;
         let mut removed = Vec::new();
         let mut added: Vec<ComposedPart> = Vec::new();
         let mut overfits = vec![recipient];
         for (k, s) in swaps.iter().enumerate() {
-            let label = |m: String| format!("swap {} (donor {}): {m}", k + 1, s.donor.record.shape_id);
+            let label = |m: String| {
+                MethodError::Composition(format!("swap {} (donor {}): {m}", k + 1, s.donor.record.shape_id))
+            };
             let replace = resolve(&s.replace, names).map_err(|e| label(format!("recipient {e}")))?;
             let parts = resolve(&s.parts, &s.donor.record.part_names).map_err(|e| label(format!("donor {e}")))?;
             if let Some(r) = replace.iter().find(|r| removed.contains(*r)) {

@@ -130,14 +130,17 @@ impl EditFile {
     ) -> Result<EditedParts, EditError> {
         let mut current = cuboids.to_vec();
         for (k, e) in self.edits.iter().enumerate() {
-            let invalid = |m: String| EditError::Invalid(format!("edit {}: {m}", k + 1));
+            let invalid = |m: EditError| EditError::Invalid(format!("edit {}: {m}", k + 1));
             e.validate().map_err(invalid)?;
             let mut selected = resolve_in(&e.parts, names, sources).map_err(invalid)?;
             let mut mirrored = Vec::new();
             if e.symmetric {
                 for &i in &selected {
                     let j = mirror_partner(&current, i).ok_or_else(|| {
-                        invalid(format!("part {i} ({}) has no mirror partner across x = 0", names[i]))
+                        invalid(EditError::Invalid(format!(
+                            "part {i} ({}) has no mirror partner across x = 0",
+                            names[i]
+                        )))
                     })?;
                     if j != i && !selected.contains(&j) && !mirrored.contains(&j) {
                         mirrored.push(j);
@@ -249,34 +252,34 @@ fn same_cuboid(a: &Cuboid, b: &Cuboid) -> bool {
 }
 
 /// The parts `refs` name; an error for an index out of range or a name no part has.
-pub fn resolve(refs: &[PartRef], names: &[String]) -> Result<Vec<usize>, String> {
+pub fn resolve(refs: &[PartRef], names: &[String]) -> Result<Vec<usize>, EditError> {
     resolve_in(refs, names, &own_sources(names.len()))
 }
 
 /// [`resolve`] in a composed part set whose parts come from `sources`.
-pub fn resolve_in(refs: &[PartRef], names: &[String], sources: &[PartSource]) -> Result<Vec<usize>, String> {
+pub fn resolve_in(refs: &[PartRef], names: &[String], sources: &[PartSource]) -> Result<Vec<usize>, EditError> {
     if refs.is_empty() {
-        return Err("no parts named".into());
+        return Err(EditError::Invalid("no parts named".into()));
     }
     let mut out = Vec::new();
     for r in refs {
         match r {
             PartRef::Index(i) if *i < names.len() => out.push(*i),
             PartRef::Index(i) => {
-                return Err(format!(
+                return Err(EditError::Invalid(format!(
                     "part {i} does not exist (the shape has {} parts: 0 to {})",
                     names.len(),
                     names.len().saturating_sub(1)
-                ))
+                )))
             }
             PartRef::Source(source) => match sources.iter().position(|s| s == source) {
                 Some(i) => out.push(i),
                 None => {
-                    return Err(format!(
+                    return Err(EditError::Invalid(format!(
                         "no part comes from part {} of shape {} (the composition's shapes: 0 the recipient, \
                          k the k-th swap's donor; a replaced part is gone)",
                         source.part, source.shape
-                    ))
+                    )))
                 }
             },
             PartRef::Name(n) => {
@@ -285,10 +288,10 @@ pub fn resolve_in(refs: &[PartRef], names: &[String], sources: &[PartSource]) ->
                     let mut known: Vec<&String> = names.iter().collect();
                     known.sort();
                     known.dedup();
-                    return Err(format!(
+                    return Err(EditError::Invalid(format!(
                         "no part is named {n:?} (the shape's parts: {})",
                         known.iter().map(|s| s.as_str()).collect::<Vec<_>>().join(", ")
-                    ));
+                    )));
                 }
                 out.extend(found);
             }
@@ -343,37 +346,37 @@ pub fn scale_about(c: &Cuboid, pivot: DVec3, s: DVec3) -> Cuboid {
 const MIRROR: DVec3 = DVec3::new(-1.0, 1.0, 1.0);
 
 impl Edit {
-    fn validate(&self) -> Result<(), String> {
+    fn validate(&self) -> Result<(), EditError> {
         let finite = |v: &[f64]| v.iter().all(|x| x.is_finite());
         if self.translate.is_none() && self.scale.is_none() && self.rotate.is_none() {
-            return Err("nothing to do: give translate, scale or rotate".into());
+            return Err(EditError::Invalid("nothing to do: give translate, scale or rotate".into()));
         }
         if let Some(t) = self.translate {
             if !finite(&t) {
-                return Err(format!("translate {t:?} is not finite"));
+                return Err(EditError::Invalid(format!("translate {t:?} is not finite")));
             }
         }
         if let Some(s) = self.scale {
             if !finite(&s) || s.iter().any(|&x| x <= 0.0) {
-                return Err(format!("scale {s:?} must be finite and greater than 0"));
+                return Err(EditError::Invalid(format!("scale {s:?} must be finite and greater than 0")));
             }
             if s.iter().any(|&x| !(1e-3..=1e3).contains(&x)) {
-                return Err(format!("scale {s:?} is absurd (allowed: 0.001 to 1000)"));
+                return Err(EditError::Invalid(format!("scale {s:?} is absurd (allowed: 0.001 to 1000)")));
             }
         }
         if let Some(r) = &self.rotate {
             if !finite(&r.axis) || !r.degrees.is_finite() || DVec3::from_array(r.axis).length() < 1e-9 {
-                return Err(format!(
+                return Err(EditError::Invalid(format!(
                     "rotate needs a finite, non-zero axis and finite degrees (got axis {:?}, {} degrees)",
                     r.axis, r.degrees
-                ));
+                )));
             }
         }
         match &self.pivot {
             Pivot::Named(n) if !["center", "top", "bottom"].contains(&n.as_str()) => {
-                Err(format!("pivot {n:?}: expected \"center\", \"top\", \"bottom\" or [x, y, z]"))
+                Err(EditError::Invalid(format!("pivot {n:?}: expected \"center\", \"top\", \"bottom\" or [x, y, z]")))
             }
-            Pivot::Point(p) if !finite(p) => Err(format!("pivot {p:?} is not finite")),
+            Pivot::Point(p) if !finite(p) => Err(EditError::Invalid(format!("pivot {p:?} is not finite"))),
             _ => Ok(()),
         }
     }
@@ -527,16 +530,19 @@ mod tests {
         let (_, names) = chair();
         assert_eq!(resolve(&[PartRef::Name("leg".into())], &names).unwrap(), vec![1, 2]);
         assert_eq!(resolve(&[PartRef::Index(0), PartRef::Name("leg".into())], &names).unwrap(), vec![0, 1, 2]);
-        let e = resolve(&[PartRef::Name("armrest".into())], &names).unwrap_err();
+        let refused = |e: EditError| match e {
+            EditError::Invalid(m) => m,
+            other => panic!("not an invalid part reference: {other}"),
+        };
+        let e = refused(resolve(&[PartRef::Name("armrest".into())], &names).unwrap_err());
         assert!(e.contains("armrest") && e.contains("chair_arm"), "{e}");
-        assert!(resolve(&[PartRef::Index(5)], &names).unwrap_err().contains("does not exist"));
+        assert!(refused(resolve(&[PartRef::Index(5)], &names).unwrap_err()).contains("does not exist"));
         // By source: in a mix whose recipient lost part 1 to a donor's part 0.
         let sources =
             [PartSource { shape: 0, part: 0 }, PartSource { shape: 0, part: 2 }, PartSource { shape: 1, part: 0 }];
         let from = |shape, part| PartRef::Source(PartSource { shape, part });
         assert_eq!(resolve_in(&[from(1, 0), from(0, 2)], &names[..3], &sources).unwrap(), vec![1, 2]);
-        assert!(resolve_in(&[from(0, 1)], &names[..3], &sources)
-            .unwrap_err()
+        assert!(refused(resolve_in(&[from(0, 1)], &names[..3], &sources).unwrap_err())
             .contains("no part comes from part 1 of shape 0"));
         let parsed: Edit =
             toml::from_str("parts = [2, \"leg\", { shape = 1, part = 0 }]\nscale = [1.0, 1.2, 1.0]").unwrap();

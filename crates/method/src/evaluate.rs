@@ -18,6 +18,7 @@
 
 use crate::compose::{Composition, Variant};
 use crate::edit::{Edit, EditFile, EditedParts, PartRef, Pivot};
+use crate::error::MethodError;
 use crate::output;
 use crate::overfit::Overfitted;
 use crate::Policy;
@@ -538,7 +539,7 @@ pub fn score(
     variants: &[Variant],
     options: &EvalOptions,
     rng: &mut ChaCha8Rng,
-) -> Result<Vec<VariantScores>, String> {
+) -> Result<Vec<VariantScores>, MethodError> {
     use rand::seq::SliceRandom;
     let points: Vec<DVec3> = truth.volume.iter().map(|v| v.0).collect();
     let truth_sdf: Vec<f64> = truth.volume.iter().map(|v| v.1).collect();
@@ -667,7 +668,7 @@ pub fn score_reconstruction(
     prepared: &PreparedShape,
     variants: &[Variant],
     options: &EvalOptions,
-) -> Result<CaseScores, String> {
+) -> Result<CaseScores, MethodError> {
     overfit.check_shape(&prepared.id, &prepared.cuboids)?;
     let comp = Composition::unedited(generalizable, overfit, Policy::All)?;
     let mut rng = case_rng(options, &prepared.id);
@@ -676,36 +677,50 @@ pub fn score_reconstruction(
     Ok(case(&comp, &truth, &prepared.id, "reconstruction", scores))
 }
 
-/// Scores one edit of one procedural shape against its exact edited truth.
-#[allow(clippy::too_many_arguments)]
+/// A procedural shape prepared for the networks, with the generator's
+/// parts it was made from: its edits have an exact truth.
+#[derive(Clone, Copy)]
+pub struct GeneratedShape<'s> {
+    pub prepared: &'s PreparedShape,
+    pub procedural: &'s ProceduralShape,
+}
+
+impl GeneratedShape<'_> {
+    /// The generator's shape with each part moved by its part's map.
+    pub fn edited_truth(&self, maps: &[DAffine3]) -> ProceduralShape {
+        edited_truth(self.procedural, self.prepared, maps)
+    }
+
+    /// A mesh's surface for pictures of a case: the true edited shape.
+    pub fn truth_mesh(&self, maps: &[DAffine3], resolution: usize) -> TriMesh {
+        neuform_data::synth::labelled_surface(&self.edited_truth(maps), resolution)
+    }
+}
+
+/// Scores one edit (`label`) of one procedural shape against its exact edited truth.
 pub fn score_edit(
     generalizable: &LoadedModel,
     overfit: &Overfitted,
-    prepared: &PreparedShape,
-    procedural: &ProceduralShape,
-    label: &str,
-    edit: &EditFile,
+    shape: GeneratedShape,
+    (label, edit): (&str, &EditFile),
     variants: &[Variant],
     options: &EvalOptions,
-) -> Result<CaseScores, String> {
+) -> Result<CaseScores, MethodError> {
+    let GeneratedShape { prepared, procedural } = shape;
     overfit.check_shape(&prepared.id, &prepared.cuboids)?;
     if procedural.parts.len() != prepared.cuboids.len() {
-        return Err(format!(
+        return Err(MethodError::Evaluation(format!(
             "{}: {} generator parts but {} prepared parts",
             prepared.id,
             procedural.parts.len(),
             prepared.cuboids.len()
-        ));
+        )));
     }
     let (comp, edited) = Composition::edit(generalizable, overfit, edit, Policy::All)?;
     let mut rng = case_rng(options, &prepared.id);
     let start = std::time::Instant::now();
-    let truth = Truth::procedural(
-        &edited_truth(procedural, prepared, &edited.maps),
-        options.truth_resolution,
-        options.volume_points,
-        &mut rng,
-    );
+    let truth =
+        Truth::procedural(&shape.edited_truth(&edited.maps), options.truth_resolution, options.volume_points, &mut rng);
     tracing::debug!("{}: truth {:.1} s", prepared.id, start.elapsed().as_secs_f64());
     let scores = score(&comp, &comp.field, &truth, variants, options, &mut rng)?;
     Ok(case(&comp, &truth, &prepared.id, label, scores))
@@ -770,23 +785,13 @@ pub fn score_undo(
     label: &str,
     variants: &[Variant],
     options: &EvalOptions,
-) -> Result<CaseScores, String> {
+) -> Result<CaseScores, MethodError> {
     overfit.check_shape(&original.id, &edited.cuboids)?;
     let comp = Composition::placed(generalizable, overfit, &original.cuboids, &edited.changed, Policy::All)?;
     let mut rng = case_rng(options, &original.id);
     let truth = Truth::prepared(original, options.volume_points, &mut rng);
     let scores = score(&comp, &comp.field, &truth, variants, options, &mut rng)?;
     Ok(case(&comp, &truth, &original.id, label, scores))
-}
-
-/// A mesh's surface for pictures of a case: the true edited shape.
-pub fn truth_mesh(
-    procedural: &ProceduralShape,
-    prepared: &PreparedShape,
-    maps: &[DAffine3],
-    resolution: usize,
-) -> TriMesh {
-    neuform_data::synth::labelled_surface(&edited_truth(procedural, prepared, maps), resolution)
 }
 
 #[cfg(test)]

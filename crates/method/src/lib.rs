@@ -7,6 +7,7 @@
 pub mod blending_field;
 pub mod compose;
 pub mod edit;
+pub mod error;
 pub mod evaluate;
 pub mod output;
 pub mod overfit;
@@ -14,5 +15,6 @@ pub mod overfit;
 pub use blending_field::{BlendingField, Policy};
 pub use compose::{ComposedPart, Composition, CompositionSpec, PartSource, Placement, SwapSpec, Variant};
 pub use edit::{EditFile, EditedParts};
+pub use error::MethodError;
 pub use neuform_model::blend::BlendMode;
 pub use overfit::{overfit, OverfitOptions, Overfitted};

@@ -15,6 +15,7 @@
 //! shape's data.
 
 use crate::blending_field::{BlendingField, Policy};
+use crate::error::MethodError;
 use neuform_data::prepare::PreparedShape;
 use neuform_geometry::{Cuboid, DVec3};
 use neuform_model::adam::Adam;
@@ -120,10 +121,10 @@ impl<'a> OverfitTarget<'a> {
 }
 
 /// A fresh copy of `generalizable` (weights copied) on its device.
-fn copy_of(generalizable: &LoadedModel) -> Result<(nn::VarStore, NeuFormNet), String> {
+fn copy_of(generalizable: &LoadedModel) -> Result<(nn::VarStore, NeuFormNet), MethodError> {
     let mut vs = nn::VarStore::new(generalizable.vs.device());
     let net = NeuFormNet::new(&vs.root(), &generalizable.config.model);
-    vs.copy(&generalizable.vs).map_err(|e| format!("cannot copy the model: {e}"))?;
+    vs.copy(&generalizable.vs).map_err(|e| MethodError::Overfit(format!("cannot copy the model: {e}")))?;
     Ok((vs, net))
 }
 
@@ -156,14 +157,14 @@ pub fn untrained(
     generalizable: &LoadedModel,
     target: &OverfitTarget,
     options: &OverfitOptions,
-) -> Result<Overfitted, String> {
+) -> Result<Overfitted, MethodError> {
     if target.cuboids.len() > generalizable.config.model.max_parts {
-        return Err(format!(
+        return Err(MethodError::Overfit(format!(
             "shape {} has {} parts; the model supports {}",
             target.id,
             target.cuboids.len(),
             generalizable.config.model.max_parts
-        ));
+        )));
     }
     let (features, latents) = frozen_latents(generalizable, target);
     let (vs, net) = copy_of(generalizable)?;
@@ -205,10 +206,12 @@ pub fn overfit(
     target: &OverfitTarget,
     options: &OverfitOptions,
     mut on_step: impl FnMut(usize, f64),
-) -> Result<Overfitted, String> {
+) -> Result<Overfitted, MethodError> {
     if options.steps == 0 || options.query_points == 0 || options.learning_rate.is_nan() || options.learning_rate <= 0.0
     {
-        return Err("overfitting needs steps > 0, query points > 0 and a positive learning rate".into());
+        return Err(MethodError::Overfit(
+            "overfitting needs steps > 0, query points > 0 and a positive learning rate".into(),
+        ));
     }
     let start = std::time::Instant::now();
     let s = &target.shape;
@@ -217,19 +220,19 @@ pub fn overfit(
     let (uniform, uniform_occ, du) = non_joint(&s.uniform, &s.uniform_occupancy, &field, options.joint_threshold);
     let (near, near_occ, dn) = non_joint(&s.near, &s.near_occupancy, &field, options.joint_threshold);
     if uniform.size()[0] == 0 || near.size()[0] == 0 {
-        return Err(format!("shape {}: every training point lies in a joint region", target.id));
+        return Err(MethodError::Overfit(format!("shape {}: every training point lies in a joint region", target.id)));
     }
     // Without inside points the fit learns "outside everywhere" and reports
     // an IoU of 1 on its points: an empty mesh that looks like success.
     let inside = i64::try_from(uniform_occ.sum(Kind::Int64)).unwrap_or(0)
         + i64::try_from(near_occ.sum(Kind::Int64)).unwrap_or(0);
     if inside < MIN_INSIDE_POINTS {
-        return Err(format!(
+        return Err(MethodError::Overfit(format!(
             "shape {}: {inside} inside training points outside the joint regions (at least {MIN_INSIDE_POINTS} \
              needed; {du} uniform and {dn} near-surface points lie in joints): its parts are too small or too \
              close together for the blending field's radius",
             target.id
-        ));
+        )));
     }
     let mut adam = Adam::new(&vs, &["query.", "occupancy."]);
     let mut rng = ChaCha8Rng::seed_from_u64(options.seed);
@@ -275,7 +278,10 @@ pub fn overfit(
         );
         let value = loss.double_value(&[]);
         if !value.is_finite() {
-            return Err(format!("shape {}: the overfitting loss became {value} at step {step}", target.id));
+            return Err(MethodError::Overfit(format!(
+                "shape {}: the overfitting loss became {value} at step {step}",
+                target.id
+            )));
         }
         loss.backward();
         adam.step(lr);
@@ -308,7 +314,7 @@ impl Overfitted {
     }
 
     /// Writes the file atomically.
-    pub fn save(&self, path: &Path) -> Result<(), String> {
+    pub fn save(&self, path: &Path) -> Result<(), MethodError> {
         // Per tensor: its name, shape and little-endian f32 bytes.
         type Named = Vec<(String, (Vec<usize>, Vec<u8>))>;
         let mut named: Named = self
@@ -333,14 +339,14 @@ impl Overfitted {
             .collect();
         let meta: HashMap<String, String> =
             [("neuform_overfit".to_string(), serde_json::to_string(&self.record).unwrap())].into();
-        let bytes = safetensors::serialize(views, Some(meta)).map_err(|e| format!("{}: {e}", path.display()))?;
-        neuform_geometry::write_atomic(path, &bytes).map_err(|e| e.to_string())
+        let bytes = safetensors::serialize(views, Some(meta)).map_err(|e| MethodError::file(path, e))?;
+        Ok(neuform_geometry::write_atomic(path, &bytes)?)
     }
 
     /// Reads a file made from `generalizable`; refuses one made from another
     /// model, a corrupt one, or one of another format.
-    pub fn load(path: &Path, generalizable: &LoadedModel) -> Result<Self, String> {
-        let bad = |m: String| format!("{}: {m}", path.display());
+    pub fn load(path: &Path, generalizable: &LoadedModel) -> Result<Self, MethodError> {
+        let bad = |m: String| MethodError::file(path, m);
         let bytes = std::fs::read(path).map_err(|e| bad(e.to_string()))?;
         let st =
             safetensors::SafeTensors::deserialize(&bytes).map_err(|e| bad(format!("not an overfitted file: {e}")))?;
@@ -358,15 +364,17 @@ impl Overfitted {
             )));
         }
         if record.model_hash != generalizable.hash {
-            return Err(bad(format!(
-                "made from another generalizable model (its hash {}, the model at {} has {}): overfit the shape again with this model",
+            return Err(MethodError::Mismatch(format!(
+                "{}: made from another generalizable model (its hash {}, the model at {} has {}): overfit the shape \
+                 again with this model",
+                path.display(),
                 record.model_hash,
                 generalizable.dir.display(),
                 generalizable.hash
             )));
         }
         let (vs, net) = copy_of(generalizable)?;
-        let read = |name: &str| -> Result<Tensor, String> {
+        let read = |name: &str| -> Result<Tensor, MethodError> {
             let t = st.tensor(name).map_err(|e| bad(format!("{name}: {e}")))?;
             if t.dtype() != safetensors::Dtype::F32 {
                 return Err(bad(format!("{name} is {:?}, not F32", t.dtype())));
@@ -382,7 +390,7 @@ impl Overfitted {
         };
         let mut vars = vs.variables();
         let mut expected = 0;
-        tch::no_grad(|| -> Result<(), String> {
+        tch::no_grad(|| -> Result<(), MethodError> {
             for (name, v) in vars.iter_mut().filter(|(n, _)| n.starts_with("query.") || n.starts_with("occupancy.")) {
                 let t = read(name)?;
                 if t.size() != v.size() {
@@ -428,26 +436,26 @@ impl Overfitted {
 
     /// Refuses to blend with a shape other than the one overfitted: the
     /// part count and every cuboid must match.
-    pub fn check_shape(&self, id: &str, cuboids: &[Cuboid]) -> Result<(), String> {
+    pub fn check_shape(&self, id: &str, cuboids: &[Cuboid]) -> Result<(), MethodError> {
         let mine = self.cuboids();
         let same = mine.len() == cuboids.len()
             && mine.iter().zip(cuboids).all(|(a, b)| a.code().iter().zip(b.code()).all(|(x, y)| (x - y).abs() < 1e-5));
         if same {
             Ok(())
         } else {
-            Err(format!(
+            Err(MethodError::Mismatch(format!(
                 "the overfitted file was made from shape {} ({} parts), not from {id} ({} parts, or other cuboids)",
                 self.record.shape_id,
                 mine.len(),
                 cuboids.len()
-            ))
+            )))
         }
     }
 }
 
 /// Reads only the record of an overfitted file (to find its model before loading it).
-pub fn read_record(path: &Path) -> Result<OverfitRecord, String> {
-    let bad = |m: String| format!("{}: {m}", path.display());
+pub fn read_record(path: &Path) -> Result<OverfitRecord, MethodError> {
+    let bad = |m: String| MethodError::file(path, m);
     let bytes = std::fs::read(path).map_err(|e| bad(e.to_string()))?;
     let (_, header) =
         safetensors::SafeTensors::read_metadata(&bytes).map_err(|e| bad(format!("not an overfitted file: {e}")))?;

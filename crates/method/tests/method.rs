@@ -6,7 +6,7 @@ use neuform_data::prepare::{prepare_shape, PrepareOptions, PreparedShape};
 use neuform_method::compose::{Composition, CompositionSpec, Placement, SwapSpec, Variant};
 use neuform_method::edit::{EditFile, PartRef};
 use neuform_method::overfit::{overfit, OverfitOptions, OverfitTarget, Overfitted};
-use neuform_method::{BlendMode, Policy};
+use neuform_method::{BlendMode, MethodError, Policy};
 use neuform_model::checkpoint::{load_model, save_model, LoadedModel};
 use neuform_model::{Config, ModelConfig, NeuFormNet, TrainConfig};
 use std::path::Path;
@@ -100,14 +100,14 @@ fn overfitting_fits_the_shape_and_its_file_round_trips_and_refuses_mismatches() 
     // Another model, another shape, a corrupt file: refused with reasons.
     let other = tiny_model(&tmp.path().join("other"), 2);
     let err = Overfitted::load(&path, &other).err().unwrap();
-    assert!(err.contains("another generalizable model"), "{err}");
+    assert!(matches!(&err, MethodError::Mismatch(m) if m.contains("another generalizable model")), "{err}");
     let other_shape = chair(tmp.path(), 4);
-    assert!(o.check_shape(&other_shape.id, &other_shape.cuboids).unwrap_err().contains("was made from shape"));
-    std::fs::write(tmp.path().join("junk.safetensors"), b"not a file").unwrap();
-    assert!(Overfitted::load(&tmp.path().join("junk.safetensors"), &generalizable)
-        .err()
-        .unwrap()
-        .contains("junk.safetensors"));
+    let err = o.check_shape(&other_shape.id, &other_shape.cuboids).unwrap_err();
+    assert!(matches!(&err, MethodError::Mismatch(m) if m.contains("was made from shape")), "{err}");
+    let junk = tmp.path().join("junk.safetensors");
+    std::fs::write(&junk, b"not a file").unwrap();
+    let err = Overfitted::load(&junk, &generalizable).err().unwrap();
+    assert!(matches!(&err, MethodError::File { path, .. } if *path == junk), "{err}");
     // A tuned tensor with a NaN: refused, naming it (it used to give an empty mesh and exit 0).
     tch::no_grad(|| {
         let mut vars = back.vs.variables();
@@ -117,17 +117,24 @@ fn overfitting_fits_the_shape_and_its_file_round_trips_and_refuses_mismatches() 
     let nan = tmp.path().join("nan.safetensors");
     back.save(&nan).unwrap();
     let err = Overfitted::load(&nan, &generalizable).err().unwrap();
-    assert!(err.contains("occupancy.") && err.contains("non-finite"), "{err}");
+    assert!(
+        matches!(&err, MethodError::File { message, .. } if message.contains("occupancy.") && message.contains("non-finite")),
+        "{err}"
+    );
     // Without ground truth outside joints nothing can be fitted.
     let none = OverfitOptions { joint_threshold: 0.0, ..quick(5) };
-    assert!(overfit(&generalizable, &target, &none, |_, _| {}).err().unwrap().contains("joint region"));
+    let err = overfit(&generalizable, &target, &none, |_, _| {}).err().unwrap();
+    assert!(matches!(&err, MethodError::Overfit(m) if m.contains("joint region")), "{err}");
     // Nor without an inside point outside them (a real chair whose points
     // lay 84% in joints reported "IoU 0.000 -> 1.000" and gave an empty mesh).
     let mut hollow = OverfitTarget::from_prepared(&shape, Device::Cpu);
     hollow.shape.uniform_occupancy = hollow.shape.uniform_occupancy.zeros_like();
     hollow.shape.near_occupancy = hollow.shape.near_occupancy.zeros_like();
     let err = overfit(&generalizable, &hollow, &quick(5), |_, _| {}).err().unwrap();
-    assert!(err.contains("0 inside training points outside the joint regions"), "{err}");
+    assert!(
+        matches!(&err, MethodError::Overfit(m) if m.contains("0 inside training points outside the joint regions")),
+        "{err}"
+    );
 }
 
 #[test]
@@ -247,5 +254,6 @@ fn blends_stay_between_and_mixes_use_each_parts_own_shape() {
         replace: back,
         placement: Placement::Donor,
     }];
-    assert!(Composition::mix(&generalizable, &oa, &bad, Policy::All).err().unwrap().contains("wing"));
+    let err = Composition::mix(&generalizable, &oa, &bad, Policy::All).err().unwrap();
+    assert!(matches!(&err, MethodError::Composition(m) if m.contains("wing")), "{err}");
 }

@@ -32,6 +32,7 @@
 //! each point uses the overfitted network of the shape its nearest part
 //! came from.
 
+use crate::error::ModelError;
 use crate::network::{
     box_signed_distance, nearest_weights, softmax_last, triweight, AttentionMemory, CrossBlock, CuboidFrames,
     NearestWeights, NeuFormNet,
@@ -225,7 +226,7 @@ pub struct Blended<'a> {
     stretch: Tensor,
     /// The nearest-part weights each overfitted network was trained with.
     nearest_modes: Vec<NearestWeights>,
-    general_kv: Vec<AttentionMemory>,
+    generalizable_kv: Vec<AttentionMemory>,
     /// Per overfitted network, its attention to its memory of the frozen
     /// latents.
     overfit_kv: Vec<Vec<AttentionMemory>>,
@@ -235,56 +236,66 @@ pub struct Blended<'a> {
     paired: Vec<PairedLayers>,
 }
 
-impl<'a> Blended<'a> {
-    /// `cuboids` (n, 12) is the part set being evaluated (edited or mixed),
-    /// `general_latents` (n, d) its latents by the generalizable network
-    /// (`p^P`), `frozen_latents` (n, d) the frozen latents of its parts
-    /// (`p_bar^{P_bar}`, each from its own shape), and `sources[i]` the
-    /// overfitted network of part `i`. All overfitted networks must be
-    /// copies of `generalizable` (same config).
-    ///
-    /// `stretch` (n, 3) maps a part's local coordinates to those the
-    /// overfitted network knows: the frozen cuboid's size overfitted the current
-    /// one, per local axis. An edit's transformation of a cuboid then
-    /// applies to the overfitted occupancy (paper: `sigma_hat_{P'}(x) =
+/// The part set a blend is evaluated on (edited or mixed), one row per
+/// part.
+#[derive(Clone, Copy)]
+pub struct BlendedParts<'t> {
+    /// (n, 12) the cuboids as they are now.
+    pub cuboids: &'t Tensor,
+    /// (n, d) their latents by the generalizable network (`p^P`).
+    pub generalizable_latents: &'t Tensor,
+    /// (n, d) the frozen latents of the parts (`p_bar^{P_bar}`, each from
+    /// its own shape).
+    pub frozen_latents: &'t Tensor,
+    /// Part `i` belongs to overfitted network `sources[i]`.
+    pub sources: &'t [usize],
+    /// (n, 3) maps a part's local coordinates to those the overfitted
+    /// network knows: the frozen cuboid's size over the current one, per
+    /// local axis. An edit's transformation of a cuboid then applies to the
+    /// overfitted occupancy (paper: `sigma_hat_{P'}(x) =
     /// sigma_hat_P(T_i^{-1}(x))`), while the generalizable network sees the
     /// cuboid as it is; blended points take `(1 - lambda) x_hat + lambda x`,
     /// like every other input of the blend.
-    #[allow(clippy::too_many_arguments)]
+    pub stretch: &'t Tensor,
+}
+
+impl<'a> Blended<'a> {
+    /// Prepares the blend of `generalizable` with `overfits` (each with the
+    /// nearest-part weights it was trained with) on `parts`. All overfitted
+    /// networks must be copies of `generalizable` (same config).
     pub fn new(
         generalizable: &'a NeuFormNet,
-        overfits: Vec<&'a NeuFormNet>,
-        nearest_modes: Vec<NearestWeights>,
-        cuboids: &Tensor,
-        general_latents: &Tensor,
-        frozen_latents: &Tensor,
-        sources: &[usize],
-        stretch: &Tensor,
-    ) -> Result<Self, String> {
+        overfits: Vec<(&'a NeuFormNet, NearestWeights)>,
+        parts: BlendedParts<'_>,
+    ) -> Result<Self, ModelError> {
+        let BlendedParts { cuboids, generalizable_latents, frozen_latents, sources, stretch } = parts;
+        let (overfits, nearest_modes): (Vec<&NeuFormNet>, Vec<NearestWeights>) = overfits.into_iter().unzip();
         let n = cuboids.size()[0];
-        if general_latents.size()[0] != n
+        if generalizable_latents.size()[0] != n
             || frozen_latents.size()[0] != n
             || sources.len() as i64 != n
             || stretch.size() != [n, 3]
         {
-            return Err(format!(
+            return Err(ModelError::Invalid(format!(
                 "a part set of {n} cuboids needs {n} latents of each kind, {n} sources and ({n}, 3) stretches"
-            ));
-        }
-        if nearest_modes.len() != overfits.len() {
-            return Err("one nearest-weight mode per overfitted network".into());
+            )));
         }
         if let Some(&s) = sources.iter().find(|&&s| s >= overfits.len()) {
-            return Err(format!("part source {s} names no overfitted network (there are {})", overfits.len()));
+            return Err(ModelError::Invalid(format!(
+                "part source {s} names no overfitted network (there are {})",
+                overfits.len()
+            )));
         }
         for o in &overfits {
             if o.config != generalizable.config {
-                return Err("an overfitted network's config differs from the generalizable one's".into());
+                return Err(ModelError::Invalid(
+                    "an overfitted network's config differs from the generalizable one's".into(),
+                ));
             }
         }
         tch::no_grad(|| {
-            let memory = generalizable.query.memories(general_latents);
-            let general_kv = generalizable.query.attention_memories(general_latents);
+            let memory = generalizable.query.memories(generalizable_latents);
+            let generalizable_kv = generalizable.query.attention_memories(generalizable_latents);
             let mut overfit_kv = Vec::new();
             let mut terms = Vec::new();
             for o in &overfits {
@@ -309,7 +320,7 @@ impl<'a> Blended<'a> {
                 source_list: sources.to_vec(),
                 stretch: stretch.shallow_clone(),
                 nearest_modes,
-                general_kv,
+                generalizable_kv,
                 overfit_kv,
                 terms,
                 paired,
@@ -379,7 +390,7 @@ impl<'a> Blended<'a> {
             if idx.size()[0] > 0 {
                 add(
                     idx.shallow_clone(),
-                    self.generalizable.query.forward(&li.index_select(0, &idx), i, &self.general_kv),
+                    self.generalizable.query.forward(&li.index_select(0, &idx), i, &self.generalizable_kv),
                 );
             }
             for k in 0..self.overfits.len() {
@@ -404,12 +415,12 @@ impl<'a> Blended<'a> {
         }
         let _s = profile::span("f^o (blended and gathers)");
         let mut logits = Tensor::zeros([x.size()[0]], (Kind::Float, x.device()));
-        let gen_idx = where_(&lambda_occupancy.ge(1.0));
-        if gen_idx.size()[0] > 0 {
+        let generalizable_idx = where_(&lambda_occupancy.ge(1.0));
+        if generalizable_idx.size()[0] > 0 {
             logits = logits.index_copy(
                 0,
-                &gen_idx,
-                &self.generalizable.occupancy.forward(&aggregated.index_select(0, &gen_idx)),
+                &generalizable_idx,
+                &self.generalizable.occupancy.forward(&aggregated.index_select(0, &generalizable_idx)),
             );
         }
         for k in 0..self.overfits.len() {

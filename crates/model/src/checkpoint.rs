@@ -13,6 +13,7 @@
 
 use crate::adam::Adam;
 use crate::config::Config;
+use crate::error::ModelError;
 use serde::{Deserialize, Serialize};
 use std::path::{Path, PathBuf};
 use tch::{nn, Tensor};
@@ -71,7 +72,7 @@ fn file_hash(bytes: &[u8]) -> String {
 }
 
 /// The content hashes `state.json` names (none without one).
-fn state_files(dir: &Path) -> Result<std::collections::HashMap<String, String>, String> {
+fn state_files(dir: &Path) -> Result<std::collections::HashMap<String, String>, ModelError> {
     let spath = dir.join("state.json");
     let mut files = std::collections::HashMap::new();
     if spath.exists() {
@@ -88,7 +89,11 @@ fn state_files(dir: &Path) -> Result<std::collections::HashMap<String, String>, 
 }
 
 /// See [`Checkpoint::file`].
-fn checked_file(dir: &Path, files: &std::collections::HashMap<String, String>, name: &str) -> Result<PathBuf, String> {
+fn checked_file(
+    dir: &Path,
+    files: &std::collections::HashMap<String, String>,
+    name: &str,
+) -> Result<PathBuf, ModelError> {
     let path = dir.join(name);
     let Some(want) = files.get(name) else {
         return Ok(path);
@@ -108,18 +113,18 @@ fn checked_file(dir: &Path, files: &std::collections::HashMap<String, String>, n
     ))
 }
 
-fn err(path: &Path, e: impl std::fmt::Display) -> String {
-    format!("{}: {e}", path.display())
+fn err(path: &Path, e: impl std::fmt::Display) -> ModelError {
+    ModelError::file(path, e)
 }
 
 /// Writes `tensors` as safetensors at `path`, atomically.
-fn write_tensors(path: &Path, tensors: &[(String, Tensor)]) -> Result<(), String> {
+fn write_tensors(path: &Path, tensors: &[(String, Tensor)]) -> Result<(), ModelError> {
     let tmp = path.with_extension("tmp.safetensors");
     Tensor::write_safetensors(tensors, &tmp).map_err(|e| err(path, e))?;
     std::fs::rename(&tmp, path).map_err(|e| err(path, e))
 }
 
-pub fn save(dir: &Path, config: &Config, vs: &nn::VarStore, adam: &Adam, state: &TrainState) -> Result<(), String> {
+pub fn save(dir: &Path, config: &Config, vs: &nn::VarStore, adam: &Adam, state: &TrainState) -> Result<(), ModelError> {
     std::fs::create_dir_all(dir).map_err(|e| err(dir, e))?;
     let mut moments: Vec<(String, Tensor)> = Vec::new();
     for (i, n) in adam.names.iter().enumerate() {
@@ -167,13 +172,13 @@ fn sorted_variables(vs: &nn::VarStore) -> Vec<(String, Tensor)> {
     named
 }
 
-fn stage_tensors(path: &Path, tensors: &[(String, Tensor)]) -> Result<(PathBuf, PathBuf), String> {
+fn stage_tensors(path: &Path, tensors: &[(String, Tensor)]) -> Result<(PathBuf, PathBuf), ModelError> {
     let tmp = path.with_extension("tmp.safetensors");
     Tensor::write_safetensors(tensors, &tmp).map_err(|e| err(path, e))?;
     Ok((tmp, path.to_path_buf()))
 }
 
-fn stage_bytes(path: &Path, bytes: &[u8]) -> Result<(PathBuf, PathBuf), String> {
+fn stage_bytes(path: &Path, bytes: &[u8]) -> Result<(PathBuf, PathBuf), ModelError> {
     let tmp = path.with_extension("tmp");
     std::fs::write(&tmp, bytes).map_err(|e| err(path, e))?;
     Ok((tmp, path.to_path_buf()))
@@ -181,15 +186,15 @@ fn stage_bytes(path: &Path, bytes: &[u8]) -> Result<(PathBuf, PathBuf), String> 
 
 /// Writes `model.safetensors` and `config.toml` (a model without training
 /// state, such as the shipped one), atomically each.
-pub fn save_model(dir: &Path, config: &Config, vs: &nn::VarStore) -> Result<(), String> {
+pub fn save_model(dir: &Path, config: &Config, vs: &nn::VarStore) -> Result<(), ModelError> {
     std::fs::create_dir_all(dir).map_err(|e| err(dir, e))?;
-    neuform_geometry::write_atomic(&dir.join("config.toml"), config.to_toml().as_bytes()).map_err(|e| e.to_string())?;
+    neuform_geometry::write_atomic(&dir.join("config.toml"), config.to_toml().as_bytes())?;
     write_tensors(&dir.join("model.safetensors"), &sorted_variables(vs))
 }
 
 impl Checkpoint {
     /// Opens a checkpoint folder, reading and checking its config.
-    pub fn open(dir: &Path) -> Result<Self, String> {
+    pub fn open(dir: &Path) -> Result<Self, ModelError> {
         let files = state_files(dir)?;
         let path = checked_file(dir, &files, "config.toml")?;
         let text = std::fs::read_to_string(&path).map_err(|e| err(&path, e))?;
@@ -200,7 +205,7 @@ impl Checkpoint {
     /// The path to read the checkpoint's file `name` from: the file itself,
     /// or, where a save was interrupted between its renames, the previous
     /// save's copy that `state.json` still names (see the module's text).
-    pub fn file(&self, name: &str) -> Result<PathBuf, String> {
+    pub fn file(&self, name: &str) -> Result<PathBuf, ModelError> {
         checked_file(&self.dir, &self.files, name)
     }
 
@@ -208,7 +213,7 @@ impl Checkpoint {
     /// missing, extra or differently shaped tensor), a corrupt one, or one
     /// holding a NaN or an infinity (a diverged run's weights give an empty
     /// or garbage mesh without a word).
-    pub fn load_weights(&self, vs: &mut nn::VarStore) -> Result<(), String> {
+    pub fn load_weights(&self, vs: &mut nn::VarStore) -> Result<(), ModelError> {
         let path = self.file("model.safetensors")?;
         let tensors =
             Tensor::read_safetensors(&path).map_err(|e| err(&path, format!("not a readable weights file: {e}")))?;
@@ -244,7 +249,7 @@ impl Checkpoint {
     }
 
     /// Loads Adam's moments and the training state.
-    pub fn load_training(&self, adam: &mut Adam) -> Result<TrainState, String> {
+    pub fn load_training(&self, adam: &mut Adam) -> Result<TrainState, ModelError> {
         let path = self.file("optimizer.safetensors")?;
         let tensors: std::collections::HashMap<String, Tensor> =
             Tensor::read_safetensors(&path).map_err(|e| err(&path, e))?.into_iter().collect();
@@ -273,7 +278,7 @@ pub struct LoadedModel {
 }
 
 /// Loads a model folder (`model.safetensors` + `config.toml`) onto `device`.
-pub fn load_model(dir: &Path, device: tch::Device) -> Result<LoadedModel, String> {
+pub fn load_model(dir: &Path, device: tch::Device) -> Result<LoadedModel, ModelError> {
     let ck = Checkpoint::open(dir)?;
     let mut vs = nn::VarStore::new(device);
     let net = crate::NeuFormNet::new(&vs.root(), &ck.config.model);

@@ -1,5 +1,6 @@
 //! Every hyper-parameter of the network and its training, in one TOML file.
 
+use crate::error::ModelError;
 use serde::{Deserialize, Serialize};
 
 /// The network's shape (supplement, "Architecture Details").
@@ -67,12 +68,15 @@ impl ModelConfig {
         }
     }
 
-    pub fn validate(&self) -> Result<(), String> {
+    pub fn validate(&self) -> Result<(), ModelError> {
         if self.width <= 0 || self.heads <= 0 || self.width % self.heads != 0 {
-            return Err(format!("width {} must be a positive multiple of heads {}", self.width, self.heads));
+            return Err(ModelError::Config(format!(
+                "width {} must be a positive multiple of heads {}",
+                self.width, self.heads
+            )));
         }
         if self.encoder_layers.is_empty() || self.encoder_layers.iter().any(|&w| w <= 0) {
-            return Err("encoder_layers must be a non-empty list of positive widths".into());
+            return Err(ModelError::Config("encoder_layers must be a non-empty list of positive widths".into()));
         }
         if self.rho.is_nan()
             || self.rho <= 0.0
@@ -80,7 +84,9 @@ impl ModelConfig {
             || self.ffn_ratio <= 0
             || self.occupancy_hidden <= 0
         {
-            return Err("rho, ffn_ratio and occupancy_hidden must be positive and max_parts at least 2".into());
+            return Err(ModelError::Config(
+                "rho, ffn_ratio and occupancy_hidden must be positive and max_parts at least 2".into(),
+            ));
         }
         Ok(())
     }
@@ -149,8 +155,8 @@ pub struct Config {
 }
 
 impl Config {
-    pub fn from_toml(text: &str) -> Result<Self, String> {
-        let c: Config = toml::from_str(text).map_err(|e| e.to_string())?;
+    pub fn from_toml(text: &str) -> Result<Self, ModelError> {
+        let c: Config = toml::from_str(text).map_err(|e| ModelError::Config(e.to_string()))?;
         c.model.validate()?;
         Ok(c)
     }

@@ -1,5 +1,6 @@
 //! Prepared shapes as tensors, and the random draws of a training step.
 
+use crate::error::ModelError;
 use crate::network::PartSet;
 use neuform_data::prepare::{load_samples, PreparedShape, Queries};
 use rand::RngExt;
@@ -95,9 +96,9 @@ fn random_indices(n: usize, count: usize, rng: &mut impl rand::Rng, device: Devi
 }
 
 /// The prepared shape folders under `dir` (those holding samples), sorted.
-pub fn prepared_dirs(dir: &Path) -> Result<Vec<PathBuf>, String> {
+pub fn prepared_dirs(dir: &Path) -> Result<Vec<PathBuf>, ModelError> {
     let mut dirs: Vec<PathBuf> = std::fs::read_dir(dir)
-        .map_err(|e| format!("cannot list {}: {e}", dir.display()))?
+        .map_err(|e| ModelError::file(dir, format!("cannot list: {e}")))?
         .filter_map(|e| e.ok().map(|e| e.path()))
         .filter(|p| p.join("samples.safetensors").exists())
         .collect();
@@ -107,20 +108,23 @@ pub fn prepared_dirs(dir: &Path) -> Result<Vec<PathBuf>, String> {
 
 /// Loads every prepared shape under `dir` onto `device`, reading the files
 /// in parallel (a chunk at a time, to bound the memory of both copies).
-pub fn load_dir(dir: &Path, device: Device, max_parts: usize) -> Result<Vec<TrainShape>, String> {
+pub fn load_dir(dir: &Path, device: Device, max_parts: usize) -> Result<Vec<TrainShape>, ModelError> {
     use rayon::prelude::*;
     let dirs = prepared_dirs(dir)?;
     if dirs.is_empty() {
-        return Err(format!("{} holds no prepared shapes (run `neuform data prepare` first)", dir.display()));
+        return Err(ModelError::file(dir, "holds no prepared shapes (run `neuform data prepare` first)"));
     }
     let mut out = Vec::with_capacity(dirs.len());
     for chunk in dirs.chunks(64) {
-        let read: Vec<Result<PreparedShape, String>> =
-            chunk.par_iter().map(|d| load_samples(d).map_err(|e| e.to_string())).collect();
+        let read: Vec<Result<PreparedShape, _>> = chunk.par_iter().map(|d| load_samples(d)).collect();
         for p in read {
             let p = p?;
             if p.cuboids.len() > max_parts {
-                return Err(format!("shape {} has {} parts, more than the model's {max_parts}", p.id, p.cuboids.len()));
+                return Err(ModelError::Config(format!(
+                    "shape {} has {} parts, more than the model's {max_parts}",
+                    p.id,
+                    p.cuboids.len()
+                )));
             }
             out.push(TrainShape::new(&p, device));
         }

@@ -6,10 +6,12 @@ pub mod blend;
 pub mod checkpoint;
 pub mod config;
 pub mod dataset;
+pub mod error;
 pub mod network;
 pub mod precision;
 pub mod profile;
 pub mod train;
 
 pub use config::{Config, ModelConfig, TrainConfig};
+pub use error::ModelError;
 pub use network::NeuFormNet;

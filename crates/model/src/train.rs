@@ -9,6 +9,7 @@ use crate::adam::Adam;
 use crate::checkpoint::{self, Checkpoint, EpochRecord, TrainState};
 use crate::config::Config;
 use crate::dataset::{iou, TrainShape};
+use crate::error::ModelError;
 use crate::network::NeuFormNet;
 use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
@@ -98,14 +99,14 @@ struct Split {
     edited_validation: Vec<TrainShape>,
 }
 
-fn split(shapes: Vec<TrainShape>, validation: usize) -> Result<Split, String> {
+fn split(shapes: Vec<TrainShape>, validation: usize) -> Result<Split, ModelError> {
     let (originals, edited): (Vec<TrainShape>, Vec<TrainShape>) =
         shapes.into_iter().partition(|s| s.edited_from.is_none());
     if originals.len() <= validation {
-        return Err(format!(
+        return Err(ModelError::Training(format!(
             "{} unedited shapes: need more than the {validation} held out for validation",
             originals.len()
-        ));
+        )));
     }
     let mut train = originals;
     let validation = train.split_off(train.len() - validation);
@@ -124,12 +125,12 @@ pub fn train(
     out: &Path,
     start: Start,
     mut on_event: impl FnMut(Event),
-) -> Result<TrainState, String> {
+) -> Result<TrainState, ModelError> {
     let t = &config.train;
     if t.threads > 0 {
         tch::set_num_threads(t.threads as i32);
     }
-    let device = shapes.first().ok_or("no shapes to train on")?.cuboids.device();
+    let device = shapes.first().ok_or_else(|| ModelError::Training("no shapes to train on".into()))?.cuboids.device();
     let Split { train: train_set, validation: val_set, edited_validation: edited_val } =
         split(shapes, t.validation_shapes)?;
     tracing::info!(
@@ -150,7 +151,7 @@ pub fn train(
             let from = if let Start::Init(dir) = &start { dir.as_path() } else { out };
             let ck = Checkpoint::open(from)?;
             if ck.config.model != config.model {
-                return Err(format!("{}: the checkpoint's model config differs from the one given", from.display()));
+                return Err(ModelError::file(from, "the checkpoint's model config differs from the one given"));
             }
             ck.load_weights(&mut vs)?;
             if start == Start::Resume {
@@ -178,11 +179,11 @@ pub fn train(
             let loss = batch_loss(&net, &shapes, config, state.step);
             let value = loss.double_value(&[]);
             if !value.is_finite() {
-                return Err(format!(
+                return Err(ModelError::Training(format!(
                     "loss became {value} at step {}; the last good checkpoint in {} is kept",
                     state.step,
                     out.display()
-                ));
+                )));
             }
             loss.backward();
             adam.step(lr);

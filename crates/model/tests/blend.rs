@@ -5,7 +5,7 @@ mod common;
 
 use common::{random_parts, tiny};
 
-use neuform_model::blend::{BlendMode, Blended};
+use neuform_model::blend::{BlendMode, Blended, BlendedParts};
 use neuform_model::network::{
     box_signed_distance, nearest_weights, triweight, CuboidFrames, NearestWeights, NeuFormNet,
 };
@@ -43,22 +43,19 @@ fn networks(copies: usize) -> (nn::VarStore, NeuFormNet, Vec<(nn::VarStore, NeuF
 /// The paper's definition, literally: for one point, a network whose f^x
 /// and f^o parameters are `(1 - l) theta_hat + l theta`, latents
 /// `(1 - l) p_bar + l p`, weights `(1 - l) w_nearest + l w_kernel`.
-#[allow(clippy::too_many_arguments)]
+/// `pair` is the generalizable and the overfitted network's variables and
+/// the latter's nearest-part weights, `(lq, lo)` the factors of f^x and f^o.
 fn naive(
-    general_vs: &nn::VarStore,
-    over_vs: &nn::VarStore,
-    mode: NearestWeights,
-    cuboids: &Tensor,
-    stretch: &Tensor,
-    gen_latents: &Tensor,
-    frozen: &Tensor,
+    pair: (&nn::VarStore, &nn::VarStore, NearestWeights),
+    parts: BlendedParts,
     x: &Tensor,
-    lq: f64,
-    lo: f64,
+    (lq, lo): (f64, f64),
 ) -> f64 {
+    let (generalizable_vs, overfitted_vs, mode) = pair;
+    let BlendedParts { cuboids, generalizable_latents, frozen_latents: frozen, stretch, .. } = parts;
     let vs = nn::VarStore::new(Device::Cpu);
     let net = NeuFormNet::new(&vs.root(), &tiny());
-    let (g, o) = (general_vs.variables(), over_vs.variables());
+    let (g, o) = (generalizable_vs.variables(), overfitted_vs.variables());
     tch::no_grad(|| {
         for (name, mut v) in vs.variables() {
             let l = if name.starts_with("query.") {
@@ -70,7 +67,7 @@ fn naive(
             };
             v.copy_(&(&o[&name] * (1.0 - l) + &g[&name] * l));
         }
-        let latents = frozen * (1.0 - lq) + gen_latents * lq;
+        let latents = frozen * (1.0 - lq) + generalizable_latents * lq;
         let ctx = net.context_from_latents(latents, cuboids);
         let frames = CuboidFrames::from_codes(cuboids);
         let local = frames.local(x);
@@ -105,22 +102,19 @@ fn blended_evaluation_matches_the_interpolated_network() {
     let (gvs, generalizable, overfits) = networks(1);
     let (ovs, over) = &overfits[0];
     let parts = random_parts(5, 40);
-    let gen_latents = tch::no_grad(|| generalizable.context(&parts).latents);
+    let generalizable_latents = tch::no_grad(|| generalizable.context(&parts).latents);
     // Frozen latents of another configuration (the original one of an edit).
     let frozen = tch::no_grad(|| generalizable.context(&random_parts(5, 40)).latents);
     let stretch = Tensor::rand([5, 3], (Kind::Float, Device::Cpu)) * 0.7 + 0.7;
     for nearest in [NearestWeights::Kernel, NearestWeights::OneHot] {
-        let blended = Blended::new(
-            &generalizable,
-            vec![over],
-            vec![nearest],
-            &parts.cuboids,
-            &gen_latents,
-            &frozen,
-            &[0; 5],
-            &stretch,
-        )
-        .unwrap();
+        let set = BlendedParts {
+            cuboids: &parts.cuboids,
+            generalizable_latents: &generalizable_latents,
+            frozen_latents: &frozen,
+            sources: &[0; 5],
+            stretch: &stretch,
+        };
+        let blended = Blended::new(&generalizable, vec![(over, nearest)], set).unwrap();
         let (x, lambda) = points_and_factors(40);
         let lt = Tensor::from_slice(&lambda).to_kind(Kind::Float);
         for mode in [BlendMode::Parameters, BlendMode::QueryOnly, BlendMode::OccupancyOnly] {
@@ -131,18 +125,7 @@ fn blended_evaluation_matches_the_interpolated_network() {
                     BlendMode::QueryOnly => (l, 1.0),
                     _ => (1.0, l),
                 };
-                let reference = naive(
-                    &gvs,
-                    ovs,
-                    nearest,
-                    &parts.cuboids,
-                    &stretch,
-                    &gen_latents,
-                    &frozen,
-                    &x.narrow(0, k as i64, 1),
-                    lq,
-                    lo,
-                );
+                let reference = naive((&gvs, ovs, nearest), set, &x.narrow(0, k as i64, 1), (lq, lo));
                 let got = fast.double_value(&[k as i64]);
                 assert!(
                     (got - reference).abs() <= 1e-5 * reference.abs().max(1.0),
@@ -154,10 +137,7 @@ fn blended_evaluation_matches_the_interpolated_network() {
         let occ = blended.logits(&x, &lt, BlendMode::Occupancy);
         for (k, &l) in lambda.iter().enumerate() {
             let xk = x.narrow(0, k as i64, 1);
-            let s = |lq: f64| {
-                1.0 / (1.0
-                    + (-naive(&gvs, ovs, nearest, &parts.cuboids, &stretch, &gen_latents, &frozen, &xk, lq, lq)).exp())
-            };
+            let s = |lq: f64| 1.0 / (1.0 + (-naive((&gvs, ovs, nearest), set, &xk, (lq, lq))).exp());
             let p = (1.0 - l) * s(0.0) + l * s(1.0);
             let got = 1.0 / (1.0 + (-occ.double_value(&[k as i64])).exp());
             assert!((got - p).abs() < 1e-5, "occupancy blend at point {k}: {got} vs {p}");
@@ -169,22 +149,21 @@ fn blended_evaluation_matches_the_interpolated_network() {
 fn mixing_uses_the_overfitted_network_of_the_nearest_part() {
     let (gvs, generalizable, overfits) = networks(2);
     let parts = random_parts(4, 40);
-    let gen_latents = tch::no_grad(|| generalizable.context(&parts).latents);
+    let generalizable_latents = tch::no_grad(|| generalizable.context(&parts).latents);
     let frozen = tch::no_grad(|| generalizable.context(&random_parts(4, 40)).latents);
     let sources = [0, 1, 1, 0];
     let stretch = Tensor::rand([4, 3], (Kind::Float, Device::Cpu)) * 0.7 + 0.7;
-    let modes = vec![NearestWeights::Kernel, NearestWeights::OneHot];
-    let blended = Blended::new(
-        &generalizable,
-        overfits.iter().map(|(_, n)| n).collect(),
-        modes.clone(),
-        &parts.cuboids,
-        &gen_latents,
-        &frozen,
-        &sources,
-        &stretch,
-    )
-    .unwrap();
+    let modes = [NearestWeights::Kernel, NearestWeights::OneHot];
+    let set = BlendedParts {
+        cuboids: &parts.cuboids,
+        generalizable_latents: &generalizable_latents,
+        frozen_latents: &frozen,
+        sources: &sources,
+        stretch: &stretch,
+    };
+    let blended =
+        Blended::new(&generalizable, overfits.iter().map(|(_, n)| n).zip(modes.iter().copied()).collect(), set)
+            .unwrap();
     let (x, lambda) = points_and_factors(30);
     let lt = Tensor::from_slice(&lambda).to_kind(Kind::Float);
     let fast = blended.logits(&x, &lt, BlendMode::Parameters);
@@ -192,18 +171,7 @@ fn mixing_uses_the_overfitted_network_of_the_nearest_part() {
     let nearest = frames.signed_distance(&frames.local(&x)).argmin(1, false);
     for (k, &l) in lambda.iter().enumerate() {
         let src = sources[nearest.int64_value(&[k as i64]) as usize];
-        let reference = naive(
-            &gvs,
-            &overfits[src].0,
-            modes[src],
-            &parts.cuboids,
-            &stretch,
-            &gen_latents,
-            &frozen,
-            &x.narrow(0, k as i64, 1),
-            l,
-            l,
-        );
+        let reference = naive((&gvs, &overfits[src].0, modes[src]), set, &x.narrow(0, k as i64, 1), (l, l));
         let got = fast.double_value(&[k as i64]);
         assert!(
             (got - reference).abs() <= 1e-5 * reference.abs().max(1.0),
@@ -211,17 +179,7 @@ fn mixing_uses_the_overfitted_network_of_the_nearest_part() {
         );
     }
     assert!(
-        Blended::new(
-            &generalizable,
-            vec![&overfits[0].1],
-            vec![NearestWeights::Kernel],
-            &parts.cuboids,
-            &gen_latents,
-            &frozen,
-            &sources,
-            &stretch
-        )
-        .is_err(),
+        Blended::new(&generalizable, vec![(&overfits[0].1, NearestWeights::Kernel)], set).is_err(),
         "a source without a network must be refused"
     );
 }
@@ -241,13 +199,14 @@ fn bf16_logits_stay_close_to_f32() {
     let stretch = Tensor::ones([5, 3], (Kind::Float, Device::Cpu));
     let blended = Blended::new(
         &generalizable,
-        vec![over],
-        vec![NearestWeights::Kernel],
-        &parts.cuboids,
-        &ctx.latents,
-        &frozen,
-        &[0; 5],
-        &stretch,
+        vec![(over, NearestWeights::Kernel)],
+        BlendedParts {
+            cuboids: &parts.cuboids,
+            generalizable_latents: &ctx.latents,
+            frozen_latents: &frozen,
+            sources: &[0; 5],
+            stretch: &stretch,
+        },
     )
     .unwrap();
     let (x, lambda) = points_and_factors(300);

@@ -151,8 +151,8 @@ fn save_load_round_trip_and_bad_checkpoints() {
     // Another config's network refuses these weights.
     let mut other = nn::VarStore::new(Device::Cpu);
     let _n = NeuFormNet::new(&other.root(), &ModelConfig { width: 64, heads: 4, ..tiny() });
-    let e = ck.load_weights(&mut other).unwrap_err();
-    assert!(e.contains("model.safetensors"), "{e}");
+    let (file, _) = refused_file(ck.load_weights(&mut other).unwrap_err());
+    assert_eq!(file, "model.safetensors");
     // Weights with a NaN (a diverged run's) are refused, naming the tensor.
     tch::no_grad(|| {
         let mut vars = vs.variables();
@@ -161,11 +161,11 @@ fn save_load_round_trip_and_bad_checkpoints() {
         let _ = name;
     });
     checkpoint::save_model(tmp.path(), &config, &vs).unwrap();
-    let e = ck.load_weights(&mut vs2).unwrap_err();
-    assert!(e.contains("NaN"), "{e}");
+    let (file, message) = refused_file(ck.load_weights(&mut vs2).unwrap_err());
+    assert!(file == "model.safetensors" && message.contains("NaN"), "{file}: {message}");
     // A corrupt file is an error, not a crash.
     std::fs::write(tmp.path().join("model.safetensors"), b"not weights").unwrap();
-    assert!(ck.load_weights(&mut vs2).unwrap_err().contains("model.safetensors"));
+    assert_eq!(refused_file(ck.load_weights(&mut vs2).unwrap_err()).0, "model.safetensors");
     std::fs::write(tmp.path().join("config.toml"), "[model]\nwidth = 'x'\n").unwrap();
     assert!(Checkpoint::open(tmp.path()).is_err());
 }
@@ -242,20 +242,31 @@ fn the_shipped_models_load_and_a_damaged_copy_is_refused() {
         .map(|(n, t)| (n, t * 50.0))
         .collect();
     Tensor::write_safetensors(&scaled, tmp.path().join("model.safetensors")).unwrap();
-    let e = checkpoint::load_model(tmp.path(), Device::Cpu).err().unwrap();
-    assert!(e.contains("model.safetensors") && e.contains("is not the file state.json names"), "{e}");
+    let (file, message) = refused_file(checkpoint::load_model(tmp.path(), Device::Cpu).err().unwrap());
+    assert!(file == "model.safetensors" && message.contains("is not the file state.json names"), "{message}");
     // Its own weights under an edited config (another rho loaded the same
     // tensors and reconstructed garbage) are refused too.
     std::fs::copy(shipped.join("model.safetensors"), tmp.path().join("model.safetensors")).unwrap();
     let text = std::fs::read_to_string(shipped.join("config.toml")).unwrap();
     assert!(text.contains("rho = 0.35"), "{text}");
     std::fs::write(tmp.path().join("config.toml"), text.replace("rho = 0.35", "rho = 0.5")).unwrap();
-    let e = checkpoint::load_model(tmp.path(), Device::Cpu).err().unwrap();
-    assert!(e.contains("config.toml") && e.contains("is not the file state.json names"), "{e}");
+    let (file, message) = refused_file(checkpoint::load_model(tmp.path(), Device::Cpu).err().unwrap());
+    assert!(file == "config.toml" && message.contains("is not the file state.json names"), "{message}");
     // The same weights under another rho are another network: another hash,
     // so overfitted files of the one are not taken for the other's.
     let mut config = generalizable.config.model.clone();
     config.rho = 0.5;
     assert_ne!(checkpoint::content_hash(&generalizable.vs, &config), generalizable.hash);
     assert_eq!(checkpoint::content_hash(&generalizable.vs, &generalizable.config.model), generalizable.hash);
+}
+
+/// The name of the file a [`ModelError::File`] refuses, and why; panics on
+/// any other error.
+fn refused_file(e: neuform_model::ModelError) -> (String, String) {
+    match e {
+        neuform_model::ModelError::File { path, message } => {
+            (path.file_name().unwrap().to_string_lossy().into_owned(), message)
+        }
+        other => panic!("not a refused file: {other}"),
+    }
 }

@@ -16,13 +16,13 @@ use std::f64::consts::TAU;
 pub const CATEGORIES: [&str; 3] = ["chair", "table", "lamp"];
 
 /// Generates the shape of `category` named by `seed`.
-pub fn generate(category: &str, seed: u64) -> Result<ProceduralShape, String> {
+pub fn generate(category: &str, seed: u64) -> Result<ProceduralShape, crate::DataError> {
     // Mix the category in, so that chair 3 and table 3 are unrelated.
     let salt = match category {
         "chair" => 0x9e37_79b9_7f4a_7c15,
         "table" => 0xc2b2_ae3d_27d4_eb4f,
         "lamp" => 0x1656_67b1_9e37_79f9,
-        other => return Err(format!("unknown category {other:?} (expected one of {})", CATEGORIES.join(", "))),
+        other => return Err(crate::DataError::UnknownCategory(other.to_string())),
     };
     let mut g = Gen { rng: ChaCha8Rng::seed_from_u64(seed ^ salt), parts: Vec::new() };
     let blend = g.u(0.012, 0.028);
@@ -582,7 +582,7 @@ mod tests {
             assert!(mean >= lo && mean <= hi, "{cat}: mean part count {mean}");
             assert_ne!(generate(cat, 5).unwrap(), a);
         }
-        assert!(generate("sofa", 1).unwrap_err().contains("unknown category"));
+        assert!(generate("sofa", 1).unwrap_err().to_string().contains("unknown category \"sofa\""));
     }
 
     #[test]

@@ -34,3 +34,17 @@ impl From<PathError> for EngineError {
         }
     }
 }
+
+/// The method's refusals are the request's mistakes (an edit, a swap or a
+/// shape that does not fit); its file and model failures are the engine's.
+impl From<neuform_method::MethodError> for EngineError {
+    fn from(e: neuform_method::MethodError) -> Self {
+        use neuform_method::MethodError as M;
+        match e {
+            M::Composition(_) | M::Edit(_) | M::Mismatch(_) | M::Overfit(_) | M::Evaluation(_) => {
+                EngineError::Invalid(e.to_string())
+            }
+            M::File { .. } | M::Model(_) | M::Geometry(_) => EngineError::Internal(e.to_string()),
+        }
+    }
+}

@@ -92,7 +92,7 @@ impl Engine {
         let jobs: Jobs = Default::default();
         let overfitter = Overfitter::start(options.clone(), jobs.clone())?;
         let (sender, receiver) = mpsc::channel::<Request>();
-        let (ready_tx, ready_rx) = mpsc::channel::<Result<(), String>>();
+        let (ready_tx, ready_rx) = mpsc::channel::<Result<(), neuform_model::ModelError>>();
         let pending = Arc::new(AtomicUsize::new(0));
         let (jobs2, pending2) = (jobs.clone(), pending.clone());
         let precision = neuform_model::precision::current();
@@ -118,10 +118,7 @@ impl Engine {
                 pending2.fetch_sub(1, Ordering::Relaxed);
             }
         })?;
-        ready_rx
-            .recv()
-            .map_err(|_| anyhow::anyhow!("the engine thread died while loading the model"))?
-            .map_err(anyhow::Error::msg)?;
+        ready_rx.recv().map_err(|_| anyhow::anyhow!("the engine thread died while loading the model"))??;
         Ok(Self { sender, jobs, pending })
     }
 
@@ -217,8 +214,7 @@ impl EngineState {
         if !self.shapes.contains_key(shape) {
             let (prepared, source_hash) = cache::prepared(&self.root, shape)?;
             let target = OverfitTarget::from_prepared(&prepared, self.generalizable.vs.device());
-            let untrained =
-                untrained(&self.generalizable, &target, &self.options.overfit).map_err(EngineError::Invalid)?;
+            let untrained = untrained(&self.generalizable, &target, &self.options.overfit)?;
             drop(target);
             let overfit_path =
                 cache::overfit_path(&self.root, shape, &self.generalizable.hash, source_hash, &self.options.overfit);
@@ -280,7 +276,7 @@ impl EngineState {
             }
         };
         let spec = spec.map(|shape| pick(shape));
-        Composition::from_spec(&self.generalizable, &spec, Policy::All).map_err(EngineError::Invalid)
+        Ok(Composition::from_spec(&self.generalizable, &spec, Policy::All)?)
     }
 
     /// Opens every shape of `spec` (checking that they are overfitted unless

@@ -4,6 +4,7 @@
 use super::EngineOptions;
 use neuform_data::prepare::PreparedShape;
 use neuform_method::overfit::OverfitTarget;
+use neuform_method::MethodError;
 use neuform_model::checkpoint::load_model;
 use serde::Serialize;
 use std::collections::HashMap;
@@ -53,7 +54,7 @@ impl Overfitter {
                 })
                 .and_then(|o| {
                     if let Some(parent) = path.parent() {
-                        std::fs::create_dir_all(parent).map_err(|e| e.to_string())?;
+                        std::fs::create_dir_all(parent).map_err(|e| MethodError::file(parent, e))?;
                     }
                     o.save(&path)?;
                     Ok(o.record.seconds)
@@ -65,7 +66,7 @@ impl Overfitter {
                     }
                     Err(error) => {
                         tracing::error!("{shape}: overfitting failed: {error}");
-                        set(JobStatus::Failed { error });
+                        set(JobStatus::Failed { error: error.to_string() });
                     }
                 }
             }
