@@ -35,6 +35,18 @@ pub enum Variant {
 }
 
 impl Variant {
+    /// Every variant: the three representations and NeuForm's other
+    /// blending modes (the ablations).
+    pub const ALL: [Variant; 6] = [
+        Variant::NeuForm(BlendMode::Parameters),
+        Variant::Generalizable,
+        Variant::Overfitted,
+        Variant::NeuForm(BlendMode::QueryOnly),
+        Variant::NeuForm(BlendMode::OccupancyOnly),
+        Variant::NeuForm(BlendMode::Occupancy),
+    ];
+
+    /// Its name on the command line, in the Studio's requests and in reports.
     pub fn name(self) -> &'static str {
         match self {
             Variant::NeuForm(BlendMode::Parameters) => "neuform",
@@ -44,6 +56,30 @@ impl Variant {
             Variant::Generalizable => "generalizable",
             Variant::Overfitted => "overfitted",
         }
+    }
+}
+
+/// By hand: clap derives `ValueEnum` only for variants without data.
+impl clap::ValueEnum for Variant {
+    fn value_variants<'a>() -> &'a [Self] {
+        &Self::ALL
+    }
+
+    fn to_possible_value(&self) -> Option<clap::builder::PossibleValue> {
+        Some(clap::builder::PossibleValue::new(self.name()))
+    }
+}
+
+impl std::str::FromStr for Variant {
+    type Err = String;
+
+    /// By [`clap::ValueEnum`]'s names, so the Studio's requests and the
+    /// command line read the same words.
+    fn from_str(s: &str) -> Result<Self, Self::Err> {
+        <Self as clap::ValueEnum>::from_str(s, false).map_err(|_| {
+            let names: Vec<&str> = Self::ALL.iter().map(|v| v.name()).collect();
+            format!("unknown variant {s:?}: expected one of {}", names.join(", "))
+        })
     }
 }
 
@@ -554,6 +590,17 @@ impl BatchField for CompositionField<'_> {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn variants_are_read_by_their_names() {
+        for v in Variant::ALL {
+            assert_eq!(v.name().parse::<Variant>(), Ok(v));
+        }
+        let names: std::collections::HashSet<&str> = Variant::ALL.iter().map(|v| v.name()).collect();
+        assert_eq!(names.len(), Variant::ALL.len(), "one name per variant");
+        let e = "sideways".parse::<Variant>().unwrap_err();
+        assert!(e.contains("sideways") && e.contains("generalizable"), "{e}");
+    }
 
     const RECIPE: &str = r#"recipient = "a.safetensors"
 

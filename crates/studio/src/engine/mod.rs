@@ -30,7 +30,7 @@ use neuform_geometry::marching::BatchField;
 use neuform_method::compose::{ComposedPart, Variant};
 use neuform_method::edit::mirror_partner;
 use neuform_method::overfit::{untrained, OverfitTarget};
-use neuform_method::{output, BlendMode, Composition, OverfitOptions, Overfitted, Policy};
+use neuform_method::{output, Composition, OverfitOptions, Overfitted, Policy};
 use neuform_model::checkpoint::{load_model, LoadedModel};
 use std::collections::HashMap;
 use std::path::{Path, PathBuf};
@@ -292,7 +292,7 @@ impl EngineState {
     }
 
     fn extract(&mut self, spec: &ExtractSpec, cancel: &Cancel) -> Result<MeshPayload, EngineError> {
-        let variant = parse_variant(&spec.variant)?;
+        let variant: Variant = spec.variant.parse().map_err(EngineError::Invalid)?;
         if !(8..=self.options.max_resolution).contains(&spec.resolution) {
             return Err(EngineError::Invalid(format!(
                 "resolution {} must lie in 8..={}",
@@ -341,7 +341,7 @@ impl EngineState {
     /// OBJ, into `<shape>/studio/<name>/`; returns their paths in the data folder.
     fn save(&mut self, spec: &SaveSpec) -> Result<Vec<String>, EngineError> {
         crate::paths::check_name(&spec.name)?;
-        let variant = parse_variant(&spec.variant)?;
+        let variant: Variant = spec.variant.parse().map_err(EngineError::Invalid)?;
         let fitted = self.prepare_request(&spec.composition, variant)?;
         let comp = self.composition(&spec.composition, fitted)?;
         let saves_rel = format!("{}/studio", spec.composition.recipient);
@@ -387,17 +387,6 @@ impl EngineState {
         neuform_geometry::write_atomic(&dir.join("mix.toml"), text.as_bytes())
             .map_err(|e| EngineError::Internal(e.to_string()))?;
         Ok(())
-    }
-}
-
-fn parse_variant(name: &str) -> Result<Variant, EngineError> {
-    match name {
-        "neuform" => Ok(Variant::NeuForm(BlendMode::Parameters)),
-        "generalizable" => Ok(Variant::Generalizable),
-        "overfitted" => Ok(Variant::Overfitted),
-        other => Err(EngineError::Invalid(format!(
-            "unknown variant {other:?}: expected neuform, generalizable or overfitted"
-        ))),
     }
 }
 

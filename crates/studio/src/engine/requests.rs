@@ -11,7 +11,9 @@ pub type CompositionSpec = neuform_method::CompositionSpec<String>;
 #[serde(deny_unknown_fields)]
 pub struct ExtractSpec {
     pub composition: CompositionSpec,
-    /// neuform, generalizable or overfitted.
+    /// A [`neuform_method::Variant`]'s name: neuform, generalizable or overfitted (or an
+    /// ablation's blending mode). Parsed by the engine, so that an unknown
+    /// one is a refused request (422) like a bad edit, not a malformed body.
     pub variant: String,
     pub resolution: usize,
     /// A preview (true) is extracted without the refinement that finds parts
@@ -27,6 +29,7 @@ pub struct ExtractSpec {
 #[serde(deny_unknown_fields)]
 pub struct SaveSpec {
     pub composition: CompositionSpec,
+    /// As [`ExtractSpec::variant`].
     pub variant: String,
     /// The folder name under `<shape>/studio/`.
     pub name: String,

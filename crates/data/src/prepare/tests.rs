@@ -1,0 +1,161 @@
+use super::*;
+use crate::partnet::read_shape;
+use crate::partnet::tests::write_fixture_chair;
+use crate::synth::synth_shape;
+use std::path::{Path, PathBuf};
+
+fn small() -> PrepareOptions {
+    PrepareOptions {
+        part_points: 400,
+        uniform_points: 3000,
+        near_points: 3000,
+        surface_resolution: 48,
+        ..Default::default()
+    }
+}
+
+#[test]
+fn procedural_samples_agree_with_the_exact_sdf() {
+    let tmp = tempfile::tempdir().unwrap();
+    let dir = synth_shape("chair", 1, tmp.path(), 64).unwrap();
+    let shape = read_shape(&dir).unwrap();
+    let p = prepare_shape(&shape, &small()).unwrap();
+    assert_eq!(p.source, "procedural");
+    assert_eq!(p.cuboids.len(), shape.parts.len());
+    assert!(p.part_points.iter().all(|pts| pts.len() == 400));
+    // Normalised: the longest side spans [-1, 1].
+    let b = p.surface.aabb();
+    assert!((b.extent().max_element() - 2.0).abs() < 1e-9 && b.center().length() < 1e-9);
+    // Labels come from the exact SDF of the normalised shape.
+    let exact = shape.procedural.as_ref().unwrap().mapped(normaliser(DVec3::from_array(p.center), p.scale));
+    let e = exact.evaluator();
+    for q in [&p.uniform, &p.near] {
+        for (x, o) in q.points.iter().zip(&q.occupancy) {
+            let x = DVec3::new(x[0] as f64, x[1] as f64, x[2] as f64);
+            assert_eq!(*o == 1, e.sdf(x) < 0.0);
+        }
+    }
+    let inside = p.near.occupancy.iter().filter(|&&o| o == 1).count();
+    assert!(inside > 300 && inside < 2700, "near-surface queries straddle the surface: {inside}");
+    // Part points lie in (or just around) their cuboids, with unit gradients.
+    for (c, pts) in p.cuboids.iter().zip(&p.part_points) {
+        let h = c.size * 0.5 + DVec3::splat(0.02);
+        for q in pts {
+            assert!(q[0].abs() as f64 <= h.x * 1.2 && q[1].abs() as f64 <= h.y * 1.2 && q[2].abs() as f64 <= h.z * 1.2);
+            let g = DVec3::new(q[3] as f64, q[4] as f64, q[5] as f64);
+            assert!((g.length() - 1.0).abs() < 1e-3);
+        }
+    }
+    // Deterministic.
+    assert!(prepare_shape(&shape, &small()).unwrap() == p);
+}
+
+#[test]
+fn mesh_shapes_use_winding_numbers_even_when_double_sided() {
+    let tmp = tempfile::tempdir().unwrap();
+    let dir = tmp.path().join("fixture");
+    write_fixture_chair(&dir);
+    // Make the seat double-sided, as many PartNet meshes are.
+    let seat = dir.join("objs/new-0.obj");
+    let text = std::fs::read_to_string(&seat).unwrap();
+    let reversed: String = text
+        .lines()
+        .filter(|l| l.starts_with("f "))
+        .map(|l| {
+            let v: Vec<&str> = l.split_whitespace().collect();
+            format!("f {} {} {}\n", v[1], v[3], v[2])
+        })
+        .collect();
+    std::fs::write(&seat, text + &reversed).unwrap();
+    let shape = read_shape(&dir).unwrap();
+    let p = prepare_shape(&shape, &small()).unwrap();
+    assert_eq!(p.source, "partnet");
+    // The seat centre (world (0, 0.425, 0)) is inside, a point above it is not.
+    let n = normaliser(DVec3::from_array(p.center), p.scale);
+    let inside = n.transform_point3(DVec3::new(0.0, 0.425, 0.0));
+    let above = n.transform_point3(DVec3::new(0.0, 0.6, 0.1));
+    let mut check = 0;
+    for q in [&p.uniform, &p.near] {
+        for (x, o) in q.points.iter().zip(&q.occupancy) {
+            let x = DVec3::new(x[0] as f64, x[1] as f64, x[2] as f64);
+            if (x - inside).abs().cmple(DVec3::new(0.4, 0.03, 0.4)).all() {
+                assert_eq!(*o, 1, "inside the seat at {x}");
+                check += 1;
+            }
+            if (x - above).length() < 0.1 {
+                assert_eq!(*o, 0);
+            }
+        }
+    }
+    assert!(check > 10);
+    // The watertight surface encloses about the fixture's volume (normalised).
+    let s3 = p.scale.powi(3);
+    let volume = 0.5 * 0.05 * 0.5 + 0.5 * 0.45 * 0.05 + 4.0 * 0.04 * 0.04 * 0.4 + 0.4 * 0.02 * 0.02;
+    assert!(
+        (p.surface.signed_volume() / s3 - volume).abs() < 0.35 * volume,
+        "{} vs {volume}",
+        p.surface.signed_volume() / s3
+    );
+}
+
+#[test]
+fn save_load_round_trip_cache_and_skips() {
+    let tmp = tempfile::tempdir().unwrap();
+    let data = tmp.path().join("data");
+    let good = synth_shape("lamp", 0, &data, 48).unwrap();
+    let bad = data.join("broken");
+    write_fixture_chair(&bad);
+    std::fs::write(bad.join("objs/new-1.obj"), "v 0 0 0\nf 1 2 3\n").unwrap();
+    let out = tmp.path().join("prepared");
+    let dirs = list_shapes_sorted(&data);
+    let s = prepare_all(&dirs, &out, &small(), None, &|| ()).unwrap();
+    assert_eq!(s.prepared.len(), 1);
+    assert_eq!(s.skipped.len(), 1);
+    assert!(s.skipped[0].reason.contains("new-1.obj"), "{}", s.skipped[0].reason);
+    assert!(!out.join("broken").exists(), "nothing half-written for the skipped shape");
+    let summary: serde_json::Value = serde_json::from_slice(&std::fs::read(out.join("summary.json")).unwrap()).unwrap();
+    assert_eq!(summary["skipped"][0]["shape"], "broken");
+    // Round trip.
+    let name = good.file_name().unwrap();
+    let loaded = load(&out.join(name)).unwrap();
+    let again = prepare_shape(&read_shape(&good).unwrap(), &small()).unwrap();
+    assert_eq!(loaded.cuboids.len(), again.cuboids.len());
+    assert_eq!(loaded.uniform, again.uniform);
+    assert_eq!(loaded.near, again.near);
+    assert_eq!(loaded.part_points, again.part_points);
+    for (a, b) in loaded.cuboids.iter().zip(&again.cuboids) {
+        assert!((a.center - b.center).length() < 1e-6 && (a.size - b.size).length() < 1e-6);
+        assert!((a.rotation - b.rotation).abs().to_cols_array().iter().all(|v| *v < 1e-6));
+    }
+    // Up to date: nothing redone; a changed input is redone.
+    let s = prepare_all(&dirs, &out, &small(), None, &|| ()).unwrap();
+    assert_eq!((s.prepared.len(), s.cached), (0, 1));
+    let meta = good.join("meta.json");
+    let text = std::fs::read_to_string(&meta).unwrap();
+    std::fs::write(&meta, text.replace("\"model_id\"", "\"user_id\": \"x\", \"model_id\"")).unwrap();
+    let s = prepare_all(&dirs, &out, &small(), None, &|| ()).unwrap();
+    assert_eq!(s.prepared.len(), 1);
+    // A corrupt samples file is an error naming it, not a crash.
+    let samples = out.join(name).join("samples.safetensors");
+    std::fs::write(&samples, b"garbage").unwrap();
+    assert!(load(&out.join(name)).unwrap_err().to_string().contains("samples.safetensors"));
+    let leftovers = walk(&out).into_iter().filter(|p| p.to_string_lossy().ends_with(".tmp")).count();
+    assert_eq!(leftovers, 0);
+}
+
+fn list_shapes_sorted(root: &Path) -> Vec<PathBuf> {
+    crate::partnet::list_shapes(root).unwrap()
+}
+
+fn walk(dir: &Path) -> Vec<PathBuf> {
+    let mut out = Vec::new();
+    for e in std::fs::read_dir(dir).unwrap().flatten() {
+        let p = e.path();
+        if p.is_dir() {
+            out.extend(walk(&p));
+        } else {
+            out.push(p);
+        }
+    }
+    out
+}
