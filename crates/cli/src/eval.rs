@@ -574,9 +574,7 @@ fn ablations(
         if let Some(r) = rho {
             comp.field.rho = r;
         }
-        let mut rng = <rand_chacha::ChaCha8Rng as rand::SeedableRng>::seed_from_u64(
-            options.seed ^ neuform_geometry::fnv1a(prepared.id.as_bytes()),
-        );
+        let mut rng = neuform_method::evaluate::case_rng(options, &prepared.id);
         let truth = neuform_method::evaluate::Truth::procedural(
             &truth_shape,
             options.truth_resolution,

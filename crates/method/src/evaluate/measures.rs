@@ -1,0 +1,212 @@
+//! What the paper's metrics do not see: whether each part is there
+//! (coverage) and whether an edited part reaches its cuboid's faces.
+
+use crate::compose::Composition;
+use glam::DVec3;
+use neuform_geometry::distance::SurfaceDistance;
+use neuform_geometry::Cuboid;
+use serde::{Deserialize, Serialize};
+
+pub use neuform_geometry::mesh::PIECE_MIN_AREA_SHARE;
+
+/// A part covered less than this is counted lost.
+pub const LOST_PART_COVERAGE: f64 = 0.5;
+
+/// Truth surface samples the coverage is measured on (the first of the
+/// shuffled ones: a part with 0.5% of the area still gets about 100).
+pub(super) const COVERAGE_POINTS: usize = 20_000;
+
+/// Per part label of the truth's surface samples: the fraction lying
+/// within `within` of the output surface (`None`: the output is empty).
+/// Labels with no sample get NaN.
+pub fn part_coverage(
+    truth: &[DVec3],
+    truth_parts: &[u32],
+    output: Option<&SurfaceDistance>,
+    parts: usize,
+    within: f64,
+) -> Vec<f64> {
+    let mut hits = vec![0usize; parts];
+    let mut all = vec![0usize; parts];
+    for (p, &label) in truth.iter().zip(truth_parts) {
+        let Some(k) = all.get_mut(label as usize) else { continue };
+        *k += 1;
+        if output.is_some_and(|s| s.unsigned_distance(*p) <= within) {
+            hits[label as usize] += 1;
+        }
+    }
+    hits.iter().zip(&all).map(|(&h, &n)| if n == 0 { f64::NAN } else { h as f64 / n as f64 }).collect()
+}
+
+/// How far the output of an edited part reaches along one local axis of its
+/// edited cuboid, against the truth: at each end, the truth's extremity
+/// minus the output's, measured outwards (positive: the output stops short,
+/// as a stretched leg that ends above the floor; negative: it overshoots).
+/// A part's points are the surface samples whose nearest cuboid it is.
+#[derive(Clone, Copy, Debug, Serialize, Deserialize, PartialEq)]
+pub struct Reach {
+    pub part: usize,
+    pub axis: usize,
+    pub short_low: f64,
+    pub short_high: f64,
+}
+
+impl Reach {
+    /// The end that is further off, signed.
+    pub fn worst(&self) -> f64 {
+        if self.short_low.abs() >= self.short_high.abs() {
+            self.short_low
+        } else {
+            self.short_high
+        }
+    }
+}
+
+/// The (part, local axis) pairs an edit changed: the axes of the edited
+/// cuboid along which its size changed or its centre moved, and every axis
+/// of a turned one.
+pub fn edited_axes(comp: &Composition) -> Vec<(usize, usize)> {
+    let mut out = Vec::new();
+    for (i, part) in comp.parts().iter().enumerate() {
+        let Some(o) = part.origin().map(|j| &comp.original[j]) else { continue };
+        if !part.changed() {
+            continue;
+        }
+        let c = part.cuboid();
+        let turned = (c.rotation - o.rotation).abs().to_cols_array().iter().any(|v| *v > 1e-6);
+        let moved = c.world_dir_to_local(c.center - o.center);
+        for k in 0..3 {
+            if turned || (c.size[k] - o.size[k]).abs() > 1e-6 || moved[k].abs() > 1e-6 {
+                out.push((i, k));
+            }
+        }
+    }
+    out
+}
+
+/// The extent `[min, max]` along local axis `axis` of `cuboid` of the
+/// points whose nearest cuboid is `part`.
+fn part_extent(points: &[DVec3], nearest: &[u32], part: usize, cuboid: &Cuboid, axis: usize) -> Option<(f64, f64)> {
+    let along =
+        points.iter().zip(nearest).filter(|(_, &n)| n as usize == part).map(|(&p, _)| cuboid.world_to_local(p)[axis]);
+    along.fold(None, |acc, v| match acc {
+        None => Some((v, v)),
+        Some((lo, hi)) => Some((lo.min(v), hi.max(v))),
+    })
+}
+
+/// [`Reach`] of `output` surface points (with their nearest cuboids among
+/// `cuboids`) on each (part, axis) of `axes`, against the `truth` surface
+/// points (likewise), or where there is no truth (PartNet, the Studio)
+/// against the faces of the edited cuboid. A part the output lost entirely
+/// falls short by the whole extent.
+pub fn reach(
+    output: (&[DVec3], &[u32]),
+    truth: Option<(&[DVec3], &[u32])>,
+    cuboids: &[Cuboid],
+    axes: &[(usize, usize)],
+) -> Vec<Reach> {
+    axes.iter()
+        .filter_map(|&(part, axis)| {
+            let c = &cuboids[part];
+            let want = match truth {
+                Some((points, nearest)) => part_extent(points, nearest, part, c, axis)?,
+                None => (-0.5 * c.size[axis], 0.5 * c.size[axis]),
+            };
+            let got = part_extent(output.0, output.1, part, c, axis).unwrap_or((want.1, want.0));
+            Some(Reach { part, axis, short_low: got.0 - want.0, short_high: want.1 - got.1 })
+        })
+        .collect()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::evaluate::{undefined_rows, CaseScores, Regions, VariantScores};
+    use crate::output;
+    use neuform_geometry::sampling::sample_surface;
+    use neuform_geometry::TriMesh;
+    use rand::SeedableRng;
+    use rand_chacha::ChaCha8Rng;
+
+    /// A stretched leg (cuboid y in [0, 1]) whose output stops 0.1 above the
+    /// floor and overshoots the top by 0.02, against a truth that fills it.
+    #[test]
+    fn reach_measures_shortfall_and_overshoot() {
+        let leg = Cuboid::axis_aligned(DVec3::new(0.0, 0.5, 0.0), DVec3::new(0.1, 1.0, 0.1));
+        let seat = Cuboid::axis_aligned(DVec3::new(0.0, 1.5, 0.0), DVec3::new(1.0, 0.1, 1.0));
+        let cuboids = [leg, seat];
+        let column = |lo: f64, hi: f64| -> Vec<DVec3> {
+            (0..=100).map(|k| DVec3::new(0.05, lo + (hi - lo) * k as f64 / 100.0, 0.0)).collect()
+        };
+        let nearest = |p: &[DVec3]| -> Vec<u32> { p.iter().map(|&x| output::nearest_cuboid(&cuboids, x)).collect() };
+        let truth = column(0.0, 1.0);
+        let output = column(0.1, 1.02);
+        let (tn, on) = (nearest(&truth), nearest(&output));
+        let r = reach((&output, &on), Some((&truth, &tn)), &cuboids, &[(0, 1)]);
+        assert_eq!(r.len(), 1);
+        assert!((r[0].short_low - 0.1).abs() < 1e-9, "{r:?}");
+        assert!((r[0].short_high + 0.02).abs() < 1e-9, "{r:?}");
+        assert!((r[0].worst() - 0.1).abs() < 1e-9);
+        // Without a truth, against the cuboid's faces (y = 0 and y = 1).
+        let r = reach((&output, &on), None, &cuboids, &[(0, 1)]);
+        assert!((r[0].short_low - 0.1).abs() < 1e-9 && (r[0].short_high + 0.02).abs() < 1e-9, "{r:?}");
+        // A part the output lost falls short by its whole extent.
+        let r = reach((&[], &[]), None, &cuboids, &[(0, 1)]);
+        assert!((r[0].short_low - 1.0).abs() < 1e-9 && (r[0].short_high - 1.0).abs() < 1e-9, "{r:?}");
+    }
+
+    /// A seat and a leg in the truth; the output has the seat and the top
+    /// third of the leg: the seat is covered, the leg lost (a third).
+    #[test]
+    fn coverage_finds_a_part_the_output_lost() {
+        let seat = TriMesh::axis_aligned_box(DVec3::new(-0.5, 0.4, -0.5), DVec3::new(0.5, 0.5, 0.5), 0);
+        let leg = TriMesh::axis_aligned_box(DVec3::new(-0.05, -0.5, -0.05), DVec3::new(0.05, 0.4, 0.05), 1);
+        let mut truth = seat.clone();
+        truth.append(&leg);
+        let mut rng = ChaCha8Rng::seed_from_u64(1);
+        let samples = sample_surface(&truth, 20_000, &mut rng);
+        let points: Vec<DVec3> = samples.iter().map(|s| s.point).collect();
+        let parts: Vec<u32> = samples.iter().map(|s| truth.face_parts[s.face as usize]).collect();
+        let mut output = seat.clone();
+        output.append(&TriMesh::axis_aligned_box(DVec3::new(-0.05, 0.1, -0.05), DVec3::new(0.05, 0.4, 0.05), 0));
+        let distance = SurfaceDistance::new(&output).unwrap();
+        let c = part_coverage(&points, &parts, Some(&distance), 3, 0.01);
+        assert!(c[0] > 0.98, "{c:?}");
+        // The leg's side walls above y = 0.1 and its top cap: about a third of its area.
+        assert!((0.25..0.4).contains(&c[1]), "{c:?}");
+        assert!(c[2].is_nan(), "a part without samples is undefined, not lost");
+        assert_eq!(c.iter().filter(|&&x| x < LOST_PART_COVERAGE).count(), 1);
+        assert_eq!(part_coverage(&points, &parts, None, 2, 0.01), [0.0, 0.0], "an empty output covers nothing");
+    }
+
+    #[test]
+    fn undefined_figures_are_named_not_averaged_silently() {
+        let defined = Regions::new(0.5, 0.7);
+        let scores = |iou: Regions| VariantScores {
+            variant: "neuform".into(),
+            iou,
+            chamfer_x100: defined,
+            emd: defined,
+            sdf_x100: defined,
+            pieces: 1,
+            reach: vec![],
+            coverage: vec![],
+            lost_parts: 0,
+            triangles: 0,
+            seconds: 0.0,
+        };
+        let case = |shape: &str, iou: Regions| CaseScores {
+            shape: shape.into(),
+            edit: "legs".into(),
+            changed_parts: vec![],
+            joint_fraction: 0.0,
+            truth_pieces: 1,
+            part_names: vec![],
+            variants: vec![scores(iou)],
+        };
+        let cases = [case("a", defined), case("b", Regions::new(f64::NAN, 0.9))];
+        assert_eq!(undefined_rows(&cases), ["b / legs / neuform: joint IoU"]);
+        assert_eq!(Regions::mean(&[cases[0].variants[0].iou, cases[1].variants[0].iou]).joint, 0.5);
+    }
+}

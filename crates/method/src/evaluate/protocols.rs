@@ -1,0 +1,292 @@
+//! Scoring a composition by region, and the three protocols:
+//! reconstruction, generator edits (exact truth), the inverse protocol.
+
+use super::measures::COVERAGE_POINTS;
+use super::*;
+use crate::compose::{Composition, Variant};
+use crate::edit::{EditFile, EditedParts};
+use crate::error::MethodError;
+use crate::output;
+use crate::overfit::Overfitted;
+use crate::Policy;
+use glam::{DAffine3, DVec3};
+use neuform_data::prepare::PreparedShape;
+use neuform_data::procedural::ProceduralShape;
+use neuform_geometry::distance::SurfaceDistance;
+use neuform_geometry::metrics::{chamfer, earth_movers, iou};
+use neuform_geometry::sampling::sample_surface;
+use neuform_geometry::TriMesh;
+use neuform_model::checkpoint::LoadedModel;
+use rand::SeedableRng;
+use rand_chacha::ChaCha8Rng;
+
+fn split<T: Copy>(items: &[T], joint: &[bool], want_joint: bool, cap: usize) -> Vec<T> {
+    items.iter().zip(joint).filter(|(_, &j)| j == want_joint).map(|(p, _)| *p).take(cap).collect()
+}
+
+/// Scores `variants` of a composition against `truth`, split into regions
+/// by `mask` (the composition's own field, except in ablations of the field,
+/// which must be split as the others are).
+pub fn score(
+    comp: &Composition,
+    mask: &crate::BlendingField,
+    truth: &Truth,
+    variants: &[Variant],
+    options: &EvalOptions,
+    rng: &mut ChaCha8Rng,
+) -> Result<Vec<VariantScores>, MethodError> {
+    use rand::seq::SliceRandom;
+    let points: Vec<DVec3> = truth.volume.iter().map(|v| v.0).collect();
+    let truth_sdf: Vec<f64> = truth.volume.iter().map(|v| v.1).collect();
+    let truth_inside: Vec<bool> = truth_sdf.iter().map(|&d| d < 0.0).collect();
+    let joint: Vec<bool> = points.iter().map(|&p| mask.is_joint(p)).collect();
+    let mut truth_samples: Vec<(DVec3, u32)> = sample_surface(&truth.surface, options.surface_points, rng)
+        .into_iter()
+        .map(|s| (s.point, truth.surface.face_parts[s.face as usize]))
+        .collect();
+    truth_samples.shuffle(rng);
+    let truth_surface: Vec<DVec3> = truth_samples.iter().map(|s| s.0).collect();
+    let truth_parts: Vec<u32> = truth_samples.iter().map(|s| s.1).collect();
+    let covered = COVERAGE_POINTS.min(truth_surface.len());
+    // Within 0.01, or one cell of the extraction grid where that is coarser:
+    // a kept part then counts as covered at any resolution.
+    let within = 0.01f64.max(2.0 * output::NORMALISED_EXTENT / options.resolution.max(1) as f64);
+    let truth_joint: Vec<bool> = truth_surface.iter().map(|&p| mask.is_joint(p)).collect();
+    let axes = edited_axes(comp);
+    let cuboids = comp.cuboids();
+    let nearest = |points: &[DVec3]| -> Vec<u32> {
+        if axes.is_empty() {
+            return Vec::new();
+        }
+        points.iter().map(|&p| output::nearest_cuboid(&cuboids, p)).collect()
+    };
+    let truth_nearest = nearest(&truth_surface);
+    let mut out = Vec::new();
+    for &v in variants {
+        let start = std::time::Instant::now();
+        let logits: Vec<f64> = points.chunks(crate::compose::BATCH).flat_map(|c| comp.logits(c, v)).collect();
+        let inside: Vec<bool> = logits.iter().map(|&l| l > 0.0).collect();
+        let region_iou = |want: bool| {
+            iou(&split(&inside, &joint, want, usize::MAX), &split(&truth_inside, &joint, want, usize::MAX))
+        };
+        tracing::debug!("{}: logits {:.1} s", v.name(), start.elapsed().as_secs_f64());
+        let (mesh, _) = output::extract(&comp.field(v), comp.extent(), options.resolution);
+        tracing::debug!("{}: mesh {:.1} s", v.name(), start.elapsed().as_secs_f64());
+        let mut surface: Vec<DVec3> =
+            sample_surface(&mesh, options.surface_points, rng).into_iter().map(|s| s.point).collect();
+        surface.shuffle(rng);
+        let surface_joint: Vec<bool> = surface.iter().map(|&p| mask.is_joint(p)).collect();
+        let region_cd = |want: bool, cap: usize| {
+            100.0
+                * chamfer(&split(&surface, &surface_joint, want, cap), &split(&truth_surface, &truth_joint, want, cap))
+        };
+        // EMD between equally many points of each surface in the region,
+        // scaled to the paper's 1024 when a region holds fewer.
+        let region_emd = |want: bool| {
+            let a = split(&surface, &surface_joint, want, options.emd_points);
+            let b = split(&truth_surface, &truth_joint, want, options.emd_points);
+            let m = a.len().min(b.len());
+            if m == 0 {
+                f64::NAN
+            } else {
+                earth_movers(&a[..m], &b[..m]).0 * options.emd_points as f64 / m as f64
+            }
+        };
+        // Predicted signed distance: distance to the predicted surface, signed by the field.
+        let distance = if mesh.faces.is_empty() { None } else { SurfaceDistance::new(&mesh).ok() };
+        let region_sdf = |want: bool, cap: usize| {
+            let idx: Vec<usize> = (0..points.len()).filter(|&i| joint[i] == want).take(cap).collect();
+            if idx.is_empty() {
+                return f64::NAN;
+            }
+            let err: f64 = idx
+                .iter()
+                .map(|&i| {
+                    let d = distance.as_ref().map_or(f64::NAN, |s| s.unsigned_distance(points[i]));
+                    let predicted = if inside[i] { -d } else { d };
+                    (predicted - truth_sdf[i]).abs()
+                })
+                .sum();
+            100.0 * err / idx.len() as f64
+        };
+        let iou = Regions::new(region_iou(true), region_iou(false));
+        let chamfer_x100 =
+            Regions::new(region_cd(true, options.chamfer_joint), region_cd(false, options.chamfer_non_joint));
+        tracing::debug!("{}: chamfer {:.1} s", v.name(), start.elapsed().as_secs_f64());
+        let emd = Regions::new(region_emd(true), region_emd(false));
+        tracing::debug!("{}: emd {:.1} s", v.name(), start.elapsed().as_secs_f64());
+        let sdf_x100 = Regions::new(region_sdf(true, options.sdf_joint), region_sdf(false, options.sdf_non_joint));
+        tracing::debug!("{}: sdf {:.1} s", v.name(), start.elapsed().as_secs_f64());
+        let reach = reach((&surface, &nearest(&surface)), Some((&truth_surface, &truth_nearest)), &cuboids, &axes);
+        let coverage =
+            part_coverage(&truth_surface[..covered], &truth_parts[..covered], distance.as_ref(), cuboids.len(), within);
+        let mut scores = VariantScores {
+            variant: v.name().into(),
+            iou,
+            chamfer_x100,
+            emd,
+            sdf_x100,
+            pieces: mesh.pieces(PIECE_MIN_AREA_SHARE),
+            reach,
+            coverage,
+            lost_parts: 0,
+            triangles: mesh.faces.len(),
+            seconds: start.elapsed().as_secs_f64(),
+        };
+        scores.lost_parts = scores.lost().count();
+        out.push(scores);
+    }
+    Ok(out)
+}
+
+/// The random draws of one shape's case: the same for every variant and
+/// every row of an ablation.
+pub fn case_rng(options: &EvalOptions, id: &str) -> ChaCha8Rng {
+    ChaCha8Rng::seed_from_u64(options.seed ^ neuform_geometry::fnv1a(id.as_bytes()))
+}
+
+fn case(comp: &Composition, truth: &Truth, id: &str, label: &str, variants: Vec<VariantScores>) -> CaseScores {
+    CaseScores {
+        shape: id.into(),
+        edit: label.into(),
+        changed_parts: comp.changed_labels(),
+        joint_fraction: truth.volume.iter().filter(|v| comp.field.is_joint(v.0)).count() as f64
+            / truth.volume.len().max(1) as f64,
+        truth_pieces: truth.surface.pieces(PIECE_MIN_AREA_SHARE),
+        part_names: comp.names(),
+        variants,
+    }
+}
+
+/// Scores the reconstruction of a prepared shape (the paper's Table 1 protocol).
+pub fn score_reconstruction(
+    generalizable: &LoadedModel,
+    overfit: &Overfitted,
+    prepared: &PreparedShape,
+    variants: &[Variant],
+    options: &EvalOptions,
+) -> Result<CaseScores, MethodError> {
+    overfit.check_shape(&prepared.id, &prepared.cuboids)?;
+    let comp = Composition::unedited(generalizable, overfit, Policy::All)?;
+    let mut rng = case_rng(options, &prepared.id);
+    let truth = Truth::prepared(prepared, options.volume_points, &mut rng);
+    let scores = score(&comp, &comp.field, &truth, variants, options, &mut rng)?;
+    Ok(case(&comp, &truth, &prepared.id, "reconstruction", scores))
+}
+
+/// A procedural shape prepared for the networks, with the generator's
+/// parts it was made from: its edits have an exact truth.
+#[derive(Clone, Copy)]
+pub struct GeneratedShape<'s> {
+    pub prepared: &'s PreparedShape,
+    pub procedural: &'s ProceduralShape,
+}
+
+impl GeneratedShape<'_> {
+    /// The generator's shape with each part moved by its part's map.
+    pub fn edited_truth(&self, maps: &[DAffine3]) -> ProceduralShape {
+        edited_truth(self.procedural, self.prepared, maps)
+    }
+
+    /// A mesh's surface for pictures of a case: the true edited shape.
+    pub fn truth_mesh(&self, maps: &[DAffine3], resolution: usize) -> TriMesh {
+        neuform_data::synth::labelled_surface(&self.edited_truth(maps), resolution)
+    }
+}
+
+/// Scores one edit (`label`) of one procedural shape against its exact edited truth.
+pub fn score_edit(
+    generalizable: &LoadedModel,
+    overfit: &Overfitted,
+    shape: GeneratedShape,
+    (label, edit): (&str, &EditFile),
+    variants: &[Variant],
+    options: &EvalOptions,
+) -> Result<CaseScores, MethodError> {
+    let GeneratedShape { prepared, procedural } = shape;
+    overfit.check_shape(&prepared.id, &prepared.cuboids)?;
+    if procedural.parts.len() != prepared.cuboids.len() {
+        return Err(MethodError::Evaluation(format!(
+            "{}: {} generator parts but {} prepared parts",
+            prepared.id,
+            procedural.parts.len(),
+            prepared.cuboids.len()
+        )));
+    }
+    let (comp, edited) = Composition::edit(generalizable, overfit, edit, Policy::All)?;
+    let mut rng = case_rng(options, &prepared.id);
+    let start = std::time::Instant::now();
+    let truth =
+        Truth::procedural(&shape.edited_truth(&edited.maps), options.truth_resolution, options.volume_points, &mut rng);
+    tracing::debug!("{}: truth {:.1} s", prepared.id, start.elapsed().as_secs_f64());
+    let scores = score(&comp, &comp.field, &truth, variants, options, &mut rng)?;
+    Ok(case(&comp, &truth, &prepared.id, label, scores))
+}
+
+/// The inverse protocol's overfitting target (supplement, "Quantitative
+/// Evaluation of Shape Edits"): the shape in its edited configuration, with
+/// ground truth made by moving each part's samples with its part's map.
+/// Part points are mapped into the edited cuboids' frames (stretched with
+/// the part); query points are mapped with the part whose cuboid is nearest
+/// to them and kept only outside the edited configuration's joint regions,
+/// where moved labels are right.
+pub fn edited_target(p: &PreparedShape, edited: &EditedParts) -> PreparedShape {
+    let mut out = p.clone();
+    out.cuboids = edited.cuboids.clone();
+    for (i, pts) in out.part_points.iter_mut().enumerate() {
+        let s = edited.cuboids[i].size / p.cuboids[i].size.max(DVec3::splat(1e-12));
+        for q in pts.iter_mut() {
+            let g = DVec3::new(q[3] as f64, q[4] as f64, q[5] as f64) / s;
+            let g = g.normalize_or_zero();
+            *q = [
+                (q[0] as f64 * s.x) as f32,
+                (q[1] as f64 * s.y) as f32,
+                (q[2] as f64 * s.z) as f32,
+                g.x as f32,
+                g.y as f32,
+                g.z as f32,
+            ];
+        }
+    }
+    let field = crate::BlendingField::unedited(&edited.cuboids, Policy::All, neuform_geometry::kernel::RHO);
+    let move_queries = |q: &neuform_data::prepare::Queries| {
+        let mut moved = neuform_data::prepare::Queries::default();
+        for ((x, &d), &o) in q.points.iter().zip(&q.sdf).zip(&q.occupancy) {
+            let x = DVec3::new(x[0] as f64, x[1] as f64, x[2] as f64);
+            let nearest = (0..p.cuboids.len())
+                .min_by(|&a, &b| p.cuboids[a].signed_distance(x).total_cmp(&p.cuboids[b].signed_distance(x)))
+                .unwrap_or(0);
+            let y = edited.maps[nearest].transform_point3(x);
+            if field.is_joint(y) {
+                continue;
+            }
+            moved.points.push([y.x as f32, y.y as f32, y.z as f32]);
+            moved.sdf.push(d);
+            moved.occupancy.push(o);
+        }
+        moved
+    };
+    out.uniform = move_queries(&p.uniform);
+    out.near = move_queries(&p.near);
+    out
+}
+
+/// Scores the inverse protocol: `overfit` was made on [`edited_target`];
+/// the edit is undone (every part back to its original cuboid) and the
+/// result compared with the original prepared shape.
+pub fn score_undo(
+    generalizable: &LoadedModel,
+    overfit: &Overfitted,
+    original: &PreparedShape,
+    edited: &EditedParts,
+    label: &str,
+    variants: &[Variant],
+    options: &EvalOptions,
+) -> Result<CaseScores, MethodError> {
+    overfit.check_shape(&original.id, &edited.cuboids)?;
+    let comp = Composition::placed(generalizable, overfit, &original.cuboids, &edited.changed, Policy::All)?;
+    let mut rng = case_rng(options, &original.id);
+    let truth = Truth::prepared(original, options.volume_points, &mut rng);
+    let scores = score(&comp, &comp.field, &truth, variants, options, &mut rng)?;
+    Ok(case(&comp, &truth, &original.id, label, scores))
+}
