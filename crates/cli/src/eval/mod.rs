@@ -1,0 +1,301 @@
+//! `neuform eval`: the paper's measurements as commands. Each writes
+//! `report.md` (tables), `scores.json` (every number and the settings) and
+//! PNG sheets of the cases into one folder; the same seed gives the same
+//! numbers.
+//!
+//! `shape` overfits and scores one shape by a protocol; `report` gathers
+//! the cases into the report's tables.
+
+mod report;
+mod shape;
+
+use report::{markdown, Report, Structure};
+use shape::{eval_shape, ShapeContext, ShapeResult};
+
+use crate::data::{bars, progress};
+use crate::method::{model_for, overfit_with_progress};
+use anyhow::{bail, Context, Result};
+use clap::{Args, Subcommand};
+use neuform_data::prepare::PreparedShape;
+use neuform_geometry::render::write_png;
+use neuform_geometry::TriMesh;
+use neuform_method::compose::Variant;
+use neuform_method::edit::EditCases;
+use neuform_method::evaluate::{
+    edited_target, hard_edits, pick_edit, score_edit, score_reconstruction, score_undo, CaseScores, EvalOptions,
+    GeneratedShape, Regions, VariantScores,
+};
+use neuform_method::output;
+use neuform_method::overfit::{OverfitOptions, Overfitted};
+use neuform_method::{BlendMode, Composition, Policy};
+use neuform_model::checkpoint::LoadedModel;
+use serde::Serialize;
+use std::path::{Path, PathBuf};
+
+#[derive(Subcommand)]
+pub enum EvalCommand {
+    /// The paper's Table 1 protocol: shapes overfitted and reconstructed as they are;
+    /// generalizable, overfitted and NeuForm against the prepared ground truth.
+    Reconstruct(EvalArgs),
+    /// Edits: `--protocol generator` scores procedural edits against their exact edited
+    /// ground truth; `--protocol inverse` (works on PartNet) overfits the edited
+    /// configuration and undoes the edit (supplement, Table S1).
+    Edit(EditEvalArgs),
+    /// Ablations on edits: direct occupancy blending, f^x-only and f^o-only blending,
+    /// the `changed` policy, and the kernel radius.
+    Ablate(EvalArgs),
+}
+
+#[derive(Args, Clone)]
+pub struct EvalArgs {
+    /// A folder of shape folders in PartNet's layout (real, or procedural from `neuform data synth`).
+    #[arg(long)]
+    data: PathBuf,
+    /// How many shapes (the first by name).
+    #[arg(long, default_value_t = 5)]
+    count: usize,
+    /// The generalizable model. Default: the shipped one for the category.
+    #[arg(long)]
+    model: Option<PathBuf>,
+    /// Output folder: report.md, scores.json, a PNG per case, the overfitted files (reused when they match).
+    #[arg(long)]
+    out: PathBuf,
+    /// Overfitting steps per shape.
+    #[arg(long, default_value_t = OverfitOptions::default().steps)]
+    steps: usize,
+    /// Marching-cubes resolution of the scored meshes.
+    #[arg(long, default_value_t = 128)]
+    resolution: usize,
+    /// Every sample count (the paper's by default) times this: below 1 for quick runs.
+    #[arg(long, default_value_t = 1.0)]
+    sample_fraction: f64,
+    /// Marching-cubes resolution of a procedural truth's surface.
+    #[arg(long, default_value_t = 128)]
+    truth_resolution: usize,
+    /// Seed of every sample drawn.
+    #[arg(long, default_value_t = 0)]
+    seed: u64,
+    /// Shapes evaluated at once, each on one libtorch thread (1: one shape at
+    /// a time on all of libtorch's threads). At equal libtorch thread counts
+    /// (OMP_NUM_THREADS=1) the numbers do not depend on it.
+    #[arg(long, default_value_t = 1)]
+    jobs: usize,
+    /// Edits and ablations: which built-in edits each shape gets. `mild`: one
+    /// per shape, cycling through the category's list (legs 1.3x, back 1.25x,
+    /// ...); `hard`: every applicable one of the harder list (legs 1.5x and
+    /// 1.7x, back 1.3x taller, back up 0.12 and tilted 12 degrees, seat 1.3x
+    /// wider, arms apart; table legs 1.5x, top 1.3x; lamp pole 1.5x, shade 1.3x).
+    #[arg(long, value_enum, default_value_t = EditSet::Mild)]
+    edit_set: EditSet,
+    /// Edits and ablations: a file of labelled edit cases instead of the
+    /// built-in ones; every case whose parts a shape has is scored on it.
+    /// `[[case]]` with `label = "..."` and `[[case.edit]]` entries in the
+    /// format of `neuform edit`'s files.
+    #[arg(long)]
+    edits: Option<PathBuf>,
+    #[arg(long)]
+    cuda: bool,
+}
+
+#[derive(Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
+pub enum EditSet {
+    Mild,
+    Hard,
+}
+
+#[derive(Args)]
+pub struct EditEvalArgs {
+    #[command(flatten)]
+    common: EvalArgs,
+    /// generator (procedural shapes only) or inverse (any shapes).
+    #[arg(long, default_value = "generator")]
+    protocol: String,
+}
+
+pub fn run(c: EvalCommand) -> Result<()> {
+    match c {
+        EvalCommand::Reconstruct(a) => run_protocol(&a, Protocol::Reconstruct),
+        EvalCommand::Edit(a) => match a.protocol.as_str() {
+            "generator" => run_protocol(&a.common, Protocol::Generator),
+            "inverse" => run_protocol(&a.common, Protocol::Inverse),
+            other => bail!("unknown --protocol {other:?}: expected generator or inverse"),
+        },
+        EvalCommand::Ablate(a) => run_protocol(&a, Protocol::Ablate),
+    }
+}
+
+#[derive(Clone, Copy, PartialEq, Eq)]
+enum Protocol {
+    Reconstruct,
+    Generator,
+    Inverse,
+    Ablate,
+}
+
+impl Protocol {
+    fn title(self) -> &'static str {
+        match self {
+            Protocol::Reconstruct => "Reconstruction (the paper's Table 1 protocol)",
+            Protocol::Generator => "Edits of procedural shapes against their exact edited ground truth",
+            Protocol::Inverse => {
+                "Edits by the inverse protocol (overfit the edited configuration, undo the edit; supplement Table S1)"
+            }
+            Protocol::Ablate => "Ablations on procedural edits (exact edited ground truth)",
+        }
+    }
+}
+
+fn shape_dirs(data: &Path, count: usize) -> Result<Vec<PathBuf>> {
+    let mut dirs: Vec<PathBuf> = std::fs::read_dir(data)
+        .with_context(|| format!("listing {}", data.display()))?
+        .filter_map(|e| e.ok().map(|e| e.path()))
+        .filter(|p| p.join("meta.json").exists())
+        .collect();
+    dirs.sort();
+    dirs.truncate(count);
+    if dirs.is_empty() {
+        bail!("{} holds no shape folders in PartNet's layout (make some with `neuform data synth`)", data.display());
+    }
+    Ok(dirs)
+}
+
+fn run_protocol(a: &EvalArgs, protocol: Protocol) -> Result<()> {
+    let dirs = shape_dirs(&a.data, a.count)?;
+    let first = neuform_data::partnet::read_shape(&dirs[0])?;
+    let category = first.category.clone();
+    let generalizable = model_for(&a.model, &category, a.cuda)?;
+    let overfit_options = OverfitOptions { steps: a.steps, ..Default::default() };
+    if !(a.sample_fraction > 0.0 && a.sample_fraction <= 1.0) {
+        bail!("--sample-fraction {} must lie in (0, 1]", a.sample_fraction);
+    }
+    let options = EvalOptions {
+        resolution: a.resolution,
+        truth_resolution: a.truth_resolution,
+        seed: a.seed,
+        ..Default::default()
+    }
+    .scaled(a.sample_fraction);
+    let mut variants = vec![Variant::Generalizable, Variant::Overfitted, Variant::NeuForm(BlendMode::Parameters)];
+    if protocol == Protocol::Ablate {
+        variants.extend([
+            Variant::NeuForm(BlendMode::Occupancy),
+            Variant::NeuForm(BlendMode::QueryOnly),
+            Variant::NeuForm(BlendMode::OccupancyOnly),
+        ]);
+    }
+    let cases = match &a.edits {
+        Some(_) if protocol == Protocol::Reconstruct => bail!("--edits is for `eval edit` and `eval ablate`"),
+        Some(path) => Some(EditCases::read(path)?),
+        None => None,
+    };
+    std::fs::create_dir_all(a.out.join("overfits"))?;
+    if a.jobs == 0 {
+        bail!("--jobs must be at least 1");
+    }
+    if a.jobs > 1 {
+        // One libtorch thread per worker: workers with libtorch's default
+        // pool each spin a thread per core and slow each other many times over.
+        tch::set_num_threads(1);
+    }
+    let bar = progress(dirs.len() as u64, "eval");
+    let ctx = ShapeContext {
+        a,
+        protocol,
+        category: &category,
+        overfit_options: &overfit_options,
+        options: &options,
+        variants: &variants,
+        cases: cases.as_ref(),
+    };
+    // libtorch tensors cannot be shared between threads, so each worker
+    // loads its own copy of the model (megabytes) and takes the next shape.
+    // Each shape's numbers depend only on its own seeds, so which worker
+    // runs it changes nothing; results are put back in folder order.
+    let next = std::sync::atomic::AtomicUsize::new(0);
+    let results: Vec<std::sync::Mutex<Option<Result<Option<ShapeResult>>>>> =
+        dirs.iter().map(|_| Default::default()).collect();
+    let (model_dir, device) = (generalizable.dir.clone(), generalizable.vs.device());
+    // Precision is per thread (`neuform --precision`): the workers take the caller's.
+    let precision = neuform_model::precision::current();
+    std::thread::scope(|scope| -> Result<()> {
+        let workers: Vec<_> = (0..a.jobs.min(dirs.len()))
+            .map(|_| {
+                let (ctx, next, results, bar, dirs, model_dir) = (&ctx, &next, &results, &bar, &dirs, &model_dir);
+                scope.spawn(move || -> Result<()> {
+                    neuform_model::precision::set(precision);
+                    let generalizable = neuform_model::checkpoint::load_model(model_dir, device)?;
+                    loop {
+                        let k = next.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
+                        if k >= dirs.len() {
+                            return Ok(());
+                        }
+                        *results[k].lock().unwrap() = Some(eval_shape(ctx, &generalizable, k, &dirs[k]));
+                        bar.inc(1);
+                    }
+                })
+            })
+            .collect();
+        for w in workers {
+            w.join().map_err(|_| anyhow::anyhow!("an evaluation worker panicked"))??;
+        }
+        Ok(())
+    })?;
+    bar.finish_and_clear();
+    let mut cases = Vec::new();
+    let mut overfit_seconds = Vec::new();
+    for r in results {
+        if let Some(r) = r.into_inner().unwrap().expect("every shape was taken by a worker")? {
+            cases.extend(r.cases);
+            overfit_seconds.push(r.overfit_seconds);
+        }
+    }
+    let mut names: Vec<String> = Vec::new();
+    for c in &cases {
+        for v in &c.variants {
+            if !names.contains(&v.variant) {
+                names.push(v.variant.clone());
+            }
+        }
+    }
+    let mean = names
+        .iter()
+        .map(|name| {
+            let pick = |f: &dyn Fn(&VariantScores) -> Regions| -> Regions {
+                Regions::mean(
+                    &cases
+                        .iter()
+                        .flat_map(|c| c.variants.iter().filter(|s| &s.variant == name).map(f))
+                        .collect::<Vec<_>>(),
+                )
+            };
+            (name.clone(), [pick(&|s| s.iou), pick(&|s| s.chamfer_x100), pick(&|s| s.emd), pick(&|s| s.sdf_x100)])
+        })
+        .collect();
+    let structure = names
+        .iter()
+        .map(|name| {
+            let of: Vec<(&CaseScores, &VariantScores)> = cases
+                .iter()
+                .flat_map(|c| c.variants.iter().filter(|v| &v.variant == name).map(move |v| (c, v)))
+                .collect();
+            (name.clone(), Structure::of(&of))
+        })
+        .collect();
+    let report = Report {
+        protocol: protocol.title().into(),
+        model: generalizable.dir.display().to_string(),
+        model_hash: generalizable.hash.clone(),
+        category,
+        overfit: overfit_options,
+        options,
+        cases,
+        overfit_seconds,
+        mean,
+        structure,
+    };
+    neuform_geometry::write_atomic(&a.out.join("scores.json"), &serde_json::to_vec_pretty(&report)?)?;
+    let md = markdown(&report, protocol);
+    neuform_geometry::write_atomic(&a.out.join("report.md"), md.as_bytes())?;
+    println!("{md}");
+    Ok(())
+}
