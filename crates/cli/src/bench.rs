@@ -116,7 +116,7 @@ fn marching(resolution: usize) -> serde_json::Value {
     let normalised = shape.mapped(n);
     let e = normalised.evaluator();
     let field = |p: DVec3| e.sdf(p);
-    let grid = Grid::cube(1.05, resolution);
+    let grid = Grid::cube(neuform_method::output::NORMALISED_EXTENT, resolution);
     println!("## Marching cubes at {resolution}^3 (exact SDF of a procedural chair)\n");
     println!("| driver | evaluations | share of dense | seconds | triangles |");
     println!("|---|---|---|---|---|");

@@ -168,3 +168,71 @@ pub fn lambda_slices(composition: &Composition, variant: Variant, center: DVec3,
         .collect();
     sheet(&images, 3)
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn sphere(radius: f64) -> impl Fn(DVec3) -> f64 + Sync {
+        move |p: DVec3| p.length() - radius
+    }
+
+    #[test]
+    fn extraction_finds_the_surface_and_keeps_the_cell_size_in_a_larger_cube() {
+        let (mesh, stats) = extract(&sphere(0.5), NORMALISED_EXTENT, 32);
+        assert!(!mesh.faces.is_empty());
+        let worst = mesh.vertices.iter().map(|v| (v.length() - 0.5).abs()).fold(0.0, f64::max);
+        assert!(worst < 0.01, "vertices lie on the sphere: worst {worst}");
+        // Twice the extent: twice the cells across (a dense grid has
+        // (cells + 1)^3 corners), so the same cell size and the same surface.
+        let (wide, wide_stats) = extract(&sphere(0.5), 2.0 * NORMALISED_EXTENT, 32);
+        let cells = |s: &ExtractionStats| (s.dense_evaluations as f64).cbrt().round() as usize - 1;
+        assert_eq!((cells(&stats), cells(&wide_stats)), (32, 64));
+        let (a, b) = (mesh.faces.len() as f64, wide.faces.len() as f64);
+        assert!((a - b).abs() / a < 0.1, "{a} vs {b} triangles");
+    }
+
+    /// A plate thinner than the coarse cells: no coarse corner is inside,
+    /// so only the logit test (`LOGIT_SLOPE`) refines towards it; the
+    /// preview, without it, misses it. This is the difference the two
+    /// functions document.
+    #[test]
+    fn the_slope_test_finds_parts_thinner_than_the_coarse_cells() {
+        // At 32 cells the fine corners are 0.065625 apart and the coarse
+        // ones 0.2625, from -1.05: the plate (half thickness 0.05 about
+        // y = 0.13125) holds a fine corner's layer and no coarse one.
+        let plate = |p: DVec3| (p.y - 0.13125).abs().max(p.x.abs() - 0.6).max(p.z.abs() - 0.6) - 0.05;
+        let (full, _) = extract(&plate, NORMALISED_EXTENT, 32);
+        let (preview, _) = extract_preview(&plate, NORMALISED_EXTENT, 32);
+        assert!(!full.faces.is_empty(), "the thin plate is found");
+        assert!(preview.faces.is_empty(), "the preview's coarse grid never sees it ({} faces)", preview.faces.len());
+    }
+
+    #[test]
+    fn faces_are_labelled_by_their_nearest_cuboid_and_written_in_three_formats() {
+        let left = Cuboid::axis_aligned(DVec3::new(-0.5, 0.0, 0.0), DVec3::splat(0.4));
+        let right = Cuboid::axis_aligned(DVec3::new(0.5, 0.0, 0.0), DVec3::splat(0.4));
+        let cuboids = [left, right];
+        assert_eq!(nearest_cuboid(&cuboids, DVec3::new(-0.3, 0.1, 0.0)), 0);
+        assert_eq!(nearest_cuboid(&cuboids, DVec3::new(0.9, 0.0, 0.0)), 1);
+        let mut mesh = TriMesh::axis_aligned_box(DVec3::new(-0.7, -0.2, -0.2), DVec3::new(-0.3, 0.2, 0.2), 7);
+        mesh.append(&TriMesh::axis_aligned_box(DVec3::new(0.3, -0.2, -0.2), DVec3::new(0.7, 0.2, 0.2), 7));
+        label_by_nearest(&mut mesh, &cuboids);
+        for f in 0..mesh.faces.len() {
+            let [p, q, r] = mesh.triangle(f);
+            let want = if (p + q + r).x < 0.0 { 0 } else { 1 };
+            assert_eq!(mesh.face_parts[f], want, "face {f}");
+        }
+        let tmp = tempfile::tempdir().unwrap();
+        write_formats(tmp.path(), "result", &mesh).unwrap();
+        for ext in ["obj", "ply", "glb"] {
+            let back = neuform_geometry::io::read_mesh(&tmp.path().join(format!("result.{ext}"))).unwrap();
+            assert_eq!(back.faces.len(), mesh.faces.len(), "{ext}");
+            // Each face keeps its part (GLB, one mesh per part, may list them in another order).
+            for f in 0..back.faces.len() {
+                let [p, q, r] = back.triangle(f);
+                assert_eq!(back.face_parts[f], nearest_cuboid(&cuboids, (p + q + r) / 3.0), "{ext}, face {f}");
+            }
+        }
+    }
+}

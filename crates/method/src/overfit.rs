@@ -466,3 +466,59 @@ pub fn read_record(path: &Path) -> Result<OverfitRecord, MethodError> {
         .ok_or_else(|| bad("not an overfitted file (no neuform_overfit record)".into()))?;
     serde_json::from_str(text).map_err(|e| bad(format!("unreadable record: {e}")))
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use neuform_model::network::CuboidFrames;
+
+    /// Two boxes side by side, touching at x = 0.
+    fn two_boxes() -> Vec<Cuboid> {
+        vec![
+            Cuboid::axis_aligned(DVec3::new(-0.3, 0.0, 0.0), DVec3::new(0.6, 0.4, 0.4)),
+            Cuboid::axis_aligned(DVec3::new(0.3, 0.0, 0.0), DVec3::new(0.6, 0.4, 0.4)),
+        ]
+    }
+
+    fn codes(cuboids: &[Cuboid]) -> Tensor {
+        let flat: Vec<f32> = cuboids.iter().flat_map(|c| c.code().map(|v| v as f32)).collect();
+        Tensor::from_slice(&flat).view([cuboids.len() as i64, 12])
+    }
+
+    #[test]
+    fn weights_anneal_from_the_kernel_to_the_nearest_part() {
+        let frames = CuboidFrames::from_codes(&codes(&two_boxes()));
+        let x = Tensor::from_slice(&[-0.5f32, 0.0, 0.0, -0.02, 0.0, 0.0, 0.01, 0.1, 0.0, 0.45, 0.05, 0.0]).view([4, 3]);
+        let sd = frames.signed_distance(&frames.local(&x));
+        let rho = 0.35;
+        let kernel = triweight(&sd, rho);
+        let close = |a: &Tensor, b: &Tensor| (a - b).abs().max().double_value(&[]) < 1e-6;
+        assert!(close(&annealed_weights(&sd, rho, 0.0, NearestWeights::OneHot), &kernel), "t = 0: kernel weights");
+        let one_hot = annealed_weights(&sd, rho, 1.0, NearestWeights::OneHot);
+        let want = Tensor::from_slice(&[1.0f32, 0.0, 1.0, 0.0, 0.0, 1.0, 0.0, 1.0]).view([4, 2]);
+        assert!(close(&one_hot, &want), "t = 1: the nearest box only, {one_hot}");
+        let half = annealed_weights(&sd, rho, 0.5, NearestWeights::OneHot);
+        assert!(close(&half, &((&kernel + &want) * 0.5)), "halfway: the mean of the two");
+    }
+
+    #[test]
+    fn joint_points_are_left_out_of_overfitting() {
+        let boxes = two_boxes();
+        let field = BlendingField::unedited(&boxes, Policy::All, 0.35);
+        // Along the two boxes' axis: near the contact (x = 0) lambda is 1.
+        let xs: Vec<f32> = (0..41).flat_map(|k| [-1.0 + 0.05 * k as f32, 0.0, 0.0]).collect();
+        let points = Tensor::from_slice(&xs).view([41, 3]);
+        let occupancy = Tensor::ones([41], (Kind::Float, tch::Device::Cpu));
+        let (kept, kept_occupancy, dropped) = non_joint(&points, &occupancy, &field, 0.5);
+        assert_eq!(kept.size()[0] as usize + dropped, 41);
+        assert_eq!(kept_occupancy.size(), [kept.size()[0]]);
+        let kept_x: Vec<f32> = Vec::try_from(kept.select(1, 0)).unwrap();
+        for k in 0..41 {
+            let p = DVec3::new(xs[3 * k] as f64, 0.0, 0.0);
+            let is_kept = kept_x.iter().any(|&x| (x as f64 - p.x).abs() < 1e-6);
+            assert_eq!(is_kept, field.lambda(p) < 0.5, "x = {}: lambda {}", p.x, field.lambda(p));
+        }
+        assert!(dropped > 0 && !kept_x.iter().any(|x| x.abs() < 0.01), "the contact itself is a joint");
+        assert!(kept_x.contains(&-1.0), "far from the contact points are kept");
+    }
+}
