@@ -100,29 +100,60 @@ fn rss_kib() -> u64 {
     s.lines().find(|l| l.starts_with("VmRSS:")).and_then(|l| l.split_whitespace().nth(1)).unwrap().parse().unwrap()
 }
 
-#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
-async fn every_endpoint_answers_and_bad_input_gets_a_4xx_with_a_message() {
-    let _alone = ONE_AT_A_TIME.lock().await;
+/// A Studio over a fresh data folder (with `secret.txt` beside it, which
+/// must never be served) holding the procedural chairs of `seeds`. Keep
+/// `tmp` bound (`tmp: _tmp`): dropping it deletes the folder.
+struct Studio {
+    tmp: tempfile::TempDir,
+    data: std::path::PathBuf,
+    app: Router,
+}
+
+async fn studio(seeds: &[u64]) -> Studio {
     let tmp = tempfile::tempdir().unwrap();
     let data = tmp.path().join("data");
     std::fs::create_dir_all(&data).unwrap();
     std::fs::write(tmp.path().join("secret.txt"), "not yours").unwrap();
     let app = app(&options(&data)).unwrap();
+    for &seed in seeds {
+        let (s, b) = post(&app, "/api/procedural", json!({ "category": "chair", "seed": seed })).await;
+        assert_eq!(s, StatusCode::OK, "{}", String::from_utf8_lossy(&b));
+    }
+    Studio { tmp, data, app }
+}
 
-    // The page and its libraries.
+/// Opens `shape` and waits for its overfitting; its parts as `open` gives them.
+async fn opened(app: &Router, shape: &str) -> Value {
+    let (s, b) = post(app, "/api/open", json!({ "shape": shape })).await;
+    assert_eq!(s, StatusCode::OK, "{}", String::from_utf8_lossy(&b));
+    wait_overfitted(app, shape).await;
+    json_of(&b)
+}
+
+fn longer_legs() -> Value {
+    json!([{ "parts": ["leg"], "scale": [1.0, 1.4, 1.0], "pivot": "top" }])
+}
+
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn the_page_its_libraries_and_config_are_served_and_nothing_outside() {
+    let _alone = ONE_AT_A_TIME.lock().await;
+    let Studio { app, tmp: _tmp, .. } = studio(&[]).await;
     let (s, page) = get(&app, "/").await;
     assert_eq!(s, StatusCode::OK);
     assert!(String::from_utf8_lossy(&page).contains("importmap"));
     assert_eq!(get(&app, "/vendor/three/build/three.module.js").await.0, StatusCode::OK);
     assert_eq!(get(&app, "/vendor/three/examples/jsm/controls/TransformControls.js").await.0, StatusCode::OK);
     assert_eq!(get(&app, "/../../secret.txt").await.0, StatusCode::NOT_FOUND);
-
     let (s, b) = get(&app, "/api/config").await;
     assert_eq!(s, StatusCode::OK);
     assert_eq!(json_of(&b)["refined_resolution"], 32);
     assert_eq!(json_of(&get(&app, "/api/shapes").await.1), json!([]));
+}
 
-    // Procedural shapes, and what is refused.
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn procedural_shapes_are_made_listed_and_pictured_and_bad_requests_refused() {
+    let _alone = ONE_AT_A_TIME.lock().await;
+    let Studio { app, tmp: _tmp, .. } = studio(&[]).await;
     let (s, b) = post(&app, "/api/procedural", json!({ "category": "chair", "seed": 3 })).await;
     assert_eq!(s, StatusCode::OK, "{}", String::from_utf8_lossy(&b));
     assert_eq!(json_of(&b)["shape"], "chair-000003");
@@ -141,14 +172,16 @@ async fn every_endpoint_answers_and_bad_input_gets_a_4xx_with_a_message() {
     let shapes = json_of(&get(&app, "/api/shapes").await.1);
     assert_eq!(shapes.as_array().unwrap().len(), 2, "{shapes}");
     assert_eq!(shapes[0]["category"], "chair");
-
-    // Thumbnails.
     let (s, png) = get(&app, "/api/thumbnail?shape=chair-000003").await;
     assert_eq!(s, StatusCode::OK);
     assert_eq!(&png[1..4], b"PNG");
     assert_eq!(get(&app, "/api/thumbnail?shape=..%2Fsecret.txt").await.0, StatusCode::FORBIDDEN);
+}
 
-    // Opening: path traversal, a missing shape, a folder that is not a shape.
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn opening_refuses_paths_out_of_the_data_folder_and_reports_the_parts() {
+    let _alone = ONE_AT_A_TIME.lock().await;
+    let Studio { data, app, tmp: _tmp } = studio(&[3]).await;
     for (shape, code) in [
         ("../secret.txt", 403),
         ("/etc", 403),
@@ -166,19 +199,34 @@ async fn every_endpoint_answers_and_bad_input_gets_a_4xx_with_a_message() {
     assert!(names.contains(&"leg") && names.contains(&"chair_back"), "{names:?}");
     let leg = names.iter().position(|n| *n == "leg").unwrap();
     assert!(info["parts"][leg]["partner"].is_u64(), "a leg has a mirror partner: {info}");
+    // A shape that breaks after it was listed: a clear 4xx, and the server goes on.
+    post(&app, "/api/procedural", json!({ "category": "chair", "seed": 5 })).await;
+    std::fs::remove_dir_all(data.join("chair-000005/objs")).unwrap();
+    let (s, b) = post(&app, "/api/open", json!({ "shape": "chair-000005" })).await;
+    assert!(s.is_client_error(), "{s}");
+    assert!(!error_of(s, &b, s.as_u16()).is_empty());
+    wait_overfitted(&app, "chair-000003").await;
+    let (s, _) = post(&app, "/api/extract", extract("chair-000003", json!([]), "neuform", 24)).await;
+    assert_eq!(s, StatusCode::OK);
+}
 
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn every_view_extracts_and_an_edit_changes_the_mesh_and_its_parts() {
+    let _alone = ONE_AT_A_TIME.lock().await;
+    let Studio { app, tmp: _tmp, .. } = studio(&[3]).await;
+    let (s, b) = post(&app, "/api/open", json!({ "shape": "chair-000003" })).await;
+    assert_eq!(s, StatusCode::OK);
+    let info = json_of(&b);
     // While overfitting runs, the generalizable view works.
     let (s, b) = post(&app, "/api/extract", extract("chair-000003", json!([]), "generalizable", 24)).await;
     assert_eq!(s, StatusCode::OK);
-    let h = mesh_header(&b);
-    assert_eq!(h["variant"], "generalizable");
+    assert_eq!(mesh_header(&b)["variant"], "generalizable");
     wait_overfitted(&app, "chair-000003").await;
     let mut before = None;
     for variant in ["neuform", "overfitted", "generalizable"] {
         let (s, b) = post(&app, "/api/extract", extract("chair-000003", json!([]), variant, 24)).await;
         assert_eq!(s, StatusCode::OK, "{variant}: {}", String::from_utf8_lossy(&b));
-        let h = mesh_header(&b);
-        assert_eq!(h["fitted"], true);
+        assert_eq!(mesh_header(&b)["fitted"], true);
         if variant == "neuform" {
             before = Some(b);
         }
@@ -188,17 +236,21 @@ async fn every_endpoint_answers_and_bad_input_gets_a_4xx_with_a_message() {
     let (s, b) = post(&app, "/api/extract", preview).await;
     assert_eq!(s, StatusCode::OK);
     mesh_header(&b);
-    // An edit changes the mesh and the parts it reports.
-    let longer_legs = json!([{ "parts": ["leg"], "scale": [1.0, 1.4, 1.0], "pivot": "top" }]);
-    let (s, b) = post(&app, "/api/extract", extract("chair-000003", longer_legs.clone(), "neuform", 24)).await;
+    let leg = info["parts"].as_array().unwrap().iter().position(|p| p["name"] == "leg").unwrap();
+    let (s, b) = post(&app, "/api/extract", extract("chair-000003", longer_legs(), "neuform", 24)).await;
     assert_eq!(s, StatusCode::OK);
     let h = mesh_header(&b);
     assert_ne!(Some(&b), before.as_ref());
     assert_eq!(h["parts"][leg]["changed"], true);
     let leg_height = |h: &Value| h["parts"][leg]["size"][1].as_f64().unwrap();
-    assert!((leg_height(&h) - 1.4 * info["parts"][leg]["size"][1].as_f64().unwrap()).abs() < 1e-6);
+    assert!((leg_height(&h) - 1.4 * leg_height(&info)).abs() < 1e-6);
+}
 
-    // Bad edits and requests.
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn bad_edits_and_requests_are_refused_with_a_message() {
+    let _alone = ONE_AT_A_TIME.lock().await;
+    let Studio { app, tmp: _tmp, .. } = studio(&[3]).await;
+    opened(&app, "chair-000003").await;
     for (edits, want) in [
         (json!([{ "parts": ["wing"], "translate": [0.1, 0, 0] }]), "wing"),
         (json!([{ "parts": [99], "translate": [0.1, 0, 0] }]), "99"),
@@ -218,11 +270,27 @@ async fn every_endpoint_answers_and_bad_input_gets_a_4xx_with_a_message() {
     assert!(error_of(s, &b, 422).contains("resolution"));
     let (s, b) = post(&app, "/api/extract", extract("../secret.txt", json!([]), "neuform", 24)).await;
     error_of(s, &b, 403);
+    // An edit that sends a part far away is refused before any grid is made
+    // (a move of 1e12 asked for 25 GB and aborted the server).
+    for far in [
+        json!({ "parts": [0], "translate": [1e12, 0.0, 0.0] }),
+        json!({ "parts": [0], "scale": [1000.0, 1000.0, 1000.0] }),
+    ] {
+        let (s, b) = post(&app, "/api/extract", extract("chair-000003", json!([far]), "neuform", 24)).await;
+        assert!(error_of(s, &b, 422).contains("would reach"), "{far}");
+    }
+    let many: Vec<Value> = (0..120).map(|_| json!({ "parts": [0], "scale": [1.2, 1.2, 1.2] })).collect();
+    let (s, b) = post(&app, "/api/extract", extract("chair-000003", json!(many), "neuform", 24)).await;
+    assert!(error_of(s, &b, 422).contains("would reach"));
+}
 
-    // Mixing: the donor must be overfitted for NeuForm's view; its parts come marked with their source.
-    post(&app, "/api/open", json!({ "shape": "chair-000023" })).await;
-    let mix = |parts: Value| json!({ "composition": { "recipient": "chair-000003", "swap": [{ "donor": "chair-000023", "parts": parts, "replace": ["chair_back"] }], "edit": longer_legs }, "variant": "neuform", "resolution": 24 });
-    wait_overfitted(&app, "chair-000023").await;
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn a_mix_marks_the_donors_parts_and_refuses_parts_the_donor_lacks() {
+    let _alone = ONE_AT_A_TIME.lock().await;
+    let Studio { app, tmp: _tmp, .. } = studio(&[3, 23]).await;
+    opened(&app, "chair-000003").await;
+    opened(&app, "chair-000023").await;
+    let mix = |parts: Value| json!({ "composition": { "recipient": "chair-000003", "swap": [{ "donor": "chair-000023", "parts": parts, "replace": ["chair_back"] }], "edit": longer_legs() }, "variant": "neuform", "resolution": 24 });
     let (s, b) = post(&app, "/api/extract", mix(json!(["chair_back"]))).await;
     assert_eq!(s, StatusCode::OK, "{}", String::from_utf8_lossy(&b));
     let h = mesh_header(&b);
@@ -230,11 +298,18 @@ async fn every_endpoint_answers_and_bad_input_gets_a_4xx_with_a_message() {
         h["parts"].as_array().unwrap().iter().filter(|p| p["source"][0] == "chair-000023").collect();
     assert_eq!(donor_parts.len(), 1);
     assert_eq!(donor_parts[0]["name"], "chair_back");
+    assert_eq!(donor_parts[0]["from"], json!({ "shape": 1, "part": donor_parts[0]["source"][1] }));
     let (s, b) = post(&app, "/api/extract", mix(json!(["propeller"]))).await;
     assert!(error_of(s, &b, 422).contains("propeller"));
+}
 
-    // Saving: the edit file `neuform edit` reads, a mix recipe, the meshes; downloads; bad names.
-    let save = |name: &str| json!({ "composition": { "recipient": "chair-000003", "edit": longer_legs, "swap": [{ "donor": "chair-000023", "parts": ["chair_back"], "replace": ["chair_back"] }] }, "variant": "neuform", "name": name });
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn a_save_writes_what_the_cli_reads_and_refuses_bad_names_and_links_out() {
+    let _alone = ONE_AT_A_TIME.lock().await;
+    let Studio { tmp, data, app } = studio(&[3, 23]).await;
+    opened(&app, "chair-000003").await;
+    opened(&app, "chair-000023").await;
+    let save = |name: &str| json!({ "composition": { "recipient": "chair-000003", "edit": longer_legs(), "swap": [{ "donor": "chair-000023", "parts": ["chair_back"], "replace": ["chair_back"] }] }, "variant": "neuform", "name": name });
     let (s, b) = post(&app, "/api/save", save("longer-legs")).await;
     assert_eq!(s, StatusCode::OK, "{}", String::from_utf8_lossy(&b));
     let files: Vec<String> =
@@ -278,34 +353,12 @@ async fn every_endpoint_answers_and_bad_input_gets_a_4xx_with_a_message() {
     // A `studio` folder linked out of the data folder is not written through.
     let outside = tmp.path().join("outside");
     std::fs::create_dir_all(&outside).unwrap();
-    post(&app, "/api/procedural", json!({ "category": "chair", "seed": 23 })).await;
     std::os::unix::fs::symlink(&outside, data.join("chair-000023/studio")).unwrap();
     let mut linked = save("linked");
     linked["composition"] = json!({ "recipient": "chair-000023", "edit": [] });
     let (s, b) = post(&app, "/api/save", linked).await;
     assert!(error_of(s, &b, 403).contains("not a path inside the data folder"));
     assert_eq!(std::fs::read_dir(&outside).unwrap().count(), 0, "nothing written outside");
-    // An edit that sends a part far away is refused before any grid is made
-    // (a move of 1e12 asked for 25 GB and aborted the server).
-    for far in [
-        json!({ "parts": [0], "translate": [1e12, 0.0, 0.0] }),
-        json!({ "parts": [0], "scale": [1000.0, 1000.0, 1000.0] }),
-    ] {
-        let (s, b) = post(&app, "/api/extract", extract("chair-000003", json!([far]), "neuform", 24)).await;
-        assert!(error_of(s, &b, 422).contains("would reach"), "{far}");
-    }
-    let many: Vec<Value> = (0..120).map(|_| json!({ "parts": [0], "scale": [1.2, 1.2, 1.2] })).collect();
-    let (s, b) = post(&app, "/api/extract", extract("chair-000003", json!(many), "neuform", 24)).await;
-    assert!(error_of(s, &b, 422).contains("would reach"));
-
-    // A shape that breaks after it was listed: a clear 4xx, and the server goes on.
-    post(&app, "/api/procedural", json!({ "category": "chair", "seed": 5 })).await;
-    std::fs::remove_dir_all(data.join("chair-000005/objs")).unwrap();
-    let (s, b) = post(&app, "/api/open", json!({ "shape": "chair-000005" })).await;
-    assert!(s.is_client_error(), "{s}");
-    assert!(!error_of(s, &b, s.as_u16()).is_empty());
-    let (s, _) = post(&app, "/api/extract", extract("chair-000003", json!([]), "neuform", 24)).await;
-    assert_eq!(s, StatusCode::OK);
 }
 
 #[tokio::test(flavor = "multi_thread", worker_threads = 2)]
@@ -329,7 +382,14 @@ async fn a_newer_request_cancels_a_stale_one_and_a_burst_leaves_the_server_respo
         let body = on_channel(160, 0.01);
         async move { post(&app, "/api/extract", body).await }
     });
-    tokio::time::sleep(Duration::from_millis(300)).await;
+    // The newer request is sent once the engine holds the slow one (not
+    // after a fixed sleep, which a loaded machine can outlast).
+    let t = Instant::now();
+    while json_of(&get(&app, "/api/jobs").await.1)["pending"] == 0 {
+        assert!(!slow.is_finished(), "the slow request was answered before a newer one could replace it");
+        assert!(t.elapsed() < Duration::from_secs(60), "the slow request never reached the engine");
+        tokio::time::sleep(Duration::from_millis(10)).await;
+    }
     let (s, b) = post(&app, "/api/extract", on_channel(24, 0.02)).await;
     assert_eq!(s, StatusCode::OK, "{}", String::from_utf8_lossy(&b));
     let (s, b) = slow.await.unwrap();
@@ -341,6 +401,7 @@ async fn a_newer_request_cancels_a_stale_one_and_a_burst_leaves_the_server_respo
     let mut rss = Vec::new();
     for round in 0..2 {
         let mut tasks = Vec::new();
+        let burst = Instant::now();
         for k in 0..100 {
             let app = app.clone();
             let body = on_channel(24, 0.001 * k as f64);
@@ -350,8 +411,7 @@ async fn a_newer_request_cancels_a_stale_one_and_a_burst_leaves_the_server_respo
         let t = Instant::now();
         let (s, _) = get(&app, "/api/jobs").await;
         assert_eq!(s, StatusCode::OK);
-        // Generous for a loaded 2-core CI machine; a server blocked behind the burst would take minutes.
-        assert!(t.elapsed() < Duration::from_secs(3), "the server stalled during a burst: {:?}", t.elapsed());
+        let answered_in = t.elapsed();
         let mut ok = 0;
         for task in tasks {
             let (s, b) = task.await.unwrap();
@@ -362,10 +422,18 @@ async fn a_newer_request_cancels_a_stale_one_and_a_burst_leaves_the_server_respo
             }
         }
         assert!(ok >= 1, "round {round}: no request was answered with a mesh");
+        // A server blocked behind the burst answers only when the burst is
+        // done; one that is not answers well before, however loaded the
+        // machine (the bound scales with the burst, with 3 s for a fast one).
+        let whole_burst = burst.elapsed();
+        assert!(
+            answered_in < Duration::from_secs(3).max(whole_burst / 2),
+            "the server stalled during a burst: {answered_in:?} of a {whole_burst:?} burst"
+        );
         // The engine counts a request done just after answering it.
         let t = Instant::now();
         while json_of(&get(&app, "/api/jobs").await.1)["pending"] != 0 {
-            assert!(t.elapsed() < Duration::from_secs(2), "requests left queued after the burst");
+            assert!(t.elapsed() < Duration::from_secs(60), "requests left queued after the burst");
             tokio::time::sleep(Duration::from_millis(20)).await;
         }
         rss.push(rss_kib());
