@@ -1,5 +1,6 @@
-//! An rpath to libtorch for the `neuform` binary and its tests, from the
-//! path neuform-model's build script passes on (`links = "neuform_model"`).
+//! An rpath to libtorch for this crate's test binaries (the API test runs
+//! the networks in process), from the path neuform-model's build script
+//! passes on (`links = "neuform_model"`).
 fn main() {
     println!("cargo:rerun-if-env-changed=DEP_NEUFORM_MODEL_LIBTORCH_LIB");
     if let Ok(lib) = std::env::var("DEP_NEUFORM_MODEL_LIBTORCH_LIB") {

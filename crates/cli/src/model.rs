@@ -44,6 +44,11 @@ pub struct TrainArgs {
     /// `models/chair`, training would otherwise replace the shipped model).
     #[arg(long)]
     overwrite: bool,
+    /// Stop after this many minutes of training in all, replacing the
+    /// config's `time_limit_minutes` (a resumed run counts the minutes
+    /// before it): to resume a run for longer with the same config.
+    #[arg(long, value_name = "MINUTES")]
+    time_limit: Option<f64>,
     /// Train on the GPU when one is available.
     #[arg(long)]
     cuda: bool,
@@ -62,7 +67,7 @@ pub fn run_train(a: TrainArgs) -> Result<()> {
             );
         }
     }
-    let config = match &a.config {
+    let mut config = match &a.config {
         Some(p) => Config::from_toml(&std::fs::read_to_string(p).with_context(|| format!("reading {}", p.display()))?)
             .map_err(|e| anyhow::anyhow!("{}: {e}", p.display()))?,
         None => Config {
@@ -71,6 +76,12 @@ pub fn run_train(a: TrainArgs) -> Result<()> {
             train: TrainConfig::default(),
         },
     };
+    if let Some(minutes) = a.time_limit {
+        if !(minutes.is_finite() && minutes >= 0.0) {
+            bail!("--time-limit {minutes}: give minutes, 0 or more (0: no limit)");
+        }
+        config.train.time_limit_minutes = minutes;
+    }
     let dev = device(a.cuda);
     let shapes = load_dir(&a.data, dev, config.model.max_parts)?;
     tracing::info!(

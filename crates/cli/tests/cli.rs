@@ -221,6 +221,24 @@ fn training_killed_again_and_again_resumes_to_the_uninterrupted_weights() {
     let t = std::time::Instant::now();
     assert!(train(&whole, &[]).status().unwrap().success());
     let run = t.elapsed();
+    let state = |dir: &Path| std::fs::read_to_string(dir.join("state.json")).unwrap();
+    let step = |s: String| serde_json::from_str::<serde_json::Value>(&s).unwrap()["step"].as_u64().unwrap();
+
+    // --time-limit replaces the config's limit: a tiny one stops after the
+    // first step, with a checkpoint; a negative one is refused.
+    let limited = tmp.path().join("limited");
+    assert!(train(&limited, &["--time-limit", "0.00001"]).status().unwrap().success());
+    assert!(
+        step(state(&limited)) == 1 && step(state(&whole)) > 1,
+        "{} of {}",
+        step(state(&limited)),
+        step(state(&whole))
+    );
+    let refused =
+        train(&limited, &["--resume", "--time-limit=-1"]).stderr(std::process::Stdio::piped()).output().unwrap();
+    assert!(!refused.status.success());
+    let why = String::from_utf8_lossy(&refused.stderr);
+    assert!(why.contains("--time-limit -1"), "{why}");
 
     // Killed (SIGKILL) at spread-out moments of the run, resumed each time.
     let killed = tmp.path().join("killed");
@@ -248,8 +266,6 @@ fn training_killed_again_and_again_resumes_to_the_uninterrupted_weights() {
         assert_eq!(na, nb);
         assert!(a.equal(b), "{na} differs from the uninterrupted run's after {kills} kills");
     }
-    let state = |dir: &Path| std::fs::read_to_string(dir.join("state.json")).unwrap();
-    let step = |s: String| serde_json::from_str::<serde_json::Value>(&s).unwrap()["step"].clone();
     assert_eq!(step(state(&whole)), step(state(&killed)));
 
     // A checkpoint mixed from two saves (weights its state does not name,

@@ -4,8 +4,10 @@
 //!
 //! `lambda(x) = kappa(min over C in S of d(x, C))`, where `S` is a set of
 //! cuboids minus `C_min`, the edited cuboid nearest to `x`. The paper's
-//! equation and the sentence after it disagree about `S` (see
-//! `../shared/notes/paper-reading.md`); both readings are a [`Policy`].
+//! equation and the sentence after it disagree about `S`: the equation
+//! reads as the union of the original and the edited part sets, the
+//! sentence as the changed cuboids only. Both readings are a [`Policy`];
+//! `All` (the equation) is the default.
 
 use glam::DVec3;
 use neuform_geometry::kernel::triweight;

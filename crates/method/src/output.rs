@@ -25,12 +25,10 @@ pub const MAX_EXTENT: f64 = 2.5 * NORMALISED_EXTENT;
 /// How steep the networks' logits are taken to be near a surface, per unit
 /// of length: a cell is refined when a corner's logit lies within this
 /// times the cell's diagonal of 0, as if the logit were a distance with
-/// that Lipschitz bound (it has none, so this is measured, not proven). On
-/// chair 2's overfitted network after a widening edit at 128^3, the coarse
-/// level alone missed its thin leg tips (57,310 triangles, lowest point
-/// y = -0.899, and which tips depended on the grid's alignment); with 60 it
-/// gave the dense extraction's 59,108 triangles with 12% of its evaluations
-/// (283k of 2.35M). NeuForm there: 324k evaluations instead of 253k.
+/// that Lipschitz bound (it has none, so the value is measured, not
+/// proven: with it the coarse-to-fine mesh of an overfitted chair whose
+/// thin leg tips the coarse level missed equals the dense extraction's;
+/// the figures are in `BENCHMARKS.md`, "Measurements behind the decisions").
 pub const LOGIT_SLOPE: f64 = 60.0;
 
 /// The surface of a field (negative inside) in the origin-centred cube of

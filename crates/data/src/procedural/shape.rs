@@ -168,6 +168,36 @@ mod tests {
         }
     }
 
+    /// The invariant the hierarchical marching cubes rely on: the SDF's
+    /// slope is at most 1 (detail, non-uniform scale and the smooth union
+    /// included), on every category and on edited shapes.
+    #[test]
+    fn the_sdf_has_slope_at_most_one() {
+        let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(3);
+        for category in crate::procedural::CATEGORIES {
+            for seed in 0..6 {
+                let s = generate(category, seed).unwrap();
+                // A stretch of part 0, as an edit makes: non-uniform scale.
+                let stretched = s.with_part_maps(&[(0, DAffine3::from_scale(DVec3::new(1.0, 1.6, 0.8)))]);
+                for shape in [&s, &stretched] {
+                    let e = shape.evaluator();
+                    let b = shape.bounds();
+                    for _ in 0..1500 {
+                        let p = neuform_geometry::sampling::uniform_in_box(b.min, b.max, &mut rng);
+                        let dir = DVec3::new(
+                            rng.random_range(-1.0..1.0),
+                            rng.random_range(-1.0..1.0),
+                            rng.random_range(-1.0..1.0),
+                        );
+                        let q = p + dir.normalize_or(DVec3::X) * rng.random_range(1e-3..0.05);
+                        let slope = (e.sdf(p) - e.sdf(q)).abs() / (p - q).length();
+                        assert!(slope <= 1.0 + 1e-6, "{category} {seed}: slope {slope} between {p} and {q}");
+                    }
+                }
+            }
+        }
+    }
+
     #[test]
     fn a_moved_part_carries_its_detail() {
         // Find a chair whose back has detail, and lift the back by 10 cm.

@@ -10,7 +10,7 @@ use neuform_geometry::TriMesh;
 use rand_chacha::ChaCha8Rng;
 
 /// The exact edited shape, in the normalised frame: part `i` moved by
-/// `maps[i]` (normalised-frame maps, as [`EditFile::apply`] gives them).
+/// `maps[i]` (normalised-frame maps, as [`crate::EditFile::apply`] gives them).
 pub use neuform_data::edited::edited_shape as edited_truth;
 
 /// What a composition is scored against: a watertight surface and points
