@@ -135,8 +135,8 @@ pub struct EditArgs {
 fn load_overfitted(path: &Path, model: &Option<PathBuf>, cuda: bool) -> Result<(LoadedModel, Overfitted)> {
     let record = read_record(path)?;
     let generalizable = model_for(model, &record.category, cuda)?;
-    let o = Overfitted::load(path, &generalizable)?;
-    Ok((generalizable, o))
+    let overfitted = Overfitted::load(path, &generalizable)?;
+    Ok((generalizable, overfitted))
 }
 
 /// Timings and sizes of one written result.
@@ -233,18 +233,18 @@ fn fill_result(
 pub fn run_edit(a: EditArgs) -> Result<()> {
     let (policy, mode) = a.result.parsed()?;
     let edits = EditFile::read(&a.edit)?;
-    let (generalizable, o) = load_overfitted(&a.overfit, &a.result.model, a.result.cuda)?;
+    let (generalizable, overfitted) = load_overfitted(&a.overfit, &a.result.model, a.result.cuda)?;
     if let Some(s) = &a.shape {
         let shape = neuform_data::prepare::load(s)?;
-        o.check_shape(&shape.id, &shape.cuboids)?;
+        overfitted.check_shape(&shape.id, &shape.cuboids)?;
     }
-    let spec = CompositionSpec { edits: edits.edits.clone(), ..CompositionSpec::of(&o) };
+    let spec = CompositionSpec { edits: edits.edits.clone(), ..CompositionSpec::of(&overfitted) };
     let c = Composition::from_spec(&generalizable, &spec, policy)?;
     let extra = [("edit.toml", edits.to_toml().into_bytes())];
     let (report, _) = write_result(&c, mode, a.result.resolution, &a.result.out, &extra)?;
     tracing::info!(
         "edited {} ({} changed parts) -> {}",
-        o.record.shape_id,
+        overfitted.record.shape_id,
         report.changed_parts.len(),
         a.result.out.display()
     );
@@ -412,9 +412,9 @@ pub fn run_demo(a: DemoArgs) -> Result<()> {
     let generalizable = model_for(&None, "chair", a.cuda)?;
     let options = OverfitOptions { steps: a.steps, ..Default::default() };
     let start = Instant::now();
-    let o = overfit_with_progress(&generalizable, shape, &options)?;
+    let overfitted = overfit_with_progress(&generalizable, shape, &options)?;
     time(&format!("overfit {} ({} steps)", shape.id, a.steps), start);
-    o.save(&out.join(format!("{}.overfit.safetensors", shape.id)))?;
+    overfitted.save(&out.join(format!("{}.overfit.safetensors", shape.id)))?;
     let start = Instant::now();
     let d = overfit_with_progress(&generalizable, donor_shape, &options)?;
     time(&format!("overfit {} ({} steps)", donor_shape.id, a.steps), start);
@@ -422,19 +422,19 @@ pub fn run_demo(a: DemoArgs) -> Result<()> {
 
     // 3. Reconstruction, the edit and the part swap.
     let start = Instant::now();
-    let c = Composition::unedited(&generalizable, &o, Policy::All)?;
+    let c = Composition::unedited(&generalizable, &overfitted, Policy::All)?;
     let (recon, _) = write_result(&c, BlendMode::Parameters, a.resolution, &out.join("reconstruction"), &[])?;
     time("reconstruction: three meshes and pictures", start);
     let start = Instant::now();
     let edits: EditFile = toml::from_str(DEMO_EDIT).expect("the demo's edit parses");
     neuform_geometry::write_atomic(&out.join("edit.toml"), DEMO_EDIT.as_bytes())?;
-    let (c, _) = Composition::edit(&generalizable, &o, &edits, Policy::All)?;
+    let (c, _) = Composition::edit(&generalizable, &overfitted, &edits, Policy::All)?;
     let (edit, _) = write_result(&c, BlendMode::Parameters, a.resolution, &out.join("edit"), &[])?;
     time("edit: three meshes and pictures", start);
     let start = Instant::now();
     let back = vec![PartRef::Name("chair_back".into())];
     let swaps = [SwapSpec { donor: &d, parts: back.clone(), replace: back, placement: Placement::Fit }];
-    let c = Composition::mix(&generalizable, &o, &swaps, Policy::All)?;
+    let c = Composition::mix(&generalizable, &overfitted, &swaps, Policy::All)?;
     let (mix, _) = write_result(&c, BlendMode::Parameters, a.resolution, &out.join("mix"), &[])?;
     time("mix: three meshes and pictures", start);
 
@@ -451,7 +451,7 @@ pub fn run_demo(a: DemoArgs) -> Result<()> {
         &a,
         shape,
         donor_shape,
-        [&o, &d],
+        [&overfitted, &d],
         [("reconstruction", &recon), ("edit", &edit), ("mix", &mix)],
         &timings,
         total.elapsed().as_secs_f64(),
@@ -479,8 +479,8 @@ fn demo_report(
     let _ = writeln!(s, "In each of `reconstruction/`, `edit/` and `mix/`: `generalizable.*`, `neuform.*` and `overfitted.*` (OBJ, PLY, GLB), `comparison.png` (columns: generalizable, NeuForm, overfitted; rows: three-quarter and side view), `lambda_surface.png` (NeuForm's surface coloured by the blending factor: blue = overfitted, red = generalizable) and `lambda_slices.png` (the field in three axis slices through the changed parts, the shape's inside darkened, its outline black).\n");
     let _ = writeln!(s, "## Overfitting\n");
     let _ = writeln!(s, "| shape | steps | seconds | IoU before | IoU after | training points | joint points left out |\n|---|---|---|---|---|---|---|");
-    for o in overfits {
-        let r = &o.record;
+    for overfitted in overfits {
+        let r = &overfitted.record;
         let _ = writeln!(
             s,
             "| {} | {} | {:.1} | {:.3} | {:.3} | {} | {} |",

@@ -177,9 +177,9 @@ fn the_overfitted_occupancy_moves_and_stretches_with_its_cuboids() {
     let worst = before.iter().zip(&after).map(|(a, b)| (a - b).abs()).fold(0.0, f64::max);
     assert!(worst < 1e-4, "scaling: worst difference {worst}");
     // The generalizable network sees the new part set: it does not simply move.
-    let gen_before = base.logits(&points, Variant::Generalizable);
-    let gen_after = c.logits(&stretched, Variant::Generalizable);
-    assert!(gen_before.iter().zip(&gen_after).any(|(a, b)| (a - b).abs() > 1e-3));
+    let generalizable_before = base.logits(&points, Variant::Generalizable);
+    let generalizable_after = c.logits(&stretched, Variant::Generalizable);
+    assert!(generalizable_before.iter().zip(&generalizable_after).any(|(a, b)| (a - b).abs() > 1e-3));
 }
 
 #[test]

@@ -96,9 +96,9 @@ fn layer_norm_affine(n: &nn::LayerNorm) -> (&Tensor, &Tensor) {
 }
 
 impl BlockTerms {
-    fn new(overfitted: &CrossBlock, generalizable: &CrossBlock, memory_hat: &Tensor, memory: &Tensor) -> Self {
+    fn new(overfitted: &CrossBlock, generalizable: &CrossBlock, overfitted_memory: &Tensor, memory: &Tensor) -> Self {
         let center = |m: &Tensor| m - m.mean_dim([-1i64].as_slice(), true, Kind::Float);
-        let (ch, c) = (center(memory_hat), center(memory));
+        let (ch, c) = (center(overfitted_memory), center(memory));
         let mean = |t: Tensor| t.mean_dim([-1i64].as_slice(), false, Kind::Float);
         let variance = Tensor::stack(&[mean(&ch * &ch), mean(&ch * &c), mean(&c * &c)], 0);
         let (gh, bh) = layer_norm_affine(&overfitted.norm_memory);
@@ -299,14 +299,14 @@ impl<'a> Blended<'a> {
             let mut overfit_kv = Vec::new();
             let mut terms = Vec::new();
             for o in &overfits {
-                let memory_hat = o.query.memories(frozen_latents);
+                let overfitted_memory = o.query.memories(frozen_latents);
                 overfit_kv.push(o.query.attention_memories(frozen_latents));
                 terms.push(
                     o.query
                         .blocks
                         .iter()
                         .zip(&generalizable.query.blocks)
-                        .map(|(bo, bg)| BlockTerms::new(bo, bg, &memory_hat, &memory))
+                        .map(|(bo, bg)| BlockTerms::new(bo, bg, &overfitted_memory, &memory))
                         .collect(),
                 );
             }
@@ -355,21 +355,21 @@ impl<'a> Blended<'a> {
     fn logits_split(&self, x: &Tensor, lambda_query: &Tensor, lambda_occupancy: &Tensor) -> Tensor {
         let frames_span = profile::span("frames and weights");
         let local = self.frames.local(x);
-        let local_hat = &local * self.stretch.unsqueeze(0);
+        let local_overfitted = &local * self.stretch.unsqueeze(0);
         let sd = self.frames.signed_distance(&local);
         let kernel = triweight(&sd, self.generalizable.config.rho);
         let nearest = sd.argmin(1, false);
         let n = self.parts() as i64;
         let source = self.sources.index_select(0, &nearest);
         // The overfitted side's weights, in its own (frozen) cuboids' frames.
-        let own_sd = box_signed_distance(&local_hat, &(&self.frames.half_sizes * &self.stretch));
-        let mut hat = Tensor::zeros_like(&kernel);
+        let own_sd = box_signed_distance(&local_overfitted, &(&self.frames.half_sizes * &self.stretch));
+        let mut overfitted_weights = Tensor::zeros_like(&kernel);
         for (k, &mode) in self.nearest_modes.iter().enumerate() {
             let mine = source.eq(k as i64).to_kind(Kind::Float).unsqueeze(-1);
-            hat += nearest_weights(&sd, &own_sd, self.generalizable.config.rho, mode) * mine;
+            overfitted_weights += nearest_weights(&sd, &own_sd, self.generalizable.config.rho, mode) * mine;
         }
         let lq = lambda_query.unsqueeze(-1);
-        let weights: Tensor = (1.0 - &lq) * &hat + &lq * &kernel;
+        let weights: Tensor = (1.0 - &lq) * &overfitted_weights + &lq * &kernel;
         let width = self.generalizable.config.width;
         let mut aggregated = Tensor::zeros([x.size()[0], width], (Kind::Float, x.device()));
         let pure_general = lambda_query.ge(1.0);
@@ -380,7 +380,7 @@ impl<'a> Blended<'a> {
             let wi = weights.select(1, i);
             let active = wi.gt(0.0);
             let li = local.select(1, i);
-            let li_hat = local_hat.select(1, i);
+            let li_overfitted = local_overfitted.select(1, i);
             drop(gather);
             let mut add = |idx: Tensor, q: Tensor| {
                 let _s = profile::span("scatter (weighted sum)");
@@ -399,14 +399,15 @@ impl<'a> Blended<'a> {
                 if idx.size()[0] > 0 {
                     add(
                         idx.shallow_clone(),
-                        self.overfits[k].query.forward(&li_hat.index_select(0, &idx), i, &self.overfit_kv[k]),
+                        self.overfits[k].query.forward(&li_overfitted.index_select(0, &idx), i, &self.overfit_kv[k]),
                     );
                 }
                 let idx = where_(&mine.logical_and(&pure_overfit.logical_not()));
                 if idx.size()[0] > 0 {
                     let gather = profile::span("gather (point, part) pairs");
                     let l = lambda_query.index_select(0, &idx).unsqueeze(-1);
-                    let mixed: Tensor = (1.0 - &l) * li_hat.index_select(0, &idx) + &l * li.index_select(0, &idx);
+                    let mixed: Tensor =
+                        (1.0 - &l) * li_overfitted.index_select(0, &idx) + &l * li.index_select(0, &idx);
                     drop(gather);
                     let q = self.query_blended(k, i, &mixed, &l.squeeze_dim(-1));
                     add(idx.shallow_clone(), q);

@@ -11,12 +11,12 @@ fn cached_overfit(
     options: &OverfitOptions,
     path: &Path,
 ) -> Result<Overfitted> {
-    if let Some(o) = Overfitted::load_matching(path, generalizable, prepared, options) {
-        return Ok(o);
+    if let Some(overfitted) = Overfitted::load_matching(path, generalizable, prepared, options) {
+        return Ok(overfitted);
     }
-    let o = overfit_with_progress(generalizable, prepared, options)?;
-    o.save(path)?;
-    Ok(o)
+    let overfitted = overfit_with_progress(generalizable, prepared, options)?;
+    overfitted.save(path)?;
+    Ok(overfitted)
 }
 
 /// What every shape's evaluation shares.
@@ -78,12 +78,12 @@ pub(super) fn eval_shape(
     let mut scored: Vec<CaseScores> = Vec::new();
     match protocol {
         Protocol::Reconstruct => {
-            let o = cached_overfit(generalizable, &prepared, overfit_options, &overfit_path(""))?;
-            seconds = o.record.seconds;
-            scored.push(score_reconstruction(generalizable, &o, &prepared, variants, options)?);
+            let overfitted = cached_overfit(generalizable, &prepared, overfit_options, &overfit_path(""))?;
+            seconds = overfitted.record.seconds;
+            scored.push(score_reconstruction(generalizable, &overfitted, &prepared, variants, options)?);
             picture(
                 generalizable,
-                &o,
+                &overfitted,
                 None,
                 Some(prepared.surface.clone()),
                 a.resolution,
@@ -99,18 +99,18 @@ pub(super) fn eval_shape(
                 no_edit_applies(&prepared, category);
                 return Ok(None);
             }
-            let o = cached_overfit(generalizable, &prepared, overfit_options, &overfit_path(""))?;
-            seconds = o.record.seconds;
+            let overfitted = cached_overfit(generalizable, &prepared, overfit_options, &overfit_path(""))?;
+            seconds = overfitted.record.seconds;
             let generated = GeneratedShape { prepared: &prepared, procedural: &procedural };
             for (j, (label, edit)) in edits.iter().enumerate() {
-                scored.push(score_edit(generalizable, &o, generated, (label, edit), variants, options)?);
+                scored.push(score_edit(generalizable, &overfitted, generated, (label, edit), variants, options)?);
                 if protocol == Protocol::Ablate {
-                    scored.extend(ablations(generalizable, &o, generated, (label, edit), options)?);
+                    scored.extend(ablations(generalizable, &overfitted, generated, (label, edit), options)?);
                 }
-                let (_, edited) = Composition::edit(generalizable, &o, edit, Policy::All)?;
+                let (_, edited) = Composition::edit(generalizable, &overfitted, edit, Policy::All)?;
                 picture(
                     generalizable,
-                    &o,
+                    &overfitted,
                     Some(edit),
                     Some(generated.truth_mesh(&edited.maps, a.truth_resolution)),
                     a.resolution,
@@ -129,11 +129,11 @@ pub(super) fn eval_shape(
                 let edited = edit.apply(&prepared.cuboids, &prepared.part_names)?;
                 let target_shape = edited_target(&prepared, &edited);
                 let suffix = if edits.len() == 1 { "-edited".to_string() } else { format!("-edited-{j}") };
-                let o = cached_overfit(generalizable, &target_shape, overfit_options, &overfit_path(&suffix))?;
-                seconds += o.record.seconds;
+                let overfitted = cached_overfit(generalizable, &target_shape, overfit_options, &overfit_path(&suffix))?;
+                seconds += overfitted.record.seconds;
                 scored.push(score_undo(
                     generalizable,
-                    &o,
+                    &overfitted,
                     &prepared,
                     &edited,
                     &format!("undo {label}"),
@@ -141,7 +141,8 @@ pub(super) fn eval_shape(
                     options,
                 )?);
                 // The edited shape's overfitted network, its parts back where they were.
-                let comp = Composition::placed(generalizable, &o, &prepared.cuboids, &edited.changed, Policy::All)?;
+                let comp =
+                    Composition::placed(generalizable, &overfitted, &prepared.cuboids, &edited.changed, Policy::All)?;
                 sheet_of(
                     &comp,
                     Some(prepared.surface.clone()),
@@ -185,7 +186,7 @@ fn picture_name(id: &str, k: usize, of: usize) -> String {
 /// trained with; only lambda's radius changes).
 fn ablations(
     generalizable: &LoadedModel,
-    o: &Overfitted,
+    overfitted: &Overfitted,
     shape: GeneratedShape,
     (label, edit): (&str, &neuform_method::EditFile),
     options: &EvalOptions,
@@ -193,7 +194,7 @@ fn ablations(
     let prepared = shape.prepared;
     let mut out = Vec::new();
     // Regions are split by the standard field (policy all, the model's rho) for every row.
-    let (standard, edited) = Composition::edit(generalizable, o, edit, Policy::All)?;
+    let (standard, edited) = Composition::edit(generalizable, overfitted, edit, Policy::All)?;
     let truth_shape = shape.edited_truth(&edited.maps);
     let rows: [(&str, Policy, Option<f64>); 3] = [
         ("neuform (policy changed)", Policy::Changed, None),
@@ -201,7 +202,7 @@ fn ablations(
         ("neuform (blending rho 0.5)", Policy::All, Some(0.5)),
     ];
     for (name, policy, rho) in rows {
-        let (mut comp, _) = Composition::edit(generalizable, o, edit, policy)?;
+        let (mut comp, _) = Composition::edit(generalizable, overfitted, edit, policy)?;
         if let Some(r) = rho {
             comp.field.rho = r;
         }
@@ -237,15 +238,15 @@ fn ablations(
 /// A case's picture: truth, generalizable, NeuForm, overfitted (meshes at 96^3).
 fn picture(
     generalizable: &LoadedModel,
-    o: &Overfitted,
+    overfitted: &Overfitted,
     edit: Option<&neuform_method::EditFile>,
     truth: Option<TriMesh>,
     resolution: usize,
     path: &Path,
 ) -> Result<()> {
     let comp = match edit {
-        Some(e) => Composition::edit(generalizable, o, e, Policy::All)?.0,
-        None => Composition::unedited(generalizable, o, Policy::All)?,
+        Some(e) => Composition::edit(generalizable, overfitted, e, Policy::All)?.0,
+        None => Composition::unedited(generalizable, overfitted, Policy::All)?,
     };
     sheet_of(&comp, truth, resolution, path)
 }
