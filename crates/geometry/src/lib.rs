@@ -9,6 +9,7 @@
 
 pub mod cuboid;
 pub mod distance;
+mod error;
 pub mod io;
 pub mod kernel;
 pub mod marching;
@@ -21,27 +22,10 @@ pub mod sampling;
 pub mod winding;
 
 pub use cuboid::Cuboid;
+pub use error::{GeometryError, Result};
 pub use glam::{DMat3, DVec3};
 pub use kernel::triweight;
 pub use mesh::TriMesh;
-
-/// Errors of the geometry crate. Each names what failed and, where there is
-/// one, the file.
-#[derive(Debug, thiserror::Error)]
-pub enum GeometryError {
-    #[error("{path}: {message}")]
-    Format { path: String, message: String },
-    #[error("{path}: {source}")]
-    Io {
-        path: String,
-        #[source]
-        source: std::io::Error,
-    },
-    #[error("{0}")]
-    Degenerate(String),
-}
-
-pub type Result<T> = std::result::Result<T, GeometryError>;
 
 /// FNV-1a 64, to name inputs by content (prepared samples' sources,
 /// checkpoints' files, weights) and to seed by name, without a dependency.

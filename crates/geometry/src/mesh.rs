@@ -1,6 +1,6 @@
 //! An indexed triangle mesh with a part label per face.
 
-use crate::{GeometryError, Result};
+use crate::error::{GeometryError, Result};
 use glam::DVec3;
 
 /// Pieces of a mesh smaller than this share of its area are not counted as

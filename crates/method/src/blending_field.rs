@@ -13,7 +13,8 @@ use glam::DVec3;
 use neuform_geometry::kernel::triweight;
 use neuform_geometry::Cuboid;
 
-use crate::compose::{ComposedPart, PartSource};
+use crate::edit::PartSource;
+use crate::part::ComposedPart;
 
 /// A composed part of the recipient's shape (its own source, index `j`).
 fn part(j: usize, cuboid: Cuboid, origin: Option<usize>, changed: bool) -> ComposedPart {

@@ -13,6 +13,7 @@ pub use crate::edit::PartSource;
 use crate::edit::{resolve, scale_about, Edit, EditFile, EditedParts, PartRef};
 use crate::error::MethodError;
 use crate::overfit::Overfitted;
+pub use crate::part::ComposedPart;
 use glam::DVec3;
 use neuform_geometry::marching::BatchField;
 use neuform_geometry::mesh::Aabb;
@@ -92,48 +93,6 @@ pub enum Placement {
     Fit,
     /// Where they were in the donor shape.
     Donor,
-}
-
-/// One part of a composition: where it comes from, where it is now, and
-/// how it relates to the recipient's parts (which the blending field of
-/// Eq. 6 compares it with).
-#[derive(Clone, Debug, PartialEq)]
-pub struct ComposedPart {
-    source: PartSource,
-    cuboid: Cuboid,
-    name: String,
-    origin: Option<usize>,
-    changed: bool,
-}
-
-impl ComposedPart {
-    /// `origin = Some(j)`: the part is (or, a donor's, stands in for) the
-    /// recipient's part `j`; `changed`: it differs from it (edited, or a
-    /// donor's). A part without origin always counts as changed.
-    pub fn new(source: PartSource, cuboid: Cuboid, name: String, origin: Option<usize>, changed: bool) -> Self {
-        Self { source, cuboid, name, origin, changed: changed || origin.is_none() }
-    }
-
-    /// Part `j` of the recipient as it is.
-    fn kept(j: usize, cuboid: Cuboid, name: String) -> Self {
-        Self::new(PartSource { shape: 0, part: j }, cuboid, name, Some(j), false)
-    }
-
-    pub fn source(&self) -> PartSource {
-        self.source
-    }
-    pub fn cuboid(&self) -> &Cuboid {
-        &self.cuboid
-    }
-    pub fn name(&self) -> &str {
-        &self.name
-    }
-    pub fn origin(&self) -> Option<usize> {
-        self.origin
-    }
-    pub fn changed(&self) -> bool {
-        self.changed
-    }
 }
 
 /// A composition as a user writes it: a recipient, parts swapped in from
@@ -279,19 +238,19 @@ impl<'a> Composition<'a> {
             }
         }
         for (i, p) in parts.iter().enumerate() {
-            let PartSource { shape, part } = p.source;
+            let PartSource { shape, part } = p.source();
             if shape >= overfits.len() || part >= overfits[shape].record.part_names.len() {
                 return Err(MethodError::Composition(format!(
                     "part {i} comes from part {part} of shape {shape}, which does not exist"
                 )));
             }
-            let reach = reach(&p.cuboid);
+            let reach = reach(p.cuboid());
             // A non-finite corner reaches infinitely far (see `reach`).
             if reach > crate::output::MAX_EXTENT {
                 return Err(MethodError::Composition(format!(
                     "part {i} ({}) would reach {reach:.3} from the centre; edits may take parts at most {:.3} from it \
                      (the unedited shape fits in {:.2})",
-                    p.name,
+                    p.name(),
                     crate::output::MAX_EXTENT,
                     crate::output::NORMALISED_EXTENT
                 )));
@@ -300,16 +259,16 @@ impl<'a> Composition<'a> {
         let device = generalizable.vs.device();
         let rows = |pick: &dyn Fn(&Overfitted) -> &Tensor| -> Tensor {
             Tensor::stack(
-                &parts.iter().map(|p| pick(overfits[p.source.shape]).get(p.source.part as i64)).collect::<Vec<_>>(),
+                &parts.iter().map(|p| pick(overfits[p.source().shape]).get(p.source().part as i64)).collect::<Vec<_>>(),
                 0,
             )
         };
         let features = rows(&|o| &o.features);
         let frozen = rows(&|o| &o.latents);
-        let cuboids: Vec<Cuboid> = parts.iter().map(|p| p.cuboid).collect();
+        let cuboids: Vec<Cuboid> = parts.iter().map(|p| *p.cuboid()).collect();
         let code = codes(&cuboids, device);
         let latents = tch::no_grad(|| generalizable.net.mix_parts(&features, &code));
-        let source_nets: Vec<usize> = parts.iter().map(|p| p.source.shape).collect();
+        let source_nets: Vec<usize> = parts.iter().map(|p| p.source().shape).collect();
         // The overfitted side sees each part as it was in its own shape: the
         // query point's local coordinates are divided by the part's stretch,
         // so that an edit's transformation is applied to the overfitted
@@ -318,8 +277,8 @@ impl<'a> Composition<'a> {
         let stretch: Vec<f32> = parts
             .iter()
             .flat_map(|p| {
-                let frozen = frozen_cuboids[p.source.shape][p.source.part];
-                (frozen.size / p.cuboid.size.max(DVec3::splat(1e-9))).to_array().map(|v| v as f32)
+                let frozen = frozen_cuboids[p.source().shape][p.source().part];
+                (frozen.size / p.cuboid().size.max(DVec3::splat(1e-9))).to_array().map(|v| v as f32)
             })
             .collect();
         let stretch = Tensor::from_slice(&stretch).view([parts.len() as i64, 3]).to(device);
@@ -370,7 +329,7 @@ impl<'a> Composition<'a> {
         let parts = own
             .into_iter()
             .zip(cuboids.iter().zip(changed))
-            .map(|(p, (&cuboid, &changed))| ComposedPart { cuboid, changed, ..p })
+            .map(|(p, (&cuboid, &changed))| p.moved(cuboid, changed))
             .collect();
         Self::new(generalizable, vec![overfit], parts, policy)
     }
@@ -416,14 +375,17 @@ impl<'a> Composition<'a> {
         edits: &EditFile,
         policy: Policy,
     ) -> Result<(Self, EditedParts), MethodError> {
-        let cuboids: Vec<Cuboid> = parts.iter().map(|p| p.cuboid).collect();
-        let names: Vec<String> = parts.iter().map(|p| p.name.clone()).collect();
-        let sources: Vec<PartSource> = parts.iter().map(|p| p.source).collect();
+        let cuboids: Vec<Cuboid> = parts.iter().map(|p| *p.cuboid()).collect();
+        let names: Vec<String> = parts.iter().map(|p| p.name().to_string()).collect();
+        let sources: Vec<PartSource> = parts.iter().map(|p| p.source()).collect();
         let edited = edits.apply_in(&cuboids, &names, &sources)?;
         let parts = parts
             .into_iter()
             .zip(edited.cuboids.iter().zip(&edited.changed))
-            .map(|(p, (&cuboid, &changed))| ComposedPart { cuboid, changed: p.changed || changed, ..p })
+            .map(|(p, (&cuboid, &changed))| {
+                let was = p.changed();
+                p.moved(cuboid, was || changed)
+            })
             .collect();
         let c = Self::new(generalizable, overfits, parts, policy)?;
         Ok((c, edited))
@@ -482,7 +444,7 @@ impl<'a> Composition<'a> {
             removed.extend(replace);
         }
         let parts =
-            parts_of(recipient).into_iter().filter(|p| !removed.contains(&p.source.part)).chain(added).collect();
+            parts_of(recipient).into_iter().filter(|p| !removed.contains(&p.source().part)).chain(added).collect();
         Self::new(generalizable, overfits, parts, policy)
     }
 
@@ -492,22 +454,22 @@ impl<'a> Composition<'a> {
 
     /// The composed parts' cuboids, in order.
     pub fn cuboids(&self) -> Vec<Cuboid> {
-        self.parts.iter().map(|p| p.cuboid).collect()
+        self.parts.iter().map(|p| *p.cuboid()).collect()
     }
 
     /// The composed parts' names, in order.
     pub fn names(&self) -> Vec<String> {
-        self.parts.iter().map(|p| p.name.clone()).collect()
+        self.parts.iter().map(|p| p.name().to_string()).collect()
     }
 
     /// The parts that changed (edited, or a donor's).
     pub fn changed(&self) -> Vec<usize> {
-        (0..self.parts.len()).filter(|&i| self.parts[i].changed).collect()
+        (0..self.parts.len()).filter(|&i| self.parts[i].changed()).collect()
     }
 
     /// "index name" of each changed part, as the reports list them.
     pub fn changed_labels(&self) -> Vec<String> {
-        self.changed().into_iter().map(|i| format!("{i} {}", self.parts[i].name)).collect()
+        self.changed().into_iter().map(|i| format!("{i} {}", self.parts[i].name())).collect()
     }
 
     /// Where pictures of the blending field look: the centre of the changed
@@ -515,9 +477,9 @@ impl<'a> Composition<'a> {
     pub fn focus(&self) -> DVec3 {
         let changed = self.changed();
         let pick: Vec<&Cuboid> = if changed.is_empty() {
-            self.parts.iter().map(|p| &p.cuboid).collect()
+            self.parts.iter().map(|p| p.cuboid()).collect()
         } else {
-            changed.iter().map(|&i| &self.parts[i].cuboid).collect()
+            changed.iter().map(|&i| self.parts[i].cuboid()).collect()
         };
         pick.iter().map(|c| c.center).sum::<DVec3>() / pick.len().max(1) as f64
     }
@@ -526,7 +488,7 @@ impl<'a> Composition<'a> {
     /// normalised cube's 1.05, grown to hold every cuboid with a margin when
     /// an edit takes parts out of it (longer legs would be cut off at its floor).
     pub fn extent(&self) -> f64 {
-        self.parts.iter().map(|p| reach(&p.cuboid)).fold(crate::output::NORMALISED_EXTENT, f64::max)
+        self.parts.iter().map(|p| reach(p.cuboid())).fold(crate::output::NORMALISED_EXTENT, f64::max)
     }
 
     pub fn lambda(&self, x: DVec3) -> f64 {

@@ -11,6 +11,7 @@ pub mod error;
 pub mod evaluate;
 pub mod output;
 pub mod overfit;
+pub mod part;
 
 pub use blending_field::{BlendingField, Policy};
 pub use compose::{ComposedPart, Composition, CompositionSpec, PartSource, Placement, SwapSpec, Variant};

@@ -6,111 +6,24 @@
 //! `shape` overfits and scores one shape by a protocol; `report` gathers
 //! the cases into the report's tables.
 
+mod args;
 mod report;
 mod shape;
 
+pub use args::EvalCommand;
+use args::{EvalArgs, Protocol};
 use report::{markdown, Report, Structure};
 use shape::{eval_shape, ShapeContext, ShapeResult};
 
-use crate::data::{bars, progress};
-use crate::method::{model_for, overfit_with_progress};
+use crate::data::progress;
+use crate::method::model_for;
 use anyhow::{bail, Context, Result};
-use clap::{Args, Subcommand};
-use neuform_data::prepare::PreparedShape;
-use neuform_geometry::render::write_png;
-use neuform_geometry::TriMesh;
 use neuform_method::compose::Variant;
 use neuform_method::edit::EditCases;
-use neuform_method::evaluate::{
-    edited_target, hard_edits, pick_edit, score_edit, score_reconstruction, score_undo, CaseScores, EvalOptions,
-    GeneratedShape, Regions, VariantScores,
-};
-use neuform_method::output;
-use neuform_method::overfit::{OverfitOptions, Overfitted};
-use neuform_method::{BlendMode, Composition, Policy};
-use neuform_model::checkpoint::LoadedModel;
-use serde::Serialize;
+use neuform_method::evaluate::{CaseScores, EvalOptions, Regions, VariantScores};
+use neuform_method::overfit::OverfitOptions;
+use neuform_method::BlendMode;
 use std::path::{Path, PathBuf};
-
-#[derive(Subcommand)]
-pub enum EvalCommand {
-    /// The paper's Table 1 protocol: shapes overfitted and reconstructed as they are;
-    /// generalizable, overfitted and NeuForm against the prepared ground truth.
-    Reconstruct(EvalArgs),
-    /// Edits: `--protocol generator` scores procedural edits against their exact edited
-    /// ground truth; `--protocol inverse` (works on PartNet) overfits the edited
-    /// configuration and undoes the edit (supplement, Table S1).
-    Edit(EditEvalArgs),
-    /// Ablations on edits: direct occupancy blending, f^x-only and f^o-only blending,
-    /// the `changed` policy, and the kernel radius.
-    Ablate(EvalArgs),
-}
-
-#[derive(Args, Clone)]
-pub struct EvalArgs {
-    /// A folder of shape folders in PartNet's layout (real, or procedural from `neuform data synth`).
-    #[arg(long)]
-    data: PathBuf,
-    /// How many shapes (the first by name).
-    #[arg(long, default_value_t = 5)]
-    count: usize,
-    /// The generalizable model. Default: the shipped one for the category.
-    #[arg(long)]
-    model: Option<PathBuf>,
-    /// Output folder: report.md, scores.json, a PNG per case, the overfitted files (reused when they match).
-    #[arg(long)]
-    out: PathBuf,
-    /// Overfitting steps per shape.
-    #[arg(long, default_value_t = OverfitOptions::default().steps)]
-    steps: usize,
-    /// Marching-cubes resolution of the scored meshes.
-    #[arg(long, default_value_t = 128)]
-    resolution: usize,
-    /// Every sample count (the paper's by default) times this: below 1 for quick runs.
-    #[arg(long, default_value_t = 1.0)]
-    sample_fraction: f64,
-    /// Marching-cubes resolution of a procedural truth's surface.
-    #[arg(long, default_value_t = 128)]
-    truth_resolution: usize,
-    /// Seed of every sample drawn.
-    #[arg(long, default_value_t = 0)]
-    seed: u64,
-    /// Shapes evaluated at once, each on one libtorch thread (1: one shape at
-    /// a time on all of libtorch's threads). At equal libtorch thread counts
-    /// (OMP_NUM_THREADS=1) the numbers do not depend on it.
-    #[arg(long, default_value_t = 1)]
-    jobs: usize,
-    /// Edits and ablations: which built-in edits each shape gets. `mild`: one
-    /// per shape, cycling through the category's list (legs 1.3x, back 1.25x,
-    /// ...); `hard`: every applicable one of the harder list (legs 1.5x and
-    /// 1.7x, back 1.3x taller, back up 0.12 and tilted 12 degrees, seat 1.3x
-    /// wider, arms apart; table legs 1.5x, top 1.3x; lamp pole 1.5x, shade 1.3x).
-    #[arg(long, value_enum, default_value_t = EditSet::Mild)]
-    edit_set: EditSet,
-    /// Edits and ablations: a file of labelled edit cases instead of the
-    /// built-in ones; every case whose parts a shape has is scored on it.
-    /// `[[case]]` with `label = "..."` and `[[case.edit]]` entries in the
-    /// format of `neuform edit`'s files.
-    #[arg(long)]
-    edits: Option<PathBuf>,
-    #[arg(long)]
-    cuda: bool,
-}
-
-#[derive(Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
-pub enum EditSet {
-    Mild,
-    Hard,
-}
-
-#[derive(Args)]
-pub struct EditEvalArgs {
-    #[command(flatten)]
-    common: EvalArgs,
-    /// generator (procedural shapes only) or inverse (any shapes).
-    #[arg(long, default_value = "generator")]
-    protocol: String,
-}
 
 pub fn run(c: EvalCommand) -> Result<()> {
     match c {
@@ -121,27 +34,6 @@ pub fn run(c: EvalCommand) -> Result<()> {
             other => bail!("unknown --protocol {other:?}: expected generator or inverse"),
         },
         EvalCommand::Ablate(a) => run_protocol(&a, Protocol::Ablate),
-    }
-}
-
-#[derive(Clone, Copy, PartialEq, Eq)]
-enum Protocol {
-    Reconstruct,
-    Generator,
-    Inverse,
-    Ablate,
-}
-
-impl Protocol {
-    fn title(self) -> &'static str {
-        match self {
-            Protocol::Reconstruct => "Reconstruction (the paper's Table 1 protocol)",
-            Protocol::Generator => "Edits of procedural shapes against their exact edited ground truth",
-            Protocol::Inverse => {
-                "Edits by the inverse protocol (overfit the edited configuration, undo the edit; supplement Table S1)"
-            }
-            Protocol::Ablate => "Ablations on procedural edits (exact edited ground truth)",
-        }
     }
 }
 

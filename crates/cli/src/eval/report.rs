@@ -1,7 +1,10 @@
 //! The report of an evaluation: `scores.json`'s structure and
 //! `report.md`'s tables, beside the paper's own figures.
 
-use super::*;
+use super::args::Protocol;
+use neuform_method::evaluate::{CaseScores, EvalOptions, Regions, VariantScores};
+use neuform_method::overfit::OverfitOptions;
+use serde::Serialize;
 
 #[derive(Serialize)]
 pub(super) struct Report {

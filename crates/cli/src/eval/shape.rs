@@ -1,7 +1,24 @@
 //! One shape of an evaluation: overfitted (or loaded from the cache),
 //! scored on the protocol's cases, pictured.
 
-use super::*;
+use super::args::{EditSet, EvalArgs, Protocol};
+use crate::data::bars;
+use crate::method::overfit_with_progress;
+use anyhow::{bail, Result};
+use neuform_data::prepare::PreparedShape;
+use neuform_geometry::render::write_png;
+use neuform_geometry::TriMesh;
+use neuform_method::compose::Variant;
+use neuform_method::edit::EditCases;
+use neuform_method::evaluate::{
+    edited_target, hard_edits, pick_edit, score_edit, score_reconstruction, score_undo, CaseScores, EvalOptions,
+    GeneratedShape,
+};
+use neuform_method::output;
+use neuform_method::overfit::{OverfitOptions, Overfitted};
+use neuform_method::{BlendMode, Composition, Policy};
+use neuform_model::checkpoint::LoadedModel;
+use std::path::Path;
 
 /// Loads the overfitted file at `path` when it was made with this model,
 /// these options and this part set; otherwise overfits `target` and saves it.

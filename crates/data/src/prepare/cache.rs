@@ -1,7 +1,7 @@
 //! Whether a shape's samples are up to date: a content hash of its files
 //! and the options, stored in the samples file.
 
-use super::{PrepareOptions, FORMAT_VERSION};
+use super::format::{PrepareOptions, FORMAT_VERSION};
 use crate::DataError;
 use neuform_geometry::fnv1a;
 use std::path::{Path, PathBuf};

@@ -3,7 +3,9 @@
 //! shapes.
 
 use super::cache::{source_hash, stored_hash};
-use super::{load, prepare_shape, save, PrepareOptions};
+use super::format::PrepareOptions;
+use super::shape::prepare_shape;
+use super::store::{load, save};
 use crate::partnet::read_shape;
 use crate::DataError;
 use neuform_geometry::write_atomic;

@@ -1,8 +1,8 @@
 //! One shape's samples: its normalisation, oracle, watertight surface,
 //! cuboids, part points and labelled query points.
 
+use super::format::{normalisation, normaliser, PrepareOptions, PreparedShape, Queries, MIN_CUBOID_SIDE};
 use super::oracle::{MeshOracle, Oracle, ProceduralOracle};
-use super::{normalisation, normaliser, PrepareOptions, PreparedShape, Queries, MIN_CUBOID_SIDE};
 use crate::partnet::PartShape;
 use crate::procedural::ProceduralShape;
 use crate::DataError;

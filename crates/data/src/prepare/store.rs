@@ -1,7 +1,7 @@
 //! A prepared shape on disk: `samples.safetensors` (tensors and metadata)
 //! and `surface.ply`.
 
-use super::{PreparedShape, Queries, FORMAT_VERSION};
+use super::format::{PreparedShape, Queries, FORMAT_VERSION};
 use crate::DataError;
 use glam::DVec3;
 use neuform_geometry::cuboid::Cuboid;

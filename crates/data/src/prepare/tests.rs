@@ -2,6 +2,7 @@ use super::*;
 use crate::partnet::read_shape;
 use crate::partnet::tests::write_fixture_chair;
 use crate::synth::synth_shape;
+use glam::DVec3;
 use std::path::{Path, PathBuf};
 
 fn small() -> PrepareOptions {

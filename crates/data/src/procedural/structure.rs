@@ -349,7 +349,7 @@ mod tests {
             reflect(cube4, X)
         }";
         std::fs::write(data.join("chair/101.txt"), chair).unwrap();
-        std::fs::write(data.join("chair/102.txt"), crate::shapeassembly::hand_written::ORIENT).unwrap();
+        std::fs::write(data.join("chair/102.txt"), crate::shapeassembly::tests::hand_written::ORIENT).unwrap();
         std::fs::write(data.join("splits/chair/train.txt"), "101\n102\n103\n").unwrap();
         let picked = crate::synth::pick_structures(&data, "chair", "train", &["102".into()], 5, 0).unwrap();
         let names: Vec<_> = picked.iter().map(|p| p.file_name().unwrap().to_string_lossy().into_owned()).collect();
@@ -369,7 +369,7 @@ mod tests {
         // The hand-written `nested` program places its back's top box above its
         // posts (as the reference executor does): the filled shape falls apart
         // and is refused.
-        std::fs::write(data.join("chair/104.txt"), crate::shapeassembly::hand_written::NESTED).unwrap();
+        std::fs::write(data.join("chair/104.txt"), crate::shapeassembly::tests::hand_written::NESTED).unwrap();
         let e = crate::synth::synth_structure(&data.join("chair/104.txt"), "chair", 0, &out, 64).unwrap_err();
         assert!(e.to_string().contains("falls apart"), "{e}");
         // More parts than the models take (a chair on 17 legs) is refused.

@@ -41,10 +41,7 @@
 mod execute;
 mod parse;
 #[cfg(test)]
-mod tests;
-
-#[cfg(test)]
-pub(crate) use tests::hand_written;
+pub(crate) mod tests;
 
 use glam::DVec3;
 use neuform_geometry::cuboid::Cuboid;

@@ -1,8 +1,9 @@
 //! Scoring a composition by region, and the three protocols:
 //! reconstruction, generator edits (exact truth), the inverse protocol.
 
-use super::measures::COVERAGE_POINTS;
-use super::*;
+use super::measures::{edited_axes, part_coverage, reach, COVERAGE_POINTS, PIECE_MIN_AREA_SHARE};
+use super::report::{CaseScores, EvalOptions, Regions, VariantScores};
+use super::truth::{edited_truth, Truth};
 use crate::compose::{Composition, Variant};
 use crate::edit::{EditFile, EditedParts};
 use crate::error::MethodError;

@@ -14,11 +14,13 @@
 
 pub mod cache;
 mod error;
+mod options;
 pub mod overfitter;
 pub mod payload;
 pub mod requests;
 
 pub use error::EngineError;
+pub use options::EngineOptions;
 use overfitter::Overfitter;
 pub use overfitter::{JobStatus, Jobs};
 pub use payload::{MeshHeader, MeshPayload};
@@ -30,7 +32,7 @@ use neuform_geometry::marching::BatchField;
 use neuform_method::compose::{ComposedPart, Variant};
 use neuform_method::edit::mirror_partner;
 use neuform_method::overfit::{untrained, OverfitTarget};
-use neuform_method::{output, Composition, OverfitOptions, Overfitted, Policy};
+use neuform_method::{output, Composition, Overfitted, Policy};
 use neuform_model::checkpoint::{load_model, LoadedModel};
 use std::collections::HashMap;
 use std::path::{Path, PathBuf};
@@ -56,17 +58,6 @@ pub enum Request {
     Open { shape: String, reply: oneshot::Sender<Result<ShapeInfo, EngineError>> },
     Extract { spec: ExtractSpec, cancel: Cancel, reply: oneshot::Sender<Result<MeshPayload, EngineError>> },
     Save { spec: SaveSpec, reply: oneshot::Sender<Result<Vec<String>, EngineError>> },
-}
-
-/// Settings shared by the engine and the overfitter.
-#[derive(Clone)]
-pub struct EngineOptions {
-    pub model_dir: PathBuf,
-    pub overfit: OverfitOptions,
-    pub max_resolution: usize,
-    pub save_resolution: usize,
-    /// libtorch threads for extraction while nothing is being overfitted.
-    pub threads: usize,
 }
 
 struct OpenShape {

@@ -1,7 +1,7 @@
 //! The background overfitting thread: its own copy of the model, one shape
 //! at a time, its progress in [`Jobs`] for the page and its results on disk.
 
-use super::EngineOptions;
+use super::options::EngineOptions;
 use neuform_data::prepare::PreparedShape;
 use neuform_method::overfit::OverfitTarget;
 use neuform_method::MethodError;

@@ -1,7 +1,7 @@
 //! The mesh answer of an extraction, in the binary form the page reads
 //! (`NFM1`).
 
-use super::PartInfo;
+use super::requests::PartInfo;
 use neuform_geometry::TriMesh;
 use serde::Serialize;
 

@@ -1,0 +1,87 @@
+//! What a prepared shape holds, the options that make it, and the
+//! normalised frame it lives in.
+
+use glam::{DAffine3, DVec3};
+use neuform_geometry::cuboid::Cuboid;
+use neuform_geometry::mesh::TriMesh;
+use serde::{Deserialize, Serialize};
+
+/// Version of the sample format; bump it when the contents change meaning.
+pub const FORMAT_VERSION: u32 = 1;
+
+/// Smallest cuboid side (normalised units): a flat part (a seat modelled as
+/// one sheet) gets this thickness rather than a zero that no local frame
+/// could divide by.
+pub const MIN_CUBOID_SIDE: f64 = 0.01;
+
+#[derive(Clone, Debug, Serialize, Deserialize)]
+pub struct PrepareOptions {
+    pub seed: u64,
+    /// Redo shapes that are up to date.
+    #[serde(skip)]
+    pub force: bool,
+    /// Surface plus volume points per part (half each).
+    pub part_points: usize,
+    pub uniform_points: usize,
+    pub near_points: usize,
+    /// Standard deviation of the near-surface offsets.
+    pub near_sigma: f64,
+    /// Marching-cubes resolution of the watertight surface of mesh shapes.
+    pub surface_resolution: usize,
+}
+
+impl Default for PrepareOptions {
+    fn default() -> Self {
+        Self {
+            seed: 0,
+            force: false,
+            part_points: 5000,
+            uniform_points: 50_000,
+            near_points: 50_000,
+            near_sigma: 0.05,
+            surface_resolution: 128,
+        }
+    }
+}
+
+/// Query points with their ground truth.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct Queries {
+    pub points: Vec<[f32; 3]>,
+    pub sdf: Vec<f32>,
+    pub occupancy: Vec<u8>,
+}
+
+/// Everything training needs of one shape, in the normalised frame.
+#[derive(Clone, Debug, PartialEq)]
+pub struct PreparedShape {
+    pub id: String,
+    pub category: String,
+    /// `procedural` or `partnet`.
+    pub source: String,
+    pub part_names: Vec<String>,
+    /// `x_normalised = scale * (x - center)`.
+    pub center: [f64; 3],
+    pub scale: f64,
+    pub cuboids: Vec<Cuboid>,
+    /// Per part: points as (local position, local SDF gradient).
+    pub part_points: Vec<Vec<[f32; 6]>>,
+    pub uniform: Queries,
+    pub near: Queries,
+    /// The watertight surface, a part label per face (`surface.ply`).
+    pub surface: TriMesh,
+    /// For an edited training configuration ([`crate::edited`]): the id of
+    /// the shape whose part points it keeps.
+    pub edited_from: Option<String>,
+}
+
+/// The normalisation of a shape from its part meshes' bounding box.
+pub fn normalisation(mesh: &TriMesh) -> (DVec3, f64) {
+    let b = mesh.aabb();
+    (b.center(), 2.0 / b.extent().max_element())
+}
+
+/// The normalisation as a map: `x_n = scale * (x - center)`.
+pub fn normaliser(center: DVec3, scale: f64) -> DAffine3 {
+    DAffine3::from_scale(DVec3::splat(scale)) * DAffine3::from_translation(-center)
+}
