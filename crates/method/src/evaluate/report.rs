@@ -48,7 +48,7 @@ pub struct VariantScores {
     /// Mean absolute signed-distance error, x10^2.
     pub sdf_x100: Regions,
     /// Connected pieces of the extracted mesh with at least
-    /// [`PIECE_MIN_AREA_SHARE`] of its area (compare with the case's
+    /// [`PIECE_MIN_AREA_SHARE`](super::PIECE_MIN_AREA_SHARE) of its area (compare with the case's
     /// `truth_pieces`: more means a part came loose or a stub floats).
     #[serde(default)]
     pub pieces: usize,
@@ -57,7 +57,7 @@ pub struct VariantScores {
     #[serde(default)]
     pub reach: Vec<Reach>,
     /// Per part (by index): the fraction of the truth part's surface the
-    /// output covers (see [`part_coverage`]); NaN for a part the truth's
+    /// output covers (see [`part_coverage`](super::part_coverage)); NaN for a part the truth's
     /// surface does not show.
     #[serde(default)]
     pub coverage: Vec<f64>,
