@@ -1,19 +1,13 @@
-//! A composition: a part set made by editing one overfitted shape or by
-//! mixing parts of several (paper, "Shape editing" and "Shape Mixing"), with
-//! everything needed to evaluate NeuForm on it, or either network alone.
-//!
-//! Each part remembers where it came from: an overfitted shape and a part
-//! of it. The generalizable network sees the parts' encoder features `g_i`
-//! with the new cuboids (`p^P = f^m(P)`); the overfitted side sees each
-//! part's frozen latent `p_bar_i` from its own shape, and at each point the
-//! overfitted network of the shape the nearest part came from.
+//! A composition made and evaluated: its parts, the blending field over
+//! them, and the blended networks.
 
+use super::spec::{CompositionSpec, Placement, SwapSpec};
+use super::variant::Variant;
 use crate::blending_field::{BlendingField, Policy};
-pub use crate::edit::PartSource;
-use crate::edit::{resolve, scale_about, Edit, EditFile, EditedParts, PartRef};
+use crate::edit::{resolve, scale_about, EditFile, EditedParts, PartSource};
 use crate::error::MethodError;
 use crate::overfit::Overfitted;
-pub use crate::part::ComposedPart;
+use crate::part::ComposedPart;
 use glam::DVec3;
 use neuform_geometry::marching::BatchField;
 use neuform_geometry::mesh::Aabb;
@@ -21,159 +15,7 @@ use neuform_geometry::Cuboid;
 use neuform_model::blend::{BlendMode, Blended, BlendedParts};
 use neuform_model::checkpoint::LoadedModel;
 use neuform_model::profile;
-use serde::{Deserialize, Serialize};
 use tch::{Kind, Tensor};
-
-/// Which representation to evaluate.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum Variant {
-    /// NeuForm: blended by the blending field, in the given mode.
-    NeuForm(BlendMode),
-    /// The generalizable network alone (lambda = 1 everywhere).
-    Generalizable,
-    /// The overfitted network(s) alone (lambda = 0 everywhere).
-    Overfitted,
-}
-
-impl Variant {
-    /// Every variant: the three representations and NeuForm's other
-    /// blending modes (the ablations).
-    pub const ALL: [Variant; 6] = [
-        Variant::NeuForm(BlendMode::Parameters),
-        Variant::Generalizable,
-        Variant::Overfitted,
-        Variant::NeuForm(BlendMode::QueryOnly),
-        Variant::NeuForm(BlendMode::OccupancyOnly),
-        Variant::NeuForm(BlendMode::Occupancy),
-    ];
-
-    /// Its name on the command line, in the Studio's requests and in reports.
-    pub fn name(self) -> &'static str {
-        match self {
-            Variant::NeuForm(BlendMode::Parameters) => "neuform",
-            Variant::NeuForm(BlendMode::QueryOnly) => "neuform-query-only",
-            Variant::NeuForm(BlendMode::OccupancyOnly) => "neuform-occupancy-only",
-            Variant::NeuForm(BlendMode::Occupancy) => "neuform-occupancy-blend",
-            Variant::Generalizable => "generalizable",
-            Variant::Overfitted => "overfitted",
-        }
-    }
-}
-
-/// By hand: clap derives `ValueEnum` only for variants without data.
-impl clap::ValueEnum for Variant {
-    fn value_variants<'a>() -> &'a [Self] {
-        &Self::ALL
-    }
-
-    fn to_possible_value(&self) -> Option<clap::builder::PossibleValue> {
-        Some(clap::builder::PossibleValue::new(self.name()))
-    }
-}
-
-impl std::str::FromStr for Variant {
-    type Err = String;
-
-    /// By [`clap::ValueEnum`]'s names, so the Studio's requests and the
-    /// command line read the same words.
-    fn from_str(s: &str) -> Result<Self, Self::Err> {
-        <Self as clap::ValueEnum>::from_str(s, false).map_err(|_| {
-            let names: Vec<&str> = Self::ALL.iter().map(|v| v.name()).collect();
-            format!("unknown variant {s:?}: expected one of {}", names.join(", "))
-        })
-    }
-}
-
-/// How a donor's parts are put in place of the recipient's.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize, Default, clap::ValueEnum)]
-#[serde(rename_all = "lowercase")]
-pub enum Placement {
-    /// Moved and scaled so that their bounding box is that of the parts they replace.
-    #[default]
-    Fit,
-    /// Where they were in the donor shape.
-    Donor,
-}
-
-/// A composition as a user writes it: a recipient, parts swapped in from
-/// donors (paper, "Shape Mixing"), then edits of the result (Eq. 5's
-/// cuboid transformations; part indices are the mixed shape's: the
-/// recipient's kept parts in order, then each swap's parts). `S` names a
-/// shape: an overfitted file for `neuform mix`, a shape folder for the
-/// Studio, the loaded [`Overfitted`] for [`Composition::from_spec`]. The
-/// TOML form is a mix recipe: `recipient = ...`, `[[swap]]` and `[[edit]]`
-/// tables.
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct CompositionSpec<S> {
-    pub recipient: S,
-    #[serde(default, rename = "swap", skip_serializing_if = "Vec::is_empty")]
-    pub swaps: Vec<SwapSpec<S>>,
-    #[serde(default, rename = "edit", skip_serializing_if = "Vec::is_empty")]
-    pub edits: Vec<Edit>,
-}
-
-/// One part swap of a mix: the donor's `parts` take the place of the
-/// recipient's `replace`.
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct SwapSpec<S> {
-    pub donor: S,
-    /// The donor's parts (indices or names).
-    pub parts: Vec<PartRef>,
-    /// The recipient's parts they replace.
-    pub replace: Vec<PartRef>,
-    #[serde(default)]
-    pub placement: Placement,
-}
-
-impl<S> CompositionSpec<S> {
-    /// The recipient alone, unedited.
-    pub fn of(recipient: S) -> Self {
-        Self { recipient, swaps: Vec::new(), edits: Vec::new() }
-    }
-
-    /// The recipient, then each swap's donor ([`PartSource::shape`] indexes this).
-    pub fn shapes(&self) -> impl Iterator<Item = &S> {
-        std::iter::once(&self.recipient).chain(self.swaps.iter().map(|s| &s.donor))
-    }
-
-    /// The same composition with its shapes named another way (e.g. loaded).
-    pub fn try_map<'s, T, E>(&'s self, mut f: impl FnMut(&'s S) -> Result<T, E>) -> Result<CompositionSpec<T>, E> {
-        Ok(CompositionSpec {
-            recipient: f(&self.recipient)?,
-            swaps: self
-                .swaps
-                .iter()
-                .map(|s| {
-                    Ok(SwapSpec {
-                        donor: f(&s.donor)?,
-                        parts: s.parts.clone(),
-                        replace: s.replace.clone(),
-                        placement: s.placement,
-                    })
-                })
-                .collect::<Result<_, E>>()?,
-            edits: self.edits.clone(),
-        })
-    }
-
-    /// The same composition with its shapes named another way.
-    pub fn map<'s, T>(&'s self, mut f: impl FnMut(&'s S) -> T) -> CompositionSpec<T> {
-        match self.try_map(|s| Ok::<_, std::convert::Infallible>(f(s))) {
-            Ok(spec) => spec,
-            Err(never) => match never {},
-        }
-    }
-
-    pub fn as_ref(&self) -> CompositionSpec<&S> {
-        self.map(|s| s)
-    }
-
-    pub fn edit_file(&self) -> EditFile {
-        EditFile { edits: self.edits.clone() }
-    }
-}
 
 pub struct Composition<'a> {
     pub generalizable: &'a LoadedModel,
@@ -203,7 +45,7 @@ pub fn parts_of(overfit: &Overfitted) -> Vec<ComposedPart> {
 }
 
 /// Half the side of the origin-centred cube that holds `c` with a margin.
-fn reach(c: &Cuboid) -> f64 {
+pub(super) fn reach(c: &Cuboid) -> f64 {
     let corners = c.corners();
     // `f64::max` would pass over a NaN.
     if corners.iter().any(|p| !p.is_finite()) {
@@ -546,79 +388,5 @@ impl BatchField for CompositionField<'_> {
                 *oi = -v;
             }
         }
-    }
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn variants_are_read_by_their_names() {
-        for v in Variant::ALL {
-            assert_eq!(v.name().parse::<Variant>(), Ok(v));
-        }
-        let names: std::collections::HashSet<&str> = Variant::ALL.iter().map(|v| v.name()).collect();
-        assert_eq!(names.len(), Variant::ALL.len(), "one name per variant");
-        let e = "sideways".parse::<Variant>().unwrap_err();
-        assert!(e.contains("sideways") && e.contains("generalizable"), "{e}");
-    }
-
-    const RECIPE: &str = r#"recipient = "a.safetensors"
-
-[[swap]]
-donor = "b.safetensors"
-parts = ["chair_back"]
-replace = ["chair_back"]
-
-[[swap]]
-donor = "c.safetensors"
-parts = [0, 1]
-replace = ["leg"]
-placement = "donor"
-
-[[edit]]
-parts = [{ shape = 2, part = 1 }]
-scale = [1.0, 1.2, 1.0]
-"#;
-
-    #[test]
-    fn a_mix_recipe_is_a_composition_spec_and_writes_back_the_same() {
-        let spec: CompositionSpec<String> = toml::from_str(RECIPE).unwrap();
-        assert_eq!(spec.shapes().collect::<Vec<_>>(), ["a.safetensors", "b.safetensors", "c.safetensors"]);
-        assert_eq!(spec.swaps[0].placement, Placement::Fit);
-        assert_eq!(spec.swaps[1].placement, Placement::Donor);
-        assert_eq!(spec.edits[0].parts, [PartRef::Source(PartSource { shape: 2, part: 1 })]);
-        let again: CompositionSpec<String> = toml::from_str(&toml::to_string_pretty(&spec).unwrap()).unwrap();
-        assert_eq!(again, spec);
-        // Shapes renamed keep everything else; a failing rename stops at the first error.
-        let lengths = spec.map(|s| s.len());
-        assert_eq!(lengths.recipient, 13);
-        assert_eq!(lengths.swaps[1].parts, spec.swaps[1].parts);
-        assert_eq!(lengths.edits, spec.edits);
-        let failed = spec.try_map(|s| if s.starts_with('b') { Err(s.clone()) } else { Ok(()) });
-        assert_eq!(failed.unwrap_err(), "b.safetensors");
-        // An edit-only spec writes no empty swap list; unknown keys are refused.
-        let alone = toml::to_string_pretty(&CompositionSpec::of("a.safetensors".to_string())).unwrap();
-        assert_eq!(alone.trim(), r#"recipient = "a.safetensors""#);
-        let e = toml::from_str::<CompositionSpec<String>>("recipient = \"a\"\nswaps = []\n").unwrap_err();
-        assert!(e.to_string().contains("swaps"), "{e}");
-    }
-
-    #[test]
-    fn a_part_without_origin_counts_as_changed() {
-        let c = Cuboid::axis_aligned(DVec3::ZERO, DVec3::ONE);
-        let kept = ComposedPart::kept(3, c, "leg".into());
-        assert_eq!((kept.source(), kept.origin(), kept.changed()), (PartSource { shape: 0, part: 3 }, Some(3), false));
-        let foreign = ComposedPart::new(PartSource { shape: 1, part: 0 }, c, "leg".into(), None, false);
-        assert!(foreign.changed());
-    }
-
-    #[test]
-    fn reach_is_the_farthest_corner_with_a_margin_and_infinite_for_nan() {
-        let c = Cuboid::axis_aligned(DVec3::new(0.5, 0.0, 0.0), DVec3::new(0.2, 0.4, 0.2));
-        assert!((reach(&c) - (0.6 + 0.05)).abs() < 1e-12);
-        let nan = Cuboid { center: DVec3::new(f64::NAN, 0.0, 0.0), ..c };
-        assert_eq!(reach(&nan), f64::INFINITY);
     }
 }
