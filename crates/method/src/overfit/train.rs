@@ -1,19 +1,7 @@
-//! The overfitted representation (paper, "Overfitted Shape Representation"):
-//! a copy of the generalizable network whose part query network `f^x` and
-//! occupancy network `f^o` are fine-tuned on one shape, with the part
-//! latents frozen to the generalizable network's values for that shape's
-//! part set (Eq. 5), and the aggregation weights annealed from the kernel
-//! weights to one-hot nearest-cuboid weights over training. Joint regions
-//! get no ground truth (the paper's reconstruction protocol): points whose
-//! unedited blending factor is at least 0.5 are left out.
-//!
-//! The result is one small safetensors file: the fine-tuned `query.*` and
-//! `occupancy.*` tensors, the frozen part set (cuboids, names, encoder
-//! features `g_i` and latents `p_bar_i`), and a record that names the
-//! generalizable model by the content hash of its weights. It is
-//! self-contained: editing needs it and the generalizable model, not the
-//! shape's data.
+//! Overfitting: copies of f^x and f^o fine-tuned on one shape's
+//! non-joint points, weights annealed from kernel to nearest-part.
 
+use super::network::{copy_of, OverfitOptions, OverfitRecord, Overfitted, FORMAT_VERSION};
 use crate::blending_field::{BlendingField, Policy};
 use crate::error::MethodError;
 use neuform_data::prepare::PreparedShape;
@@ -24,78 +12,7 @@ use neuform_model::dataset::{iou, TrainShape};
 use neuform_model::network::{nearest_weights, triweight, NearestWeights, NeuFormNet};
 use rand::{RngExt, SeedableRng};
 use rand_chacha::ChaCha8Rng;
-use serde::{Deserialize, Serialize};
-use std::collections::HashMap;
-use std::path::Path;
-use tch::{nn, Kind, Tensor};
-
-pub const FORMAT_VERSION: u32 = 2;
-
-/// How to overfit; every value is recorded in the result.
-#[derive(Clone, Debug, Serialize, Deserialize, PartialEq)]
-#[serde(default, deny_unknown_fields)]
-pub struct OverfitOptions {
-    pub steps: usize,
-    pub learning_rate: f64,
-    /// The learning rate falls exponentially to this fraction of itself by the last step.
-    pub final_learning_rate_fraction: f64,
-    pub query_points: usize,
-    pub uniform_fraction: f64,
-    /// Training points whose unedited blending factor (policy `all`) is at
-    /// least this are joint regions, and are left out.
-    pub joint_threshold: f64,
-    /// The nearest-part weights trained towards (and used when blending).
-    pub nearest_weights: NearestWeights,
-    pub seed: u64,
-}
-
-impl Default for OverfitOptions {
-    fn default() -> Self {
-        Self {
-            steps: 400,
-            learning_rate: 5e-4,
-            final_learning_rate_fraction: 0.1,
-            query_points: 4096,
-            uniform_fraction: 0.125,
-            joint_threshold: 0.5,
-            nearest_weights: NearestWeights::Kernel,
-            seed: 0,
-        }
-    }
-}
-
-/// What an overfitted file says about itself.
-#[derive(Clone, Debug, Serialize, Deserialize, PartialEq)]
-pub struct OverfitRecord {
-    pub format_version: u32,
-    /// [`neuform_model::checkpoint::content_hash`] of the generalizable model.
-    pub model_hash: String,
-    pub shape_id: String,
-    pub category: String,
-    pub part_names: Vec<String>,
-    /// The frozen part set's cuboid codes (centre, size, 6-d rotation).
-    pub frozen_cuboids: Vec<[f64; 12]>,
-    pub options: OverfitOptions,
-    pub seconds: f64,
-    /// Mean loss over the last tenth of the steps.
-    pub final_loss: f64,
-    /// IoU on the training points (non-joint), before and after.
-    pub iou_before: f64,
-    pub iou_after: f64,
-    pub training_points: usize,
-    pub joint_points_left_out: usize,
-}
-
-/// An overfitted network with its frozen part set.
-pub struct Overfitted {
-    pub vs: nn::VarStore,
-    pub net: NeuFormNet,
-    /// Encoder features `g_i` of the frozen parts (n, d).
-    pub features: Tensor,
-    /// Frozen latents `p_bar_i` (n, d).
-    pub latents: Tensor,
-    pub record: OverfitRecord,
-}
+use tch::{Kind, Tensor};
 
 /// A part set with ground truth to overfit to: the frozen cuboids, the
 /// parts' encoder points, and occupancy-labelled query points (uniform and
@@ -118,14 +35,6 @@ impl<'a> OverfitTarget<'a> {
             shape: TrainShape::new(p, device),
         }
     }
-}
-
-/// A fresh copy of `generalizable` (weights copied) on its device.
-fn copy_of(generalizable: &LoadedModel) -> Result<(nn::VarStore, NeuFormNet), MethodError> {
-    let mut vs = nn::VarStore::new(generalizable.vs.device());
-    let net = NeuFormNet::new(&vs.root(), &generalizable.config.model);
-    vs.copy(&generalizable.vs).map_err(|e| MethodError::Overfit(format!("cannot copy the model: {e}")))?;
-    Ok((vs, net))
 }
 
 /// Keeps the points (and labels) outside joint regions.
@@ -299,172 +208,6 @@ pub fn overfit(
     record.training_points = all_points.size()[0] as usize;
     record.joint_points_left_out = du + dn;
     Ok(Overfitted { vs, net, features, latents, record })
-}
-
-fn tensor_bytes(t: &Tensor) -> (Vec<usize>, Vec<u8>) {
-    let t = t.to(tch::Device::Cpu).to_kind(Kind::Float).contiguous();
-    let values: Vec<f32> = Vec::try_from(t.flatten(0, -1)).expect("a float tensor");
-    (t.size().iter().map(|&d| d as usize).collect(), values.iter().flat_map(|v| v.to_le_bytes()).collect())
-}
-
-impl Overfitted {
-    /// The frozen part set's cuboids.
-    pub fn cuboids(&self) -> Vec<Cuboid> {
-        self.record.frozen_cuboids.iter().map(|c| Cuboid::from_code(*c)).collect()
-    }
-
-    /// Writes the file atomically.
-    pub fn save(&self, path: &Path) -> Result<(), MethodError> {
-        // Per tensor: its name, shape and little-endian f32 bytes.
-        type Named = Vec<(String, (Vec<usize>, Vec<u8>))>;
-        let mut named: Named = self
-            .vs
-            .variables()
-            .into_iter()
-            .filter(|(n, _)| n.starts_with("query.") || n.starts_with("occupancy."))
-            .map(|(n, t)| (n, tensor_bytes(&t)))
-            .collect();
-        named.push(("frozen.features".into(), tensor_bytes(&self.features)));
-        named.push(("frozen.latents".into(), tensor_bytes(&self.latents)));
-        named.sort_by(|a, b| a.0.cmp(&b.0));
-        let views: Vec<(String, safetensors::tensor::TensorView)> = named
-            .iter()
-            .map(|(n, (shape, data))| {
-                (
-                    n.clone(),
-                    safetensors::tensor::TensorView::new(safetensors::Dtype::F32, shape.clone(), data)
-                        .expect("shape matches data"),
-                )
-            })
-            .collect();
-        let meta: HashMap<String, String> =
-            [("neuform_overfit".to_string(), serde_json::to_string(&self.record).unwrap())].into();
-        let bytes = safetensors::serialize(views, Some(meta)).map_err(|e| MethodError::file(path, e))?;
-        Ok(neuform_geometry::write_atomic(path, &bytes)?)
-    }
-
-    /// Reads a file made from `generalizable`; refuses one made from another
-    /// model, a corrupt one, or one of another format.
-    pub fn load(path: &Path, generalizable: &LoadedModel) -> Result<Self, MethodError> {
-        let bad = |m: String| MethodError::file(path, m);
-        let bytes = std::fs::read(path).map_err(|e| bad(e.to_string()))?;
-        let st =
-            safetensors::SafeTensors::deserialize(&bytes).map_err(|e| bad(format!("not an overfitted file: {e}")))?;
-        let (_, header) = safetensors::SafeTensors::read_metadata(&bytes).map_err(|e| bad(e.to_string()))?;
-        let text = header
-            .metadata()
-            .as_ref()
-            .and_then(|m| m.get("neuform_overfit"))
-            .ok_or_else(|| bad("not an overfitted file (no neuform_overfit record)".into()))?;
-        let record: OverfitRecord = serde_json::from_str(text).map_err(|e| bad(format!("unreadable record: {e}")))?;
-        if record.format_version != FORMAT_VERSION {
-            return Err(bad(format!(
-                "format version {}, this build reads {FORMAT_VERSION}: overfit again",
-                record.format_version
-            )));
-        }
-        if record.model_hash != generalizable.hash {
-            return Err(MethodError::Mismatch(format!(
-                "{}: made from another generalizable model (its hash {}, the model at {} has {}): overfit the shape \
-                 again with this model",
-                path.display(),
-                record.model_hash,
-                generalizable.dir.display(),
-                generalizable.hash
-            )));
-        }
-        let (vs, net) = copy_of(generalizable)?;
-        let read = |name: &str| -> Result<Tensor, MethodError> {
-            let t = st.tensor(name).map_err(|e| bad(format!("{name}: {e}")))?;
-            if t.dtype() != safetensors::Dtype::F32 {
-                return Err(bad(format!("{name} is {:?}, not F32", t.dtype())));
-            }
-            let values: Vec<f32> =
-                t.data().chunks_exact(4).map(|c| f32::from_le_bytes([c[0], c[1], c[2], c[3]])).collect();
-            if let Some(k) = values.iter().position(|v| !v.is_finite()) {
-                // A diverged or damaged file would give an empty or garbage mesh, silently.
-                return Err(bad(format!("{name} holds a non-finite value ({} at index {k})", values[k])));
-            }
-            let shape: Vec<i64> = t.shape().iter().map(|&d| d as i64).collect();
-            Ok(Tensor::from_slice(&values).view(shape.as_slice()).to(generalizable.vs.device()))
-        };
-        let mut vars = vs.variables();
-        let mut expected = 0;
-        tch::no_grad(|| -> Result<(), MethodError> {
-            for (name, v) in vars.iter_mut().filter(|(n, _)| n.starts_with("query.") || n.starts_with("occupancy.")) {
-                let t = read(name)?;
-                if t.size() != v.size() {
-                    return Err(bad(format!("{name} has shape {:?}, the model wants {:?}", t.size(), v.size())));
-                }
-                v.copy_(&t);
-                expected += 1;
-            }
-            Ok(())
-        })?;
-        if st.len() != expected + 2 {
-            return Err(bad(format!(
-                "{} tensors where {} were expected: a file from another model?",
-                st.len(),
-                expected + 2
-            )));
-        }
-        let n = record.frozen_cuboids.len() as i64;
-        let d = generalizable.config.model.width;
-        let features = read("frozen.features")?;
-        let latents = read("frozen.latents")?;
-        if features.size() != [n, d] || latents.size() != [n, d] || record.part_names.len() as i64 != n {
-            return Err(bad(format!(
-                "the frozen part set is inconsistent ({n} cuboids, features {:?}, latents {:?})",
-                features.size(),
-                latents.size()
-            )));
-        }
-        Ok(Self { vs, net, features, latents, record })
-    }
-
-    /// A cached overfitted file, when it was made with this model and these
-    /// options from this part set (`None` otherwise: overfit again).
-    pub fn load_matching(
-        path: &Path,
-        generalizable: &LoadedModel,
-        prepared: &PreparedShape,
-        options: &OverfitOptions,
-    ) -> Option<Self> {
-        let o = Self::load(path, generalizable).ok()?;
-        (o.record.options == *options && o.check_shape(&prepared.id, &prepared.cuboids).is_ok()).then_some(o)
-    }
-
-    /// Refuses to blend with a shape other than the one overfitted: the
-    /// part count and every cuboid must match.
-    pub fn check_shape(&self, id: &str, cuboids: &[Cuboid]) -> Result<(), MethodError> {
-        let mine = self.cuboids();
-        let same = mine.len() == cuboids.len()
-            && mine.iter().zip(cuboids).all(|(a, b)| a.code().iter().zip(b.code()).all(|(x, y)| (x - y).abs() < 1e-5));
-        if same {
-            Ok(())
-        } else {
-            Err(MethodError::Mismatch(format!(
-                "the overfitted file was made from shape {} ({} parts), not from {id} ({} parts, or other cuboids)",
-                self.record.shape_id,
-                mine.len(),
-                cuboids.len()
-            )))
-        }
-    }
-}
-
-/// Reads only the record of an overfitted file (to find its model before loading it).
-pub fn read_record(path: &Path) -> Result<OverfitRecord, MethodError> {
-    let bad = |m: String| MethodError::file(path, m);
-    let bytes = std::fs::read(path).map_err(|e| bad(e.to_string()))?;
-    let (_, header) =
-        safetensors::SafeTensors::read_metadata(&bytes).map_err(|e| bad(format!("not an overfitted file: {e}")))?;
-    let text = header
-        .metadata()
-        .as_ref()
-        .and_then(|m| m.get("neuform_overfit"))
-        .ok_or_else(|| bad("not an overfitted file (no neuform_overfit record)".into()))?;
-    serde_json::from_str(text).map_err(|e| bad(format!("unreadable record: {e}")))
 }
 
 #[cfg(test)]

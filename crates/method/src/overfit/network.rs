@@ -1,0 +1,91 @@
+//! The overfitted network and its record: what an overfitted file holds.
+
+use crate::error::MethodError;
+use neuform_geometry::Cuboid;
+use neuform_model::checkpoint::LoadedModel;
+use neuform_model::network::{NearestWeights, NeuFormNet};
+use serde::{Deserialize, Serialize};
+use tch::{nn, Tensor};
+
+pub const FORMAT_VERSION: u32 = 2;
+
+/// How to overfit; every value is recorded in the result.
+#[derive(Clone, Debug, Serialize, Deserialize, PartialEq)]
+#[serde(default, deny_unknown_fields)]
+pub struct OverfitOptions {
+    pub steps: usize,
+    pub learning_rate: f64,
+    /// The learning rate falls exponentially to this fraction of itself by the last step.
+    pub final_learning_rate_fraction: f64,
+    pub query_points: usize,
+    pub uniform_fraction: f64,
+    /// Training points whose unedited blending factor (policy `all`) is at
+    /// least this are joint regions, and are left out.
+    pub joint_threshold: f64,
+    /// The nearest-part weights trained towards (and used when blending).
+    pub nearest_weights: NearestWeights,
+    pub seed: u64,
+}
+
+impl Default for OverfitOptions {
+    fn default() -> Self {
+        Self {
+            steps: 400,
+            learning_rate: 5e-4,
+            final_learning_rate_fraction: 0.1,
+            query_points: 4096,
+            uniform_fraction: 0.125,
+            joint_threshold: 0.5,
+            nearest_weights: NearestWeights::Kernel,
+            seed: 0,
+        }
+    }
+}
+
+/// What an overfitted file says about itself.
+#[derive(Clone, Debug, Serialize, Deserialize, PartialEq)]
+pub struct OverfitRecord {
+    pub format_version: u32,
+    /// [`neuform_model::checkpoint::content_hash`] of the generalizable model.
+    pub model_hash: String,
+    pub shape_id: String,
+    pub category: String,
+    pub part_names: Vec<String>,
+    /// The frozen part set's cuboid codes (centre, size, 6-d rotation).
+    pub frozen_cuboids: Vec<[f64; 12]>,
+    pub options: OverfitOptions,
+    pub seconds: f64,
+    /// Mean loss over the last tenth of the steps.
+    pub final_loss: f64,
+    /// IoU on the training points (non-joint), before and after.
+    pub iou_before: f64,
+    pub iou_after: f64,
+    pub training_points: usize,
+    pub joint_points_left_out: usize,
+}
+
+/// An overfitted network with its frozen part set.
+pub struct Overfitted {
+    pub vs: nn::VarStore,
+    pub net: NeuFormNet,
+    /// Encoder features `g_i` of the frozen parts (n, d).
+    pub features: Tensor,
+    /// Frozen latents `p_bar_i` (n, d).
+    pub latents: Tensor,
+    pub record: OverfitRecord,
+}
+
+impl Overfitted {
+    /// The frozen part set's cuboids.
+    pub fn cuboids(&self) -> Vec<Cuboid> {
+        self.record.frozen_cuboids.iter().map(|c| Cuboid::from_code(*c)).collect()
+    }
+}
+
+/// A fresh copy of `generalizable` (weights copied) on its device.
+pub(super) fn copy_of(generalizable: &LoadedModel) -> Result<(nn::VarStore, NeuFormNet), MethodError> {
+    let mut vs = nn::VarStore::new(generalizable.vs.device());
+    let net = NeuFormNet::new(&vs.root(), &generalizable.config.model);
+    vs.copy(&generalizable.vs).map_err(|e| MethodError::Overfit(format!("cannot copy the model: {e}")))?;
+    Ok((vs, net))
+}
