@@ -316,7 +316,7 @@ impl BlendCase {
     }
 
     fn edited(&self) -> Result<neuform_method::compose::Composition<'_>> {
-        let edits: neuform_method::EditFile = toml::from_str(crate::method::DEMO_EDIT)?;
+        let edits: neuform_method::EditFile = toml::from_str(crate::demo::DEMO_EDIT)?;
         let (c, _) = neuform_method::compose::Composition::edit(
             &self.generalizable,
             &self.overfitted,

@@ -3,6 +3,7 @@
 
 mod bench;
 mod data;
+mod demo;
 mod eval;
 mod method;
 mod model;
@@ -54,7 +55,7 @@ enum Command {
     /// Put parts of other overfitted shapes in place of a shape's parts, blended as NeuForm does.
     Mix(method::MixArgs),
     /// The whole story on two procedural chairs with the shipped model: overfit, edit, swap a part; meshes, pictures and a report.
-    Demo(method::DemoArgs),
+    Demo(demo::DemoArgs),
     /// Measure quality: edits scored against exact ground truth.
     #[command(subcommand)]
     Eval(eval::EvalCommand),
@@ -81,7 +82,7 @@ fn main() {
         Command::Overfit(a) => method::run_overfit(a),
         Command::Edit(a) => method::run_edit(a),
         Command::Mix(a) => method::run_mix(a),
-        Command::Demo(a) => method::run_demo(a),
+        Command::Demo(a) => demo::run_demo(a),
         Command::Eval(c) => eval::run(c),
         Command::Studio(a) => studio::run(a),
     };
