@@ -605,6 +605,32 @@ fn eval_commands_run_on_partnet_layout_folders_and_repeat_exactly() {
         assert!(report.contains("paper: NeuForm") && report.contains("| neuform |"), "{report}");
         assert!(tmp.path().join(out).join("chair-000003.png").exists());
     }
+    // Overfitting on the joints too, NeuForm blending by the `changed`
+    // policy: recorded in the report; the regions stay policy `all`'s, so
+    // the generalizable rows equal the default run's.
+    let mut args = vec!["eval".to_string(), "edit".to_string()];
+    args.extend(common("chg"));
+    args.extend(["--policy", "changed", "--joint-threshold", "2"].map(String::from));
+    let (ok, log) = run(args);
+    assert!(ok, "{log}");
+    let read = |out: &str| -> serde_json::Value {
+        serde_json::from_slice(&std::fs::read(tmp.path().join(out).join("scores.json")).unwrap()).unwrap()
+    };
+    let (chg, gen) = (read("chg"), read("gen"));
+    assert_eq!(chg["options"]["policy"], "changed");
+    assert_eq!(chg["overfit"]["joint_threshold"], 2.0);
+    let report = std::fs::read_to_string(tmp.path().join("chg/report.md")).unwrap();
+    assert!(report.contains("lambda >= 2 left out; NeuForm blends with policy `changed`"), "{report}");
+    let generalizable = |v: &serde_json::Value| v["cases"][0]["variants"][0].clone();
+    assert_eq!(generalizable(&chg)["variant"], "generalizable");
+    assert_eq!(generalizable(&chg)["iou"], generalizable(&gen)["iou"], "the same regions");
+    let (ok, log) = run(["eval", "edit"]
+        .map(String::from)
+        .into_iter()
+        .chain(common("bad"))
+        .chain(["--joint-threshold", "0"].map(String::from))
+        .collect());
+    assert!(!ok && log.contains("--joint-threshold 0"), "{log}");
     let report = std::fs::read_to_string(tmp.path().join("abl/report.md")).unwrap();
     for row in [
         "neuform-occupancy-blend",

@@ -2,6 +2,7 @@
 
 use clap::{Args, Subcommand};
 use neuform_method::overfit::OverfitOptions;
+use neuform_method::Policy;
 use std::path::PathBuf;
 
 #[derive(Subcommand)]
@@ -35,6 +36,16 @@ pub struct EvalArgs {
     /// Overfitting steps per shape.
     #[arg(long, default_value_t = OverfitOptions::default().steps)]
     pub(super) steps: usize,
+    /// Overfitting leaves out the points whose unedited blending factor is
+    /// at least this (the joint regions, as the paper does); 1 or more
+    /// trains on every point, joints included.
+    #[arg(long, default_value_t = OverfitOptions::default().joint_threshold)]
+    pub(super) joint_threshold: f64,
+    /// The blending field NeuForm is evaluated with: `all` (every joint
+    /// takes the generalizable network) or `changed` (only the joints of
+    /// changed parts). Regions are split by `all` either way.
+    #[arg(long, value_enum, default_value_t = Policy::All)]
+    pub(super) policy: Policy,
     /// Marching-cubes resolution of the scored meshes.
     #[arg(long, default_value_t = 128)]
     pub(super) resolution: usize,

@@ -56,7 +56,10 @@ fn run_protocol(a: &EvalArgs, protocol: Protocol) -> Result<()> {
     let first = neuform_data::partnet::read_shape(&dirs[0])?;
     let category = first.category.clone();
     let generalizable = model_for(&a.model, &category, a.cuda)?;
-    let overfit_options = OverfitOptions { steps: a.steps, ..Default::default() };
+    if !(a.joint_threshold.is_finite() && a.joint_threshold > 0.0) {
+        bail!("--joint-threshold {}: give a blending factor above 0 (1 or more: every point)", a.joint_threshold);
+    }
+    let overfit_options = OverfitOptions { steps: a.steps, joint_threshold: a.joint_threshold, ..Default::default() };
     if !(a.sample_fraction > 0.0 && a.sample_fraction <= 1.0) {
         bail!("--sample-fraction {} must lie in (0, 1]", a.sample_fraction);
     }
@@ -64,6 +67,7 @@ fn run_protocol(a: &EvalArgs, protocol: Protocol) -> Result<()> {
         resolution: a.resolution,
         truth_resolution: a.truth_resolution,
         seed: a.seed,
+        policy: a.policy,
         ..Default::default()
     }
     .scaled(a.sample_fraction);

@@ -99,8 +99,8 @@ pub(super) fn markdown(r: &Report, protocol: Protocol) -> String {
     let _ = writeln!(s, "# {}: {}s\n", r.protocol, r.category);
     let _ = writeln!(
         s,
-        "Model `{}` (hash {}); {} cases; overfitting {} steps; meshes at {}^3. Joint regions: lambda >= 0.5 (policy `all`); \"all\" = the unweighted mean of the two regions. CD: mean squared nearest-neighbour distance both ways, summed, x10^2, on up to {} / {} surface samples (non-joint / joint). EMD: sum of matched distances over {} points per region. SDF: mean absolute error x10^2 at up to {} / {} points drawn like the training queries, both sides measured as the distance to their surface signed by inside/outside. IoU at the same points. Ablation rows are split into regions by the same (policy `all`) field.\n",
-        r.model, r.model_hash, r.cases.len(), r.overfit.steps, o.resolution, o.chamfer_non_joint, o.chamfer_joint, o.emd_points, o.sdf_non_joint, o.sdf_joint
+        "Model `{}` (hash {}); {} cases; overfitting {} steps, points with unedited lambda >= {} left out; NeuForm blends with policy `{}`; meshes at {}^3. Joint regions: lambda >= 0.5 (policy `all`); \"all\" = the unweighted mean of the two regions. CD: mean squared nearest-neighbour distance both ways, summed, x10^2, on up to {} / {} surface samples (non-joint / joint). EMD: sum of matched distances over {} points per region. SDF: mean absolute error x10^2 at up to {} / {} points drawn like the training queries, both sides measured as the distance to their surface signed by inside/outside. IoU at the same points. Ablation rows are split into regions by the same (policy `all`) field.\n",
+        r.model, r.model_hash, r.cases.len(), r.overfit.steps, r.overfit.joint_threshold, o.policy.name(), o.resolution, o.chamfer_non_joint, o.chamfer_joint, o.emd_points, o.sdf_non_joint, o.sdf_joint
     );
     let _ = writeln!(s, "## Mean over cases\n\n| variant | joint CD | joint EMD | joint SDF | non-joint CD | non-joint EMD | non-joint SDF | all CD | all EMD | all SDF | IoU joint | IoU non-joint |\n|---|---|---|---|---|---|---|---|---|---|---|---|");
     for (v, [iou, cd, emd, sdf]) in &r.mean {

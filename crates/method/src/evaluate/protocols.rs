@@ -159,6 +159,15 @@ fn case(comp: &Composition, truth: &Truth, id: &str, label: &str, variants: Vec<
     }
 }
 
+/// The field that splits a case into joint and non-joint regions: the
+/// composition's own under policy `all`, whatever policy NeuForm blends
+/// with, so that every variant and policy is measured on the same regions.
+fn regions_of(comp: &Composition) -> crate::BlendingField {
+    let mut field = comp.field.clone();
+    field.policy = Policy::All;
+    field
+}
+
 /// Scores the reconstruction of a prepared shape (the paper's Table 1 protocol).
 pub fn score_reconstruction(
     generalizable: &LoadedModel,
@@ -168,10 +177,10 @@ pub fn score_reconstruction(
     options: &EvalOptions,
 ) -> Result<CaseScores, MethodError> {
     overfit.check_shape(&prepared.id, &prepared.cuboids)?;
-    let comp = Composition::unedited(generalizable, overfit, Policy::All)?;
+    let comp = Composition::unedited(generalizable, overfit, options.policy)?;
     let mut rng = case_rng(options, &prepared.id);
     let truth = Truth::prepared(prepared, options.volume_points, &mut rng);
-    let scores = score(&comp, &comp.field, &truth, variants, options, &mut rng)?;
+    let scores = score(&comp, &regions_of(&comp), &truth, variants, options, &mut rng)?;
     Ok(case(&comp, &truth, &prepared.id, "reconstruction", scores))
 }
 
@@ -214,13 +223,13 @@ pub fn score_edit(
             prepared.cuboids.len()
         )));
     }
-    let (comp, edited) = Composition::edit(generalizable, overfit, edit, Policy::All)?;
+    let (comp, edited) = Composition::edit(generalizable, overfit, edit, options.policy)?;
     let mut rng = case_rng(options, &prepared.id);
     let start = std::time::Instant::now();
     let truth =
         Truth::procedural(&shape.edited_truth(&edited.maps), options.truth_resolution, options.volume_points, &mut rng);
     tracing::debug!("{}: truth {:.1} s", prepared.id, start.elapsed().as_secs_f64());
-    let scores = score(&comp, &comp.field, &truth, variants, options, &mut rng)?;
+    let scores = score(&comp, &regions_of(&comp), &truth, variants, options, &mut rng)?;
     Ok(case(&comp, &truth, &prepared.id, label, scores))
 }
 
@@ -285,9 +294,9 @@ pub fn score_undo(
     options: &EvalOptions,
 ) -> Result<CaseScores, MethodError> {
     overfit.check_shape(&original.id, &edited.cuboids)?;
-    let comp = Composition::placed(generalizable, overfit, &original.cuboids, &edited.changed, Policy::All)?;
+    let comp = Composition::placed(generalizable, overfit, &original.cuboids, &edited.changed, options.policy)?;
     let mut rng = case_rng(options, &original.id);
     let truth = Truth::prepared(original, options.volume_points, &mut rng);
-    let scores = score(&comp, &comp.field, &truth, variants, options, &mut rng)?;
+    let scores = score(&comp, &regions_of(&comp), &truth, variants, options, &mut rng)?;
     Ok(case(&comp, &truth, &original.id, label, scores))
 }

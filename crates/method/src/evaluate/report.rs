@@ -2,6 +2,7 @@
 //! were measured with.
 
 use super::measures::{Reach, LOST_PART_COVERAGE};
+use crate::Policy;
 use serde::{Deserialize, Serialize};
 
 /// A figure split by region.
@@ -141,6 +142,14 @@ pub struct EvalOptions {
     /// Points per region and surface for the EMD (paper: 1024).
     pub emd_points: usize,
     pub seed: u64,
+    /// The blending field's policy for NeuForm's composition; the regions
+    /// are split by policy `all` whatever it is, so rows compare alike.
+    #[serde(default = "policy_all")]
+    pub policy: Policy,
+}
+
+fn policy_all() -> Policy {
+    Policy::All
 }
 
 impl EvalOptions {
@@ -173,6 +182,7 @@ impl Default for EvalOptions {
             chamfer_joint: 10_000,
             emd_points: 1024,
             seed: 0,
+            policy: Policy::All,
         }
     }
 }
