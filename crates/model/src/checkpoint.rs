@@ -76,11 +76,13 @@ fn state_files(dir: &Path) -> Result<std::collections::HashMap<String, String>, 
     let spath = dir.join("state.json");
     let mut files = std::collections::HashMap::new();
     if spath.exists() {
-        let bytes = std::fs::read(&spath).map_err(|e| err(&spath, e))?;
-        let value: serde_json::Value = serde_json::from_slice(&bytes).map_err(|e| err(&spath, e))?;
+        let bytes = std::fs::read(&spath).map_err(|e| ModelError::file(&spath, e))?;
+        let value: serde_json::Value = serde_json::from_slice(&bytes).map_err(|e| ModelError::file(&spath, e))?;
         if let Some(map) = value.get("files").and_then(|f| f.as_object()) {
             for (name, hash) in map {
-                let hash = hash.as_str().ok_or_else(|| err(&spath, format!("the hash of {name} is not a string")))?;
+                let hash = hash
+                    .as_str()
+                    .ok_or_else(|| ModelError::file(&spath, format!("the hash of {name} is not a string")))?;
                 files.insert(name.clone(), hash.to_string());
             }
         }
@@ -106,26 +108,22 @@ fn checked_file(
             return Ok(candidate);
         }
     }
-    Err(err(
+    Err(ModelError::file(
         &path,
         "is not the file state.json names, nor is the previous save's copy: the checkpoint is mixed from two saves \
          and cannot be resumed or loaded",
     ))
 }
 
-fn err(path: &Path, e: impl std::fmt::Display) -> ModelError {
-    ModelError::file(path, e)
-}
-
 /// Writes `tensors` as safetensors at `path`, atomically.
 fn write_tensors(path: &Path, tensors: &[(String, Tensor)]) -> Result<(), ModelError> {
     let tmp = path.with_extension("tmp.safetensors");
-    Tensor::write_safetensors(tensors, &tmp).map_err(|e| err(path, e))?;
-    std::fs::rename(&tmp, path).map_err(|e| err(path, e))
+    Tensor::write_safetensors(tensors, &tmp).map_err(|e| ModelError::file(path, e))?;
+    std::fs::rename(&tmp, path).map_err(|e| ModelError::file(path, e))
 }
 
 pub fn save(dir: &Path, config: &Config, vs: &nn::VarStore, adam: &Adam, state: &TrainState) -> Result<(), ModelError> {
-    std::fs::create_dir_all(dir).map_err(|e| err(dir, e))?;
+    std::fs::create_dir_all(dir).map_err(|e| ModelError::file(dir, e))?;
     let mut moments: Vec<(String, Tensor)> = Vec::new();
     for (i, n) in adam.names.iter().enumerate() {
         moments.push((format!("m.{n}"), adam.m[i].shallow_clone()));
@@ -138,7 +136,7 @@ pub fn save(dir: &Path, config: &Config, vs: &nn::VarStore, adam: &Adam, state: 
     ];
     let mut files = serde_json::Map::new();
     for (tmp, target) in &staged {
-        let bytes = std::fs::read(tmp).map_err(|e| err(tmp, e))?;
+        let bytes = std::fs::read(tmp).map_err(|e| ModelError::file(tmp, e))?;
         let name = target.file_name().unwrap_or_default().to_string_lossy().into_owned();
         files.insert(name, file_hash(&bytes).into());
     }
@@ -157,11 +155,11 @@ pub fn save(dir: &Path, config: &Config, vs: &nn::VarStore, adam: &Adam, state: 
             None => target.exists(),
         };
         if current_is_named {
-            std::fs::rename(target, prev_path(target)).map_err(|e| err(target, e))?;
+            std::fs::rename(target, prev_path(target)).map_err(|e| ModelError::file(target, e))?;
         }
     }
     for (tmp, target) in staged.iter().chain([&state_file]) {
-        std::fs::rename(tmp, target).map_err(|e| err(target, e))?;
+        std::fs::rename(tmp, target).map_err(|e| ModelError::file(target, e))?;
     }
     Ok(())
 }
@@ -174,20 +172,20 @@ fn sorted_variables(vs: &nn::VarStore) -> Vec<(String, Tensor)> {
 
 fn stage_tensors(path: &Path, tensors: &[(String, Tensor)]) -> Result<(PathBuf, PathBuf), ModelError> {
     let tmp = path.with_extension("tmp.safetensors");
-    Tensor::write_safetensors(tensors, &tmp).map_err(|e| err(path, e))?;
+    Tensor::write_safetensors(tensors, &tmp).map_err(|e| ModelError::file(path, e))?;
     Ok((tmp, path.to_path_buf()))
 }
 
 fn stage_bytes(path: &Path, bytes: &[u8]) -> Result<(PathBuf, PathBuf), ModelError> {
     let tmp = path.with_extension("tmp");
-    std::fs::write(&tmp, bytes).map_err(|e| err(path, e))?;
+    std::fs::write(&tmp, bytes).map_err(|e| ModelError::file(path, e))?;
     Ok((tmp, path.to_path_buf()))
 }
 
 /// Writes `model.safetensors` and `config.toml` (a model without training
 /// state, such as the shipped one), atomically each.
 pub fn save_model(dir: &Path, config: &Config, vs: &nn::VarStore) -> Result<(), ModelError> {
-    std::fs::create_dir_all(dir).map_err(|e| err(dir, e))?;
+    std::fs::create_dir_all(dir).map_err(|e| ModelError::file(dir, e))?;
     neuform_geometry::write_atomic(&dir.join("config.toml"), config.to_toml().as_bytes())?;
     write_tensors(&dir.join("model.safetensors"), &sorted_variables(vs))
 }
@@ -197,8 +195,8 @@ impl Checkpoint {
     pub fn open(dir: &Path) -> Result<Self, ModelError> {
         let files = state_files(dir)?;
         let path = checked_file(dir, &files, "config.toml")?;
-        let text = std::fs::read_to_string(&path).map_err(|e| err(&path, e))?;
-        let config = Config::from_toml(&text).map_err(|e| err(&path, e))?;
+        let text = std::fs::read_to_string(&path).map_err(|e| ModelError::file(&path, e))?;
+        let config = Config::from_toml(&text).map_err(|e| ModelError::file(&path, e))?;
         Ok(Self { dir: dir.to_path_buf(), config, files })
     }
 
@@ -215,11 +213,11 @@ impl Checkpoint {
     /// or garbage mesh without a word).
     pub fn load_weights(&self, vs: &mut nn::VarStore) -> Result<(), ModelError> {
         let path = self.file("model.safetensors")?;
-        let tensors =
-            Tensor::read_safetensors(&path).map_err(|e| err(&path, format!("not a readable weights file: {e}")))?;
+        let tensors = Tensor::read_safetensors(&path)
+            .map_err(|e| ModelError::file(&path, format!("not a readable weights file: {e}")))?;
         let mut vars = vs.variables();
         if tensors.len() != vars.len() {
-            return Err(err(
+            return Err(ModelError::file(
                 &path,
                 format!(
                     "{} tensors, but the config's network has {}: a checkpoint from another config?",
@@ -230,17 +228,20 @@ impl Checkpoint {
         }
         tch::no_grad(|| {
             for (name, t) in &tensors {
-                let v = vars
-                    .get_mut(name)
-                    .ok_or_else(|| err(&path, format!("unknown tensor {name}: a checkpoint from another config?")))?;
+                let v = vars.get_mut(name).ok_or_else(|| {
+                    ModelError::file(&path, format!("unknown tensor {name}: a checkpoint from another config?"))
+                })?;
                 if v.size() != t.size() {
-                    return Err(err(
+                    return Err(ModelError::file(
                         &path,
                         format!("{name} has shape {:?}, the config wants {:?}", t.size(), v.size()),
                     ));
                 }
                 if !bool::try_from(t.isfinite().all()).unwrap_or(false) {
-                    return Err(err(&path, format!("{name} holds a NaN or an infinity: the weights are damaged")));
+                    return Err(ModelError::file(
+                        &path,
+                        format!("{name} holds a NaN or an infinity: the weights are damaged"),
+                    ));
                 }
                 v.copy_(t);
             }
@@ -252,18 +253,20 @@ impl Checkpoint {
     pub fn load_training(&self, adam: &mut Adam) -> Result<TrainState, ModelError> {
         let path = self.file("optimizer.safetensors")?;
         let tensors: std::collections::HashMap<String, Tensor> =
-            Tensor::read_safetensors(&path).map_err(|e| err(&path, e))?.into_iter().collect();
+            Tensor::read_safetensors(&path).map_err(|e| ModelError::file(&path, e))?.into_iter().collect();
         for (i, n) in adam.names.iter().enumerate() {
-            let m = tensors.get(&format!("m.{n}")).ok_or_else(|| err(&path, format!("no moment for {n}")))?;
-            let v = tensors.get(&format!("v.{n}")).ok_or_else(|| err(&path, format!("no moment for {n}")))?;
+            let m =
+                tensors.get(&format!("m.{n}")).ok_or_else(|| ModelError::file(&path, format!("no moment for {n}")))?;
+            let v =
+                tensors.get(&format!("v.{n}")).ok_or_else(|| ModelError::file(&path, format!("no moment for {n}")))?;
             adam.m[i] = m.to(adam.m[i].device());
             adam.v[i] = v.to(adam.v[i].device());
         }
         let spath = self.dir.join("state.json");
-        let bytes = std::fs::read(&spath).map_err(|e| err(&spath, e))?;
-        let value: serde_json::Value = serde_json::from_slice(&bytes).map_err(|e| err(&spath, e))?;
-        adam.step = value["adam_step"].as_i64().ok_or_else(|| err(&spath, "no adam_step"))?;
-        serde_json::from_value(value).map_err(|e| err(&spath, e))
+        let bytes = std::fs::read(&spath).map_err(|e| ModelError::file(&spath, e))?;
+        let value: serde_json::Value = serde_json::from_slice(&bytes).map_err(|e| ModelError::file(&spath, e))?;
+        adam.step = value["adam_step"].as_i64().ok_or_else(|| ModelError::file(&spath, "no adam_step"))?;
+        serde_json::from_value(value).map_err(|e| ModelError::file(&spath, e))
     }
 }
 

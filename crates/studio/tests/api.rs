@@ -364,11 +364,8 @@ async fn a_save_writes_what_the_cli_reads_and_refuses_bad_names_and_links_out() 
 #[tokio::test(flavor = "multi_thread", worker_threads = 2)]
 async fn a_newer_request_cancels_a_stale_one_and_a_burst_leaves_the_server_responsive() {
     let _alone = ONE_AT_A_TIME.lock().await;
-    let tmp = tempfile::tempdir().unwrap();
-    let app = app(&options(tmp.path())).unwrap();
-    post(&app, "/api/procedural", json!({ "category": "chair", "seed": 3 })).await;
-    post(&app, "/api/open", json!({ "shape": "chair-000003" })).await;
-    wait_overfitted(&app, "chair-000003").await;
+    let Studio { app, tmp: _tmp, .. } = studio(&[3]).await;
+    opened(&app, "chair-000003").await;
     let on_channel = |resolution: usize, dx: f64| {
         let mut r =
             extract("chair-000003", json!([{ "parts": [0], "translate": [dx, 0.0, 0.0] }]), "neuform", resolution);
@@ -460,8 +457,7 @@ fn designer_obj() -> Vec<u8> {
 #[tokio::test(flavor = "multi_thread", worker_threads = 2)]
 async fn an_uploaded_mesh_imports_as_a_new_shape_and_bad_uploads_get_a_message() {
     let _alone = ONE_AT_A_TIME.lock().await;
-    let tmp = tempfile::tempdir().unwrap();
-    let app = app(&options(tmp.path())).unwrap();
+    let Studio { app, tmp: _tmp, .. } = studio(&[]).await;
     let upload = |file: &str, bytes: Vec<u8>| {
         let app = app.clone();
         let uri = format!("/api/import?file={file}&category=chair");
