@@ -130,6 +130,14 @@ fn read_json<T: serde::de::DeserializeOwned>(path: &Path, shape: &str) -> Result
     serde_json::from_slice(&bytes).map_err(|e| DataError::shape(shape, format!("malformed {}: {e}", path.display())))
 }
 
+/// The fewest parts a shape may have: NeuForm's joints lie between parts.
+pub const MIN_PARTS: usize = 2;
+
+/// Why a shape of `parts` parts (fewer than [`MIN_PARTS`]) is refused.
+pub fn too_few_parts(parts: usize) -> String {
+    format!("{parts} part(s): NeuForm needs at least {MIN_PARTS} parts to have joints")
+}
+
 /// Reads a shape folder in PartNet's layout and selects its parts. Fails,
 /// naming the shape and the file, on a missing or malformed file, a part
 /// whose meshes are empty, or a shape with fewer than two parts.
@@ -173,11 +181,8 @@ pub fn read_shape(dir: &Path) -> Result<PartShape, DataError> {
         }
         parts.push(Part { name: node.name.clone(), node_id: node.id, objs, mesh });
     }
-    if parts.len() < 2 {
-        return Err(DataError::shape(
-            &id,
-            format!("{} part(s): NeuForm needs at least two parts to have joints", parts.len()),
-        ));
+    if parts.len() < MIN_PARTS {
+        return Err(DataError::shape(&id, too_few_parts(parts.len())));
     }
     let proc_path = dir.join("procedural.json");
     let procedural = if proc_path.exists() { Some(read_json(&proc_path, &id)?) } else { None };
@@ -389,7 +394,7 @@ pub(crate) mod tests {
             &[],
         )
         .unwrap();
-        assert!(read_shape(&one).unwrap_err().to_string().contains("at least two parts"));
+        assert!(read_shape(&one).unwrap_err().to_string().contains("at least 2 parts"));
         // Writing over an existing shape is refused and leaves it intact.
         assert!(write_shape(
             &one,

@@ -112,6 +112,9 @@ pub fn synth_structure(
     let height = if category == "table" { rng.random_range(0.65..0.8) } else { rng.random_range(0.8..1.0) };
     let mut shape = from_structure(category, &leaves, &roles, height, rng.random()).map_err(fail)?;
     shape.seed = id.parse().unwrap_or(seed);
+    if shape.parts.len() < crate::partnet::MIN_PARTS {
+        return Err(fail(crate::partnet::too_few_parts(shape.parts.len())));
+    }
     if shape.parts.len() > MAX_STRUCTURE_PARTS {
         return Err(fail(format!("{} parts, more than the models' {MAX_STRUCTURE_PARTS}", shape.parts.len())));
     }

@@ -386,6 +386,17 @@ mod tests {
         std::fs::write(data.join("chair/105.txt"), centipede).unwrap();
         let e = crate::synth::synth_structure(&data.join("chair/105.txt"), "chair", 0, &out, 64).unwrap_err();
         assert!(e.to_string().contains("19 parts, more than the models' 16"), "{e}");
+        // A table that is only its top has no joints: refused here, as
+        // preparing it would be.
+        std::fs::create_dir_all(data.join("table")).unwrap();
+        let slab = "Assembly Program_0 {
+            bbox = Cuboid(1.2, 0.06, 0.8, True)
+            cube0 = Cuboid(1.2, 0.06, 0.8, True)
+            attach(cube0, bbox, 0.5, 0.0, 0.5, 0.5, 0.0, 0.5)
+        }";
+        std::fs::write(data.join("table/106.txt"), slab).unwrap();
+        let e = crate::synth::synth_structure(&data.join("table/106.txt"), "table", 0, &out, 64).unwrap_err();
+        assert!(e.to_string().contains("1 part(s)"), "{e}");
         // A missing program is an error naming it.
         let e = crate::synth::synth_structure(&data.join("chair/103.txt"), "chair", 0, &out, 64).unwrap_err();
         assert!(e.to_string().contains("103.txt"), "{e}");
