@@ -14,6 +14,23 @@ use std::path::Path;
 /// The normalised cube's half side, with a margin: where a shape's meshes are extracted.
 pub const NORMALISED_EXTENT: f64 = 1.05;
 
+/// Half the side of the origin-centred cube that holds `c` with a margin
+/// (infinite for a cuboid with a non-finite corner).
+pub fn cuboid_reach(c: &Cuboid) -> f64 {
+    let corners = c.corners();
+    // `f64::max` would pass over a NaN.
+    if corners.iter().any(|p| !p.is_finite()) {
+        return f64::INFINITY;
+    }
+    corners.iter().map(|p| p.abs().max_element() + 0.05).fold(0.0, f64::max)
+}
+
+/// Half the side of the cube a part set's meshes are extracted in: the
+/// normalised cube, grown to hold every cuboid ([`Composition::extent`]).
+pub fn extraction_extent<'c>(cuboids: impl IntoIterator<Item = &'c Cuboid>) -> f64 {
+    cuboids.into_iter().map(cuboid_reach).fold(NORMALISED_EXTENT, f64::max)
+}
+
 /// How far from the centre an edit may take a part (2.5 times the
 /// normalised cube's half side): the extraction grid grows with the reach
 /// ([`extract`]), and without a bound one request (a move of 1e12, a scale

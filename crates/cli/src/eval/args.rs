@@ -41,6 +41,15 @@ pub struct EvalArgs {
     /// trains on every point, joints included.
     #[arg(long, default_value_t = OverfitOptions::default().joint_threshold)]
     pub(super) joint_threshold: f64,
+    /// The share of each overfitting step's query points drawn from the
+    /// uniform samples (the rest lie near the surface).
+    #[arg(long, default_value_t = OverfitOptions::default().uniform_fraction)]
+    pub(super) uniform_fraction: f64,
+    /// Query points per overfitting step, beyond the prepared samples,
+    /// where the shape is known to be empty (outside the box around it, in
+    /// its parts' cuboids and the extraction cube); 0 is the paper's sampling.
+    #[arg(long, default_value_t = OverfitOptions::default().empty_points)]
+    pub(super) empty_points: usize,
     /// The blending field NeuForm is evaluated with: `all` (every joint
     /// takes the generalizable network) or `changed` (only the joints of
     /// changed parts). Regions are split by `all` either way.

@@ -59,7 +59,16 @@ fn run_protocol(a: &EvalArgs, protocol: Protocol) -> Result<()> {
     if !(a.joint_threshold.is_finite() && a.joint_threshold > 0.0) {
         bail!("--joint-threshold {}: give a blending factor above 0 (1 or more: every point)", a.joint_threshold);
     }
-    let overfit_options = OverfitOptions { steps: a.steps, joint_threshold: a.joint_threshold, ..Default::default() };
+    if !(0.0..=1.0).contains(&a.uniform_fraction) {
+        bail!("--uniform-fraction {} must lie in [0, 1]", a.uniform_fraction);
+    }
+    let overfit_options = OverfitOptions {
+        steps: a.steps,
+        joint_threshold: a.joint_threshold,
+        uniform_fraction: a.uniform_fraction,
+        empty_points: a.empty_points,
+        ..Default::default()
+    };
     if !(a.sample_fraction > 0.0 && a.sample_fraction <= 1.0) {
         bail!("--sample-fraction {} must lie in (0, 1]", a.sample_fraction);
     }

@@ -44,16 +44,6 @@ pub fn parts_of(overfit: &Overfitted) -> Vec<ComposedPart> {
         .collect()
 }
 
-/// Half the side of the origin-centred cube that holds `c` with a margin.
-pub(super) fn reach(c: &Cuboid) -> f64 {
-    let corners = c.corners();
-    // `f64::max` would pass over a NaN.
-    if corners.iter().any(|p| !p.is_finite()) {
-        return f64::INFINITY;
-    }
-    corners.iter().map(|p| p.abs().max_element() + 0.05).fold(0.0, f64::max)
-}
-
 impl<'a> Composition<'a> {
     pub fn new(
         generalizable: &'a LoadedModel,
@@ -86,8 +76,8 @@ impl<'a> Composition<'a> {
                     "part {i} comes from part {part} of shape {shape}, which does not exist"
                 )));
             }
-            let reach = reach(p.cuboid());
-            // A non-finite corner reaches infinitely far (see `reach`).
+            let reach = crate::output::cuboid_reach(p.cuboid());
+            // A non-finite corner reaches infinitely far (see `cuboid_reach`).
             if reach > crate::output::MAX_EXTENT {
                 return Err(MethodError::Composition(format!(
                     "part {i} ({}) would reach {reach:.3} from the centre; edits may take parts at most {:.3} from it \
@@ -330,7 +320,7 @@ impl<'a> Composition<'a> {
     /// normalised cube's 1.05, grown to hold every cuboid with a margin when
     /// an edit takes parts out of it (longer legs would be cut off at its floor).
     pub fn extent(&self) -> f64 {
-        self.parts.iter().map(|p| reach(p.cuboid())).fold(crate::output::NORMALISED_EXTENT, f64::max)
+        crate::output::extraction_extent(self.parts.iter().map(ComposedPart::cuboid))
     }
 
     pub fn lambda(&self, x: DVec3) -> f64 {

@@ -1,6 +1,6 @@
-use super::composition::reach;
 use super::*;
 use crate::edit::PartRef;
+use crate::output::cuboid_reach as reach;
 use glam::DVec3;
 use neuform_geometry::Cuboid;
 

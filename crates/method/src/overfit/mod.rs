@@ -22,5 +22,5 @@ mod network;
 mod train;
 
 pub use file::read_record;
-pub use network::{OverfitOptions, OverfitRecord, Overfitted, FORMAT_VERSION};
-pub use train::{annealed_weights, overfit, untrained, OverfitTarget, MIN_INSIDE_POINTS};
+pub use network::{OverfitOptions, OverfitRecord, Overfitted, EMPTY_SAMPLING_GROWTH, FORMAT_VERSION};
+pub use train::{annealed_weights, overfit, untrained, OverfitTarget, MIN_INSIDE_POINTS, OCCUPIED_MARGIN};

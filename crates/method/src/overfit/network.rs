@@ -19,6 +19,16 @@ pub struct OverfitOptions {
     pub final_learning_rate_fraction: f64,
     pub query_points: usize,
     pub uniform_fraction: f64,
+    /// Query points per step, on top of `query_points`, drawn where the
+    /// shape is known to be empty: in the cube meshes are extracted in
+    /// (grown by [`EMPTY_SAMPLING_GROWTH`]) but outside the box that holds the
+    /// shape's surface. The prepared uniform samples cover only the
+    /// normalised cube, and a part's cuboid may reach out of it (a tilted
+    /// back's does by 0.4); unsupervised there, the overfitted network grew
+    /// a second sheet behind a real armchair's back (`BENCHMARKS.md`).
+    /// Records written before it had none.
+    #[serde(default = "no_empty_points")]
+    pub empty_points: usize,
     /// Training points whose unedited blending factor (policy `all`) is at
     /// least this are joint regions, and are left out.
     pub joint_threshold: f64,
@@ -35,12 +45,22 @@ impl Default for OverfitOptions {
             final_learning_rate_fraction: 0.1,
             query_points: 4096,
             uniform_fraction: 0.125,
+            empty_points: 256,
             joint_threshold: 0.5,
             nearest_weights: NearestWeights::Kernel,
             seed: 0,
         }
     }
 }
+
+fn no_empty_points() -> usize {
+    0
+}
+
+/// How much larger than the extraction cube of the frozen cuboids the
+/// known-empty points are drawn from, so that moderate edits, which grow
+/// the cube, still meet a supervised field.
+pub const EMPTY_SAMPLING_GROWTH: f64 = 1.25;
 
 /// What an overfitted file says about itself.
 #[derive(Clone, Debug, Serialize, Deserialize, PartialEq)]
@@ -88,4 +108,18 @@ pub(super) fn copy_of(generalizable: &LoadedModel) -> Result<(nn::VarStore, NeuF
     let net = NeuFormNet::new(&vs.root(), &generalizable.config.model);
     vs.copy(&generalizable.vs).map_err(|e| MethodError::Overfit(format!("cannot copy the model: {e}")))?;
     Ok((vs, net))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_record_from_before_empty_points_reads_as_none_and_so_is_not_reused() {
+        let mut old = serde_json::to_value(OverfitOptions::default()).unwrap();
+        old.as_object_mut().unwrap().remove("empty_points");
+        let read: OverfitOptions = serde_json::from_value(old).unwrap();
+        assert_eq!(read.empty_points, 0);
+        assert_ne!(read, OverfitOptions::default(), "a cache check must not take it for today's options");
+    }
 }

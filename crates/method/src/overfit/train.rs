@@ -1,10 +1,11 @@
 //! Overfitting: copies of f^x and f^o fine-tuned on one shape's
 //! non-joint points, weights annealed from kernel to nearest-part.
 
-use super::network::{copy_of, OverfitOptions, OverfitRecord, Overfitted, FORMAT_VERSION};
+use super::network::{copy_of, OverfitOptions, OverfitRecord, Overfitted, EMPTY_SAMPLING_GROWTH, FORMAT_VERSION};
 use crate::blending_field::{BlendingField, Policy};
 use crate::error::MethodError;
 use neuform_data::prepare::PreparedShape;
+use neuform_geometry::mesh::Aabb;
 use neuform_geometry::{Cuboid, DVec3};
 use neuform_model::adam::Adam;
 use neuform_model::checkpoint::LoadedModel;
@@ -23,7 +24,18 @@ pub struct OverfitTarget<'a> {
     pub names: &'a [String],
     pub cuboids: &'a [Cuboid],
     pub shape: TrainShape,
+    /// A box that holds the whole shape: outside it the shape is empty,
+    /// which overfitting is told where no prepared sample says so
+    /// ([`OverfitOptions::empty_points`]).
+    pub occupied: Aabb,
 }
+
+/// How far the box around a prepared shape's surface and inside samples is
+/// grown before what lies outside it counts as empty: two cells of the
+/// watertight surface's default grid (128 across the normalised cube), so
+/// that a surface the marching cubes placed a little inside the true one
+/// does not mark the true one empty.
+pub const OCCUPIED_MARGIN: f64 = 2.0 * 2.0 / 128.0;
 
 impl<'a> OverfitTarget<'a> {
     pub fn from_prepared(p: &'a PreparedShape, device: tch::Device) -> Self {
@@ -33,8 +45,51 @@ impl<'a> OverfitTarget<'a> {
             names: &p.part_names,
             cuboids: &p.cuboids,
             shape: TrainShape::new(p, device),
+            occupied: occupied_box(p),
         }
     }
+}
+
+/// The box around `p`'s surface and inside-labelled samples, grown by [`OCCUPIED_MARGIN`].
+fn occupied_box(p: &PreparedShape) -> Aabb {
+    let inside = [&p.uniform, &p.near]
+        .into_iter()
+        .flat_map(|q| q.points.iter().zip(&q.occupancy).filter(|(_, &o)| o != 0).map(|(x, _)| x.map(f64::from).into()));
+    let b = inside.fold(p.surface.aabb(), Aabb::grow);
+    if b.is_empty() {
+        return b;
+    }
+    Aabb { min: b.min - OCCUPIED_MARGIN, max: b.max + OCCUPIED_MARGIN }
+}
+
+/// `count` points outside `occupied`, drawn by rejection: half uniformly in
+/// the cube of half side `extent`, half uniformly in one of `cuboids`
+/// (each grown by [`EMPTY_SAMPLING_GROWTH`] about its centre), picked at
+/// random. The cuboids are where the network makes surfaces: a part's
+/// cuboid that reaches out of the shape's box holds most of what the cube
+/// alone would supervise with a few points per step. Fewer points (none at
+/// worst) when there is nearly nowhere outside the box to draw from.
+fn empty_points(count: usize, extent: f64, cuboids: &[Cuboid], occupied: &Aabb, rng: &mut ChaCha8Rng) -> Vec<f32> {
+    let mut out = Vec::with_capacity(3 * count);
+    let unit = |rng: &mut ChaCha8Rng| {
+        DVec3::new(rng.random_range(-0.5..0.5), rng.random_range(-0.5..0.5), rng.random_range(-0.5..0.5))
+    };
+    for attempt in 0..64 * count {
+        if out.len() == 3 * count {
+            break;
+        }
+        let p = if attempt % 2 == 0 || cuboids.is_empty() {
+            unit(rng) * (2.0 * extent)
+        } else {
+            let c = &cuboids[rng.random_range(0..cuboids.len())];
+            c.local_to_world(unit(rng) * c.size * EMPTY_SAMPLING_GROWTH)
+        };
+        let inside = p.cmpge(occupied.min).all() && p.cmple(occupied.max).all();
+        if !inside && p.abs().max_element() <= extent {
+            out.extend([p.x as f32, p.y as f32, p.z as f32]);
+        }
+    }
+    out
 }
 
 /// Keeps the points (and labels) outside joint regions.
@@ -148,6 +203,7 @@ pub fn overfit(
     let nu = ((options.query_points as f64) * options.uniform_fraction).round() as usize;
     let nn_ = options.query_points - nu;
     let rho = generalizable.config.model.rho;
+    let empty_extent = EMPTY_SAMPLING_GROWTH * crate::output::extraction_extent(target.cuboids);
     let all_points = Tensor::cat(&[&uniform, &near], 0);
     let all_occ = Tensor::cat(&[&uniform_occ, &near_occ], 0);
     let evaluate_iou = |net: &NeuFormNet, t: f64| {
@@ -173,8 +229,17 @@ pub fn overfit(
         };
         let iu = pick(uniform.size()[0], nu, &mut rng);
         let inn = pick(near.size()[0], nn_, &mut rng);
-        let x = Tensor::cat(&[uniform.index_select(0, &iu), near.index_select(0, &inn)], 0);
-        let y = Tensor::cat(&[uniform_occ.index_select(0, &iu), near_occ.index_select(0, &inn)], 0);
+        let empty = empty_points(options.empty_points, empty_extent, target.cuboids, &target.occupied, &mut rng);
+        let empty = Tensor::from_slice(&empty).view([-1, 3]).to(uniform.device());
+        let x = Tensor::cat(&[uniform.index_select(0, &iu), near.index_select(0, &inn), empty.shallow_clone()], 0);
+        let y = Tensor::cat(
+            &[
+                uniform_occ.index_select(0, &iu),
+                near_occ.index_select(0, &inn),
+                Tensor::zeros([empty.size()[0]], (uniform_occ.kind(), uniform_occ.device())),
+            ],
+            0,
+        );
         adam.zero_grad();
         let ctx = net.context_from_latents(latents.shallow_clone(), &s.cuboids);
         let local = ctx.frames.local(&x);
@@ -263,5 +328,63 @@ mod tests {
         }
         assert!(dropped > 0 && !kept_x.iter().any(|x| x.abs() < 0.01), "the contact itself is a joint");
         assert!(kept_x.contains(&-1.0), "far from the contact points are kept");
+    }
+
+    #[test]
+    fn empty_points_lie_in_the_cube_and_outside_the_occupied_box() {
+        let occupied = Aabb { min: DVec3::new(-1.0, -0.5, -1.0), max: DVec3::new(1.0, 0.5, 0.2) };
+        let mut rng = ChaCha8Rng::seed_from_u64(3);
+        let cuboids = [Cuboid::axis_aligned(DVec3::new(0.0, 0.0, 0.4), DVec3::new(0.5, 0.5, 0.6))];
+        let points = empty_points(500, 1.3, &cuboids, &occupied, &mut rng);
+        assert_eq!(points.len(), 3 * 500);
+        let mut beyond = [false; 3];
+        for p in points.chunks_exact(3) {
+            let p = DVec3::new(p[0] as f64, p[1] as f64, p[2] as f64);
+            assert!(p.abs().max_element() <= 1.3, "{p} outside the cube");
+            assert!(!(p.cmpge(occupied.min).all() && p.cmple(occupied.max).all()), "{p} inside the occupied box");
+            beyond[0] |= p.z > 0.2;
+            beyond[1] |= p.y < -0.5;
+            beyond[2] |= p.x > 1.0;
+        }
+        assert_eq!(beyond, [true; 3], "every side of the box gets points");
+        // The cuboid's part outside the box (z in (0.2, 0.775] with growth 1.25) holds far more than its volume's share.
+        let in_cuboid = points
+            .chunks_exact(3)
+            .filter(|p| p[2] > 0.2 && p[2] < 0.78 && p[0].abs() < 0.32 && p[1].abs() < 0.32)
+            .count();
+        assert!(in_cuboid > 100, "{in_cuboid} of 500 in the cuboid's part outside the box");
+        // A box that fills the cube leaves nowhere to draw from: none, and no endless loop.
+        let all = Aabb { min: DVec3::splat(-2.0), max: DVec3::splat(2.0) };
+        assert!(empty_points(10, 1.3, &cuboids, &all, &mut rng).is_empty());
+    }
+
+    #[test]
+    fn the_occupied_box_holds_the_surface_and_every_inside_sample() {
+        let tmp = tempfile::tempdir().unwrap();
+        let dir = neuform_data::synth::synth_shape("chair", 2, tmp.path(), 40).unwrap();
+        let options = neuform_data::prepare::PrepareOptions {
+            part_points: 100,
+            uniform_points: 2000,
+            near_points: 2000,
+            surface_resolution: 40,
+            ..Default::default()
+        };
+        let mut shape =
+            neuform_data::prepare::prepare_shape(&neuform_data::partnet::read_shape(&dir).unwrap(), &options).unwrap();
+        // An inside sample beyond the surface (a label the marching cubes missed) still counts.
+        shape.near.points.push([0.0, 0.0, 1.01]);
+        shape.near.occupancy.push(1);
+        let b = occupied_box(&shape);
+        let s = shape.surface.aabb();
+        assert!(
+            b.min.cmple(s.min - OCCUPIED_MARGIN + 1e-12).all() && b.max.cmpge(s.max + OCCUPIED_MARGIN - 1e-12).all()
+        );
+        assert!(b.max.z >= 1.01 + OCCUPIED_MARGIN - 1e-6);
+        for q in [&shape.uniform, &shape.near] {
+            for (x, &o) in q.points.iter().zip(&q.occupancy) {
+                let p = DVec3::from(x.map(f64::from));
+                assert!(o == 0 || (p.cmpge(b.min).all() && p.cmple(b.max).all()), "inside sample {p} outside the box");
+            }
+        }
     }
 }
