@@ -229,7 +229,9 @@ fn the_shipped_models_load_and_a_damaged_copy_is_refused() {
     // Weights scaled by 50 loaded without a word and gave an 8-triangle
     // mesh; the shipped models' state.json names their files' hashes.
     let models = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../../models");
-    assert!(checkpoint::load_model(&models.join("table"), Device::Cpu).is_ok());
+    for category in ["table", "lamp"] {
+        assert!(checkpoint::load_model(&models.join(category), Device::Cpu).is_ok(), "models/{category}");
+    }
     let shipped = models.join("chair");
     let generalizable = checkpoint::load_model(&shipped, Device::Cpu).unwrap();
     let tmp = tempfile::tempdir().unwrap();
