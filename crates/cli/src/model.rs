@@ -185,8 +185,13 @@ pub struct ReconstructArgs {
     cuda: bool,
 }
 
+/// The folder of the shipped models, one folder per category.
+pub fn shipped_models() -> PathBuf {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../models")
+}
+
 pub fn shipped_model(category: &str) -> PathBuf {
-    PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../models").join(category)
+    shipped_models().join(category)
 }
 
 pub fn run_reconstruct(a: ReconstructArgs) -> Result<()> {

@@ -15,7 +15,8 @@ pub struct StudioArgs {
     /// (saving edits then fails with a message; the rest works).
     #[arg(long)]
     cache: Option<PathBuf>,
-    /// The generalizable model. Default: the shipped chair model.
+    /// One generalizable model for every shape. Default: the shipped model of each shape's category
+    /// (`models/chair`, `models/table`, `models/lamp`; the chair model for a category without one).
     #[arg(long)]
     model: Option<PathBuf>,
     /// Address to listen on. Loopback by default; anything else lets other machines edit your files.
@@ -42,11 +43,17 @@ pub struct StudioArgs {
 }
 
 pub fn run(a: StudioArgs) -> Result<()> {
-    let model_dir = a.model.unwrap_or_else(|| crate::model::shipped_model("chair"));
+    let models = match a.model {
+        Some(dir) => neuform_studio::engine::Models::One(dir),
+        None => neuform_studio::engine::Models::PerCategory {
+            folder: crate::model::shipped_models(),
+            fallback: "chair".into(),
+        },
+    };
     neuform_studio::serve(neuform_studio::StudioOptions {
         data: a.data,
         cache: a.cache,
-        model_dir,
+        models,
         host: a.host,
         port: a.port,
         overfit_steps: a.steps,

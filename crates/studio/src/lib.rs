@@ -21,7 +21,8 @@ pub struct StudioOptions {
     pub data: PathBuf,
     /// Where prepared shapes, overfitted networks and thumbnails are kept (default: `data/.neuform-studio`).
     pub cache: Option<PathBuf>,
-    pub model_dir: PathBuf,
+    /// The generalizable model of each shape.
+    pub models: engine::Models,
     pub host: std::net::IpAddr,
     pub port: u16,
     pub overfit_steps: usize,
@@ -37,8 +38,9 @@ pub struct StudioOptions {
 /// The application (model loaded, overfitter started) for `options`.
 pub fn app(options: &StudioOptions) -> Result<axum::Router> {
     let root = paths::DataRoot::with_cache(&options.data, options.cache.as_deref())?;
-    if !options.model_dir.join("model.safetensors").is_file() {
-        anyhow::bail!("no model at {} (train one with `neuform train`, or pass --model)", options.model_dir.display());
+    let fallback = options.models.fallback();
+    if !engine::is_model(&fallback) {
+        anyhow::bail!("no model at {} (train one with `neuform train`, or pass --model)", fallback.display());
     }
     for (name, r) in [("preview", options.preview_resolution), ("refined", options.refined_resolution)] {
         if !(8..=256).contains(&r) {
@@ -53,7 +55,7 @@ pub fn app(options: &StudioOptions) -> Result<axum::Router> {
     let engine = engine::Engine::start(
         root.clone(),
         engine::EngineOptions {
-            model_dir: options.model_dir.clone(),
+            models: options.models.clone(),
             overfit,
             max_resolution: 256,
             save_resolution: options.refined_resolution,
@@ -65,7 +67,7 @@ pub fn app(options: &StudioOptions) -> Result<axum::Router> {
         refined_resolution: options.refined_resolution,
         max_resolution: 256,
         overfit_steps: options.overfit_steps,
-        model: options.model_dir.display().to_string(),
+        model: options.models.describe(),
         categories: neuform_data::procedural::CATEGORIES.iter().map(|s| s.to_string()).collect(),
         import_limit_mib: options.import_limit_mib,
     };
@@ -90,7 +92,7 @@ pub fn serve(options: StudioOptions) -> Result<()> {
         println!("NeuForm Studio: http://{address}/");
         use std::io::Write;
         std::io::stdout().flush()?;
-        tracing::info!("data folder {}, model {}; Ctrl-C stops", options.data.display(), options.model_dir.display());
+        tracing::info!("data folder {}, model {}; Ctrl-C stops", options.data.display(), options.models.describe());
         axum::serve(listener, app)
             .with_graceful_shutdown(async {
                 let _ = tokio::signal::ctrl_c().await;

@@ -16,7 +16,10 @@ fn options(data: &Path) -> StudioOptions {
     StudioOptions {
         data: data.to_path_buf(),
         cache: None,
-        model_dir: Path::new(env!("CARGO_MANIFEST_DIR")).join("../../models/chair"),
+        models: neuform_studio::engine::Models::PerCategory {
+            folder: Path::new(env!("CARGO_MANIFEST_DIR")).join("../../models"),
+            fallback: "chair".into(),
+        },
         host: "127.0.0.1".parse().unwrap(),
         port: 0,
         overfit_steps: 6,
@@ -301,6 +304,19 @@ async fn a_mix_marks_the_donors_parts_and_refuses_parts_the_donor_lacks() {
     assert_eq!(donor_parts[0]["from"], json!({ "shape": 1, "part": donor_parts[0]["source"][1] }));
     let (s, b) = post(&app, "/api/extract", mix(json!(["propeller"]))).await;
     assert!(error_of(s, &b, 422).contains("propeller"));
+    // Each shape gets its category's shipped model; a mix across models is refused.
+    let (s, b) = post(&app, "/api/procedural", json!({ "category": "lamp", "seed": 0 })).await;
+    assert_eq!(s, StatusCode::OK, "{}", String::from_utf8_lossy(&b));
+    let lamp = opened(&app, "lamp-000000").await;
+    assert!(lamp["model"].as_str().unwrap().ends_with("models/lamp"), "{lamp}");
+    let chair = json_of(&post(&app, "/api/open", json!({ "shape": "chair-000003" })).await.1);
+    assert!(chair["model"].as_str().unwrap().ends_with("models/chair"), "{chair}");
+    let (s, b) = post(&app, "/api/extract", extract("lamp-000000", json!([]), "neuform", 24)).await;
+    assert_eq!(s, StatusCode::OK, "{}", String::from_utf8_lossy(&b));
+    let across = json!({ "composition": { "recipient": "chair-000003", "swap": [{ "donor": "lamp-000000", "parts": ["lamp_unit"], "replace": ["chair_back"] }] }, "variant": "generalizable", "resolution": 24 });
+    let (s, b) = post(&app, "/api/extract", across).await;
+    let message = error_of(s, &b, 422);
+    assert!(message.contains("lamp-000000") && message.contains("one model"), "{message}");
 }
 
 #[tokio::test(flavor = "multi_thread", worker_threads = 2)]

@@ -1,4 +1,5 @@
-//! The engine: one thread that owns the generalizable model and every open
+//! The engine: one thread that owns the generalizable models (one per
+//! category, [`Models`]) and every open
 //! shape's networks, and answers the requests that need them (open,
 //! extract, save) one at a time. One thread because libtorch tensors cannot
 //! be shared between threads, and because two extractions at once on a
@@ -20,7 +21,7 @@ pub mod payload;
 pub mod requests;
 
 pub use error::EngineError;
-pub use options::EngineOptions;
+pub use options::{is_model, EngineOptions, Models};
 use overfitter::Overfitter;
 pub use overfitter::{JobStatus, Jobs};
 pub use payload::{MeshHeader, MeshPayload};
@@ -66,6 +67,8 @@ struct OpenShape {
     untrained: Overfitted,
     fitted: Option<Overfitted>,
     overfit_path: PathBuf,
+    /// Its generalizable model's folder (a key of `EngineState::models`).
+    model: PathBuf,
 }
 
 /// The handle the web server talks to.
@@ -90,7 +93,10 @@ impl Engine {
         std::thread::Builder::new().name("neuform-engine".into()).spawn(move || {
             // The caller's precision (`neuform --precision`): it is per thread.
             neuform_model::precision::set(precision);
-            let generalizable = match load_model(&options.model_dir, tch::Device::Cpu) {
+            // The fallback model now, so that a broken one fails the start;
+            // the others when a shape of their category is first opened.
+            let fallback = options.models.fallback();
+            let generalizable = match load_model(&fallback, tch::Device::Cpu) {
                 Ok(g) => {
                     let _ = ready_tx.send(Ok(()));
                     g
@@ -100,8 +106,8 @@ impl Engine {
                     return;
                 }
             };
-            let mut state =
-                EngineState { root, options, generalizable, shapes: HashMap::new(), jobs: jobs2, overfitter };
+            let models = HashMap::from([(fallback, generalizable)]);
+            let mut state = EngineState { root, options, models, shapes: HashMap::new(), jobs: jobs2, overfitter };
             for request in receiver {
                 // A panic in one request (a bug) answers that request with
                 // a 500 when its reply is dropped; the engine goes on.
@@ -144,7 +150,8 @@ impl Engine {
 struct EngineState {
     root: DataRoot,
     options: EngineOptions,
-    generalizable: LoadedModel,
+    /// The generalizable models loaded so far, by folder.
+    models: HashMap<PathBuf, LoadedModel>,
     shapes: HashMap<String, OpenShape>,
     jobs: Jobs,
     overfitter: Overfitter,
@@ -199,25 +206,38 @@ impl EngineState {
         }
     }
 
+    /// Loads the model in `dir` unless it is loaded.
+    fn load_model(&mut self, dir: &Path) -> Result<(), EngineError> {
+        if !self.models.contains_key(dir) {
+            let model = load_model(dir, tch::Device::Cpu).map_err(|e| EngineError::Internal(e.to_string()))?;
+            tracing::info!("loaded the generalizable model {}", dir.display());
+            self.models.insert(dir.to_path_buf(), model);
+        }
+        Ok(())
+    }
+
     /// Prepares (or loads the prepared) shape and queues its overfitting
     /// unless the cache already holds it.
     fn open(&mut self, shape: &str) -> Result<&OpenShape, EngineError> {
         if !self.shapes.contains_key(shape) {
             let (prepared, source_hash) = cache::prepared(&self.root, shape)?;
-            let target = OverfitTarget::from_prepared(&prepared, self.generalizable.vs.device());
-            let untrained = untrained(&self.generalizable, &target, &self.options.overfit)?;
+            let model = self.options.models.dir_for(&prepared.category);
+            self.load_model(&model)?;
+            let generalizable = &self.models[&model];
+            let target = OverfitTarget::from_prepared(&prepared, generalizable.vs.device());
+            let untrained = untrained(generalizable, &target, &self.options.overfit)?;
             drop(target);
             let overfit_path =
-                cache::overfit_path(&self.root, shape, &self.generalizable.hash, source_hash, &self.options.overfit);
+                cache::overfit_path(&self.root, shape, &generalizable.hash, source_hash, &self.options.overfit);
             let info = ShapeInfo {
                 shape: shape.to_string(),
                 id: prepared.id.clone(),
                 category: prepared.category.clone(),
+                model: model.display().to_string(),
                 parts: parts_info(&neuform_method::compose::parts_of(&untrained), &[shape]),
             };
             let prepared = Arc::new(prepared);
-            let fitted =
-                Overfitted::load_matching(&overfit_path, &self.generalizable, &prepared, &self.options.overfit);
+            let fitted = Overfitted::load_matching(&overfit_path, generalizable, &prepared, &self.options.overfit);
             let status =
                 if let Some(o) = &fitted { JobStatus::Done { seconds: o.record.seconds } } else { JobStatus::Queued };
             let mut jobs = self.jobs.lock().unwrap();
@@ -227,13 +247,13 @@ impl EngineState {
             }
             drop(jobs);
             if fitted.is_none() && !known {
-                self.overfitter.queue(shape.to_string(), prepared.clone(), overfit_path.clone());
+                self.overfitter.queue(shape.to_string(), prepared.clone(), overfit_path.clone(), model.clone());
             }
-            self.shapes.insert(shape.to_string(), OpenShape { info, untrained, fitted, overfit_path });
+            self.shapes.insert(shape.to_string(), OpenShape { info, untrained, fitted, overfit_path, model });
         }
         let entry = self.shapes.get_mut(shape).expect("inserted above");
         if entry.fitted.is_none() && matches!(self.jobs.lock().unwrap().get(shape), Some(JobStatus::Done { .. })) {
-            match Overfitted::load(&entry.overfit_path, &self.generalizable) {
+            match Overfitted::load(&entry.overfit_path, &self.models[&entry.model]) {
                 Ok(o) => entry.fitted = Some(o),
                 Err(e) => tracing::error!("{shape}: the overfitted file cannot be read: {e}"),
             }
@@ -266,8 +286,27 @@ impl EngineState {
                 &e.untrained
             }
         };
+        let generalizable = self.model_of(spec)?;
         let spec = spec.map(|shape| pick(shape));
-        Ok(Composition::from_spec(&self.generalizable, &spec, Policy::All)?)
+        Ok(Composition::from_spec(generalizable, &spec, Policy::All)?)
+    }
+
+    /// The one generalizable model of the (opened) shapes of `spec`: NeuForm
+    /// blends each overfitted network with the model it was overfitted from,
+    /// so a mix of shapes with different models has no meaning.
+    fn model_of(&self, spec: &CompositionSpec) -> Result<&LoadedModel, EngineError> {
+        let mut shapes = spec.shapes();
+        let first = shapes.next().expect("a composition has its recipient");
+        let model = &self.shapes[first].model;
+        if let Some(other) = shapes.find(|s| self.shapes[*s].model != *model) {
+            return Err(EngineError::Invalid(format!(
+                "{first} is edited with the model {} and {other} with {}: a mix takes parts from shapes of one model \
+                 (start the Studio with --model to give every shape the same one)",
+                model.display(),
+                self.shapes[other].model.display()
+            )));
+        }
+        Ok(&self.models[model])
     }
 
     /// Opens every shape of `spec` (checking that they are overfitted unless

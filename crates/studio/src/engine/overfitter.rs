@@ -1,11 +1,11 @@
-//! The background overfitting thread: its own copy of the model, one shape
+//! The background overfitting thread: its own copy of each model, one shape
 //! at a time, its progress in [`Jobs`] for the page and its results on disk.
 
 use super::options::EngineOptions;
 use neuform_data::prepare::PreparedShape;
 use neuform_method::overfit::OverfitTarget;
 use neuform_method::MethodError;
-use neuform_model::checkpoint::load_model;
+use neuform_model::checkpoint::{load_model, LoadedModel};
 use serde::Serialize;
 use std::collections::HashMap;
 use std::path::PathBuf;
@@ -23,33 +23,44 @@ pub enum JobStatus {
 
 pub type Jobs = Arc<Mutex<HashMap<String, JobStatus>>>;
 
-/// The background overfitting thread, with its own copy of the model.
+/// A shape to overfit: its name, prepared data, where the result goes and
+/// the folder of the generalizable model to start from.
+type Job = (String, Arc<PreparedShape>, PathBuf, PathBuf);
+
+/// The background overfitting thread, with its own copy of each model.
 pub struct Overfitter {
-    sender: mpsc::Sender<(String, Arc<PreparedShape>, PathBuf)>,
+    sender: mpsc::Sender<Job>,
 }
 
 impl Overfitter {
     pub(super) fn start(options: EngineOptions, jobs: Jobs) -> anyhow::Result<Self> {
-        let (sender, receiver) = mpsc::channel::<(String, Arc<PreparedShape>, PathBuf)>();
+        let (sender, receiver) = mpsc::channel::<Job>();
         let precision = neuform_model::precision::current();
         std::thread::Builder::new().name("neuform-overfit".into()).spawn(move || {
             // The caller's precision (`neuform --precision`): it is per thread.
             neuform_model::precision::set(precision);
-            let generalizable = match load_model(&options.model_dir, tch::Device::Cpu) {
-                Ok(g) => g,
-                Err(e) => {
-                    tracing::error!("the overfitting thread cannot load the model: {e}");
-                    return;
-                }
-            };
-            for (shape, prepared, path) in receiver {
+            let mut models: HashMap<PathBuf, LoadedModel> = HashMap::new();
+            for (shape, prepared, path, model) in receiver {
                 let set = |s: JobStatus| {
                     jobs.lock().unwrap().insert(shape.clone(), s);
                 };
+                if !models.contains_key(&model) {
+                    match load_model(&model, tch::Device::Cpu) {
+                        Ok(g) => {
+                            models.insert(model.clone(), g);
+                        }
+                        Err(e) => {
+                            tracing::error!("{shape}: the overfitting thread cannot load the model: {e}");
+                            set(JobStatus::Failed { error: format!("the model cannot be loaded: {e}") });
+                            continue;
+                        }
+                    }
+                }
+                let generalizable = &models[&model];
                 let steps = options.overfit.steps;
                 set(JobStatus::Running { step: 0, steps });
                 let target = OverfitTarget::from_prepared(&prepared, generalizable.vs.device());
-                let result = neuform_method::overfit(&generalizable, &target, &options.overfit, |step, _| {
+                let result = neuform_method::overfit(generalizable, &target, &options.overfit, |step, _| {
                     set(JobStatus::Running { step: step + 1, steps })
                 })
                 .and_then(|o| {
@@ -74,7 +85,7 @@ impl Overfitter {
         Ok(Self { sender })
     }
 
-    pub(super) fn queue(&self, shape: String, prepared: Arc<PreparedShape>, path: PathBuf) {
-        let _ = self.sender.send((shape, prepared, path));
+    pub(super) fn queue(&self, shape: String, prepared: Arc<PreparedShape>, path: PathBuf, model: PathBuf) {
+        let _ = self.sender.send((shape, prepared, path, model));
     }
 }

@@ -57,5 +57,7 @@ pub struct ShapeInfo {
     pub shape: String,
     pub id: String,
     pub category: String,
+    /// The generalizable model's folder (the category's own where there is one).
+    pub model: String,
     pub parts: Vec<PartInfo>,
 }
