@@ -22,8 +22,12 @@ impl Models {
         match self {
             Models::One(dir) => dir.clone(),
             Models::PerCategory { folder, fallback } => {
+                // The category comes from the shape's own meta.json: only a
+                // plain name may pick a folder (no `..`, no separators).
+                let plain =
+                    !category.is_empty() && category.chars().all(|c| c.is_ascii_alphanumeric() || c == '_' || c == '-');
                 let own = folder.join(category);
-                if is_model(&own) {
+                if plain && is_model(&own) {
                     own
                 } else {
                     folder.join(fallback)
@@ -65,4 +69,29 @@ pub struct EngineOptions {
     pub save_resolution: usize,
     /// libtorch threads for extraction while nothing is being overfitted.
     pub threads: usize,
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_category_gets_its_own_model_else_the_fallback() {
+        let tmp = tempfile::tempdir().unwrap();
+        for category in ["chair", "lamp"] {
+            std::fs::create_dir_all(tmp.path().join(category)).unwrap();
+            std::fs::write(tmp.path().join(category).join("model.safetensors"), b"").unwrap();
+        }
+        // A folder without weights is not a model.
+        std::fs::create_dir_all(tmp.path().join("table")).unwrap();
+        let models = Models::PerCategory { folder: tmp.path().to_path_buf(), fallback: "chair".into() };
+        assert_eq!(models.dir_for("lamp"), tmp.path().join("lamp"));
+        assert_eq!(models.dir_for("table"), tmp.path().join("chair"));
+        assert_eq!(models.dir_for("storage"), tmp.path().join("chair"));
+        assert_eq!(models.dir_for("../lamp"), tmp.path().join("chair"));
+        assert_eq!(models.dir_for(""), tmp.path().join("chair"));
+        assert_eq!(models.fallback(), tmp.path().join("chair"));
+        let one = Models::One(tmp.path().join("lamp"));
+        assert_eq!(one.dir_for("chair"), tmp.path().join("lamp"));
+    }
 }
