@@ -406,6 +406,7 @@ async function openShape(shape) {
     S.doc = { edits: [], swaps: [] }; S.undo = []; S.redo = [];
     S.shown = null; S.selected = null;
     $('title').textContent = `${info.id} (${info.category})`;
+    $('title').title = `edited with the model ${info.model}`;
     for (const f of document.querySelectorAll('#gallery figure')) f.className = f.dataset.shape === shape ? 'on' : '';
     select(null);
     updateButtons();
