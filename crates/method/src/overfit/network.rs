@@ -27,7 +27,7 @@ pub struct OverfitOptions {
     /// back's does by 0.4); unsupervised there, the overfitted network grew
     /// a second sheet behind a real armchair's back (`BENCHMARKS.md`).
     /// Records written before it had none.
-    #[serde(default = "no_empty_points")]
+    #[serde(default)]
     pub empty_points: usize,
     /// Training points whose unedited blending factor (policy `all`) is at
     /// least this are joint regions, and are left out.
@@ -51,10 +51,6 @@ impl Default for OverfitOptions {
             seed: 0,
         }
     }
-}
-
-fn no_empty_points() -> usize {
-    0
 }
 
 /// How much larger than the extraction cube of the frozen cuboids the

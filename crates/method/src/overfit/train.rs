@@ -84,8 +84,7 @@ fn empty_points(count: usize, extent: f64, cuboids: &[Cuboid], occupied: &Aabb, 
             let c = &cuboids[rng.random_range(0..cuboids.len())];
             c.local_to_world(unit(rng) * c.size * EMPTY_SAMPLING_GROWTH)
         };
-        let inside = p.cmpge(occupied.min).all() && p.cmple(occupied.max).all();
-        if !inside && p.abs().max_element() <= extent {
+        if !occupied.contains(p) && p.abs().max_element() <= extent {
             out.extend([p.x as f32, p.y as f32, p.z as f32]);
         }
     }
@@ -341,7 +340,7 @@ mod tests {
         for p in points.chunks_exact(3) {
             let p = DVec3::new(p[0] as f64, p[1] as f64, p[2] as f64);
             assert!(p.abs().max_element() <= 1.3, "{p} outside the cube");
-            assert!(!(p.cmpge(occupied.min).all() && p.cmple(occupied.max).all()), "{p} inside the occupied box");
+            assert!(!occupied.contains(p), "{p} inside the occupied box");
             beyond[0] |= p.z > 0.2;
             beyond[1] |= p.y < -0.5;
             beyond[2] |= p.x > 1.0;
@@ -383,7 +382,7 @@ mod tests {
         for q in [&shape.uniform, &shape.near] {
             for (x, &o) in q.points.iter().zip(&q.occupancy) {
                 let p = DVec3::from(x.map(f64::from));
-                assert!(o == 0 || (p.cmpge(b.min).all() && p.cmple(b.max).all()), "inside sample {p} outside the box");
+                assert!(o == 0 || b.contains(p), "inside sample {p} outside the box");
             }
         }
     }
