@@ -40,7 +40,7 @@ pub struct OverfitArgs {
 
 pub fn model_for(model: &Option<PathBuf>, category: &str, cuda: bool) -> Result<LoadedModel> {
     let dir = model.clone().unwrap_or_else(|| shipped_model(category));
-    if !dir.join("model.safetensors").exists() {
+    if !neuform_model::checkpoint::is_model(&dir) {
         bail!("no model at {} (train one with `neuform train`, or pass --model)", dir.display());
     }
     load_model(&dir, cuda)

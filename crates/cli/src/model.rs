@@ -196,11 +196,7 @@ pub fn shipped_model(category: &str) -> PathBuf {
 
 pub fn run_reconstruct(a: ReconstructArgs) -> Result<()> {
     let prepared = neuform_data::prepare::load(&a.shape)?;
-    let model_dir = a.model.clone().unwrap_or_else(|| shipped_model(&prepared.category));
-    if !model_dir.join("model.safetensors").exists() {
-        bail!("no model at {} (train one with `neuform train`, or pass --model)", model_dir.display());
-    }
-    let m = load_model(&model_dir, a.cuda)?;
+    let m = crate::method::model_for(&a.model, &prepared.category, a.cuda)?;
     if prepared.cuboids.len() > m.config.model.max_parts {
         bail!(
             "shape {} has {} parts; the model supports {}",

@@ -280,6 +280,11 @@ pub struct LoadedModel {
     pub hash: String,
 }
 
+/// Whether `dir` holds a model's weights (what [`load_model`] reads first).
+pub fn is_model(dir: &Path) -> bool {
+    dir.join("model.safetensors").is_file()
+}
+
 /// Loads a model folder (`model.safetensors` + `config.toml`) onto `device`.
 pub fn load_model(dir: &Path, device: tch::Device) -> Result<LoadedModel, ModelError> {
     let ck = Checkpoint::open(dir)?;

@@ -39,7 +39,7 @@ pub struct StudioOptions {
 pub fn app(options: &StudioOptions) -> Result<axum::Router> {
     let root = paths::DataRoot::with_cache(&options.data, options.cache.as_deref())?;
     let fallback = options.models.fallback();
-    if !engine::is_model(&fallback) {
+    if !neuform_model::checkpoint::is_model(&fallback) {
         anyhow::bail!("no model at {} (train one with `neuform train`, or pass --model)", fallback.display());
     }
     for (name, r) in [("preview", options.preview_resolution), ("refined", options.refined_resolution)] {

@@ -15,13 +15,16 @@
 
 pub mod cache;
 mod error;
+mod models;
 mod options;
 pub mod overfitter;
 pub mod payload;
 pub mod requests;
 
 pub use error::EngineError;
-pub use options::{is_model, EngineOptions, Models};
+use models::LoadedModels;
+pub use models::Models;
+pub use options::EngineOptions;
 use overfitter::Overfitter;
 pub use overfitter::{JobStatus, Jobs};
 pub use payload::{MeshHeader, MeshPayload};
@@ -34,7 +37,7 @@ use neuform_method::compose::{ComposedPart, Variant};
 use neuform_method::edit::mirror_partner;
 use neuform_method::overfit::{untrained, OverfitTarget};
 use neuform_method::{output, Composition, Overfitted, Policy};
-use neuform_model::checkpoint::{load_model, LoadedModel};
+use neuform_model::checkpoint::LoadedModel;
 use std::collections::HashMap;
 use std::path::{Path, PathBuf};
 use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
@@ -95,18 +98,16 @@ impl Engine {
             neuform_model::precision::set(precision);
             // The fallback model now, so that a broken one fails the start;
             // the others when a shape of their category is first opened.
-            let fallback = options.models.fallback();
-            let generalizable = match load_model(&fallback, tch::Device::Cpu) {
-                Ok(g) => {
+            let mut models = LoadedModels::default();
+            match models.get(&options.models.fallback()) {
+                Ok(_) => {
                     let _ = ready_tx.send(Ok(()));
-                    g
                 }
                 Err(e) => {
                     let _ = ready_tx.send(Err(e));
                     return;
                 }
-            };
-            let models = HashMap::from([(fallback, generalizable)]);
+            }
             let mut state = EngineState { root, options, models, shapes: HashMap::new(), jobs: jobs2, overfitter };
             for request in receiver {
                 // A panic in one request (a bug) answers that request with
@@ -150,8 +151,8 @@ impl Engine {
 struct EngineState {
     root: DataRoot,
     options: EngineOptions,
-    /// The generalizable models loaded so far, by folder.
-    models: HashMap<PathBuf, LoadedModel>,
+    /// The generalizable models loaded so far.
+    models: LoadedModels,
     shapes: HashMap<String, OpenShape>,
     jobs: Jobs,
     overfitter: Overfitter,
@@ -206,24 +207,13 @@ impl EngineState {
         }
     }
 
-    /// Loads the model in `dir` unless it is loaded.
-    fn load_model(&mut self, dir: &Path) -> Result<(), EngineError> {
-        if !self.models.contains_key(dir) {
-            let model = load_model(dir, tch::Device::Cpu).map_err(|e| EngineError::Internal(e.to_string()))?;
-            tracing::info!("loaded the generalizable model {}", dir.display());
-            self.models.insert(dir.to_path_buf(), model);
-        }
-        Ok(())
-    }
-
     /// Prepares (or loads the prepared) shape and queues its overfitting
     /// unless the cache already holds it.
     fn open(&mut self, shape: &str) -> Result<&OpenShape, EngineError> {
         if !self.shapes.contains_key(shape) {
             let (prepared, source_hash) = cache::prepared(&self.root, shape)?;
             let model = self.options.models.dir_for(&prepared.category);
-            self.load_model(&model)?;
-            let generalizable = &self.models[&model];
+            let generalizable = self.models.get(&model).map_err(|e| EngineError::Internal(e.to_string()))?;
             let target = OverfitTarget::from_prepared(&prepared, generalizable.vs.device());
             let untrained = untrained(generalizable, &target, &self.options.overfit)?;
             drop(target);
@@ -253,7 +243,7 @@ impl EngineState {
         }
         let entry = self.shapes.get_mut(shape).expect("inserted above");
         if entry.fitted.is_none() && matches!(self.jobs.lock().unwrap().get(shape), Some(JobStatus::Done { .. })) {
-            match Overfitted::load(&entry.overfit_path, &self.models[&entry.model]) {
+            match Overfitted::load(&entry.overfit_path, self.models.loaded(&entry.model)) {
                 Ok(o) => entry.fitted = Some(o),
                 Err(e) => tracing::error!("{shape}: the overfitted file cannot be read: {e}"),
             }
@@ -306,7 +296,7 @@ impl EngineState {
                 self.shapes[other].model.display()
             )));
         }
-        Ok(&self.models[model])
+        Ok(self.models.loaded(model))
     }
 
     /// Opens every shape of `spec` (checking that they are overfitted unless

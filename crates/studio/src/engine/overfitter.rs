@@ -1,11 +1,11 @@
 //! The background overfitting thread: its own copy of each model, one shape
 //! at a time, its progress in [`Jobs`] for the page and its results on disk.
 
+use super::models::LoadedModels;
 use super::options::EngineOptions;
 use neuform_data::prepare::PreparedShape;
 use neuform_method::overfit::OverfitTarget;
 use neuform_method::MethodError;
-use neuform_model::checkpoint::{load_model, LoadedModel};
 use serde::Serialize;
 use std::collections::HashMap;
 use std::path::PathBuf;
@@ -39,24 +39,19 @@ impl Overfitter {
         std::thread::Builder::new().name("neuform-overfit".into()).spawn(move || {
             // The caller's precision (`neuform --precision`): it is per thread.
             neuform_model::precision::set(precision);
-            let mut models: HashMap<PathBuf, LoadedModel> = HashMap::new();
+            let mut models = LoadedModels::default();
             for (shape, prepared, path, model) in receiver {
                 let set = |s: JobStatus| {
                     jobs.lock().unwrap().insert(shape.clone(), s);
                 };
-                if !models.contains_key(&model) {
-                    match load_model(&model, tch::Device::Cpu) {
-                        Ok(g) => {
-                            models.insert(model.clone(), g);
-                        }
-                        Err(e) => {
-                            tracing::error!("{shape}: the overfitting thread cannot load the model: {e}");
-                            set(JobStatus::Failed { error: format!("the model cannot be loaded: {e}") });
-                            continue;
-                        }
+                let generalizable = match models.get(&model) {
+                    Ok(g) => g,
+                    Err(e) => {
+                        tracing::error!("{shape}: the overfitting thread cannot load the model: {e}");
+                        set(JobStatus::Failed { error: format!("the model cannot be loaded: {e}") });
+                        continue;
                     }
-                }
-                let generalizable = &models[&model];
+                };
                 let steps = options.overfit.steps;
                 set(JobStatus::Running { step: 0, steps });
                 let target = OverfitTarget::from_prepared(&prepared, generalizable.vs.device());
