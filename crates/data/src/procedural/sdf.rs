@@ -24,6 +24,13 @@ pub enum Primitive {
     Torus { major: f64, minor: f64 },
     /// A hollow frustum along y with walls `thickness` thick (lamp shades).
     Shell { half_height: f64, radius_bottom: f64, radius_top: f64, thickness: f64 },
+    /// A bent sheet: a circular arc in the xz plane of chord `2 half_chord`
+    /// along x, bulging by `sagitta` (at most `half_chord`) towards -z, drawn
+    /// `thickness` thick (round at its edges) and extruded `2 half_length`
+    /// along y; it fills a box of depth `sagitta + thickness`, centred. Real
+    /// chairs' backs and arms are often such sheets and bars inside a much
+    /// deeper cuboid, which a box filling the cuboid never teaches.
+    BentSheet { half_chord: f64, sagitta: f64, thickness: f64, half_length: f64 },
 }
 
 impl Primitive {
@@ -40,6 +47,9 @@ impl Primitive {
             Primitive::Shell { half_height, radius_bottom, radius_top, thickness } => {
                 let r = radius_bottom.max(radius_top) + thickness;
                 DVec3::new(r, half_height + thickness, r)
+            }
+            Primitive::BentSheet { half_chord, sagitta, thickness, half_length } => {
+                DVec3::new(half_chord + thickness * 0.5, half_length, (sagitta + thickness) * 0.5)
             }
         }
     }
@@ -62,7 +72,30 @@ impl Primitive {
             Primitive::Shell { half_height, radius_bottom, radius_top, thickness } => {
                 capped_cone_open(p, half_height, radius_bottom, radius_top).abs() - thickness * 0.5
             }
+            Primitive::BentSheet { half_chord, sagitta, thickness, half_length } => {
+                let across = arc_distance(DVec2::new(p.x, p.z), half_chord, sagitta) - thickness * 0.5;
+                let along = p.y.abs() - half_length;
+                let outside = DVec2::new(across.max(0.0), along.max(0.0)).length();
+                outside + across.max(along).min(0.0)
+            }
         }
+    }
+}
+
+/// Exact distance in the plane to the arc through `(±a, s/2)` and `(0, -s/2)`
+/// (`0 < s <= a`, so at most a half circle: a point outside the arc's wedge
+/// is nearest to an end).
+fn arc_distance(q: DVec2, a: f64, s: f64) -> f64 {
+    let s = s.clamp(1e-9, a.max(1e-9));
+    let r = (a * a + s * s) / (2.0 * s);
+    let v = q - DVec2::new(0.0, r - s * 0.5);
+    // Angles from the apex direction (-z), against the ends' angle.
+    let angle = v.x.abs().atan2(-v.y);
+    let end_angle = a.atan2(r - s);
+    if angle <= end_angle {
+        (v.length() - r).abs()
+    } else {
+        (DVec2::new(q.x.abs(), q.y) - DVec2::new(a, s * 0.5)).length()
     }
 }
 
@@ -216,6 +249,33 @@ mod tests {
         let s = Primitive::Shell { half_height: 0.2, radius_bottom: 0.3, radius_top: 0.15, thickness: 0.01 };
         assert!(s.distance(DVec3::ZERO) > 0.0, "a shell is hollow");
         assert!(s.distance(DVec3::new(0.225, 0.0, 0.0)) < 0.0, "its wall is solid");
+        let b = Primitive::BentSheet { half_chord: 0.2, sagitta: 0.05, thickness: 0.02, half_length: 0.3 };
+        assert!((b.distance(DVec3::new(0.0, 0.0, -0.025)) + 0.01).abs() < 1e-12, "the apex is mid-sheet");
+        assert!((b.distance(DVec3::new(0.2, 0.1, 0.025)) + 0.01).abs() < 1e-12, "so are the ends");
+        assert!((b.distance(DVec3::new(0.0, 0.0, 0.1)) - (0.125 - 0.01)).abs() < 1e-12, "hollow side");
+        assert!((b.distance(DVec3::new(0.0, 0.5, -0.025)) - 0.2).abs() < 1e-12, "beyond its length");
+        assert!((b.distance(DVec3::new(0.3, 0.0, 0.025)) - 0.09).abs() < 1e-12, "beyond an end");
+        let h = b.half_extent();
+        assert!((h.z - 0.035).abs() < 1e-12 && (h.x - 0.21).abs() < 1e-12);
+    }
+
+    /// The bent sheet's distance is exact: its slope is 1 wherever it is
+    /// differentiable, and never more.
+    #[test]
+    fn the_bent_sheet_distance_has_slope_one() {
+        use rand::{RngExt, SeedableRng};
+        let b = Primitive::BentSheet { half_chord: 0.25, sagitta: 0.12, thickness: 0.03, half_length: 0.2 };
+        let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(3);
+        let e = 1e-6;
+        for _ in 0..2000 {
+            let p = DVec3::new(rng.random_range(-0.4..0.4), rng.random_range(-0.4..0.4), rng.random_range(-0.4..0.4));
+            let g = DVec3::new(
+                b.distance(p + DVec3::X * e) - b.distance(p - DVec3::X * e),
+                b.distance(p + DVec3::Y * e) - b.distance(p - DVec3::Y * e),
+                b.distance(p + DVec3::Z * e) - b.distance(p - DVec3::Z * e),
+            ) / (2.0 * e);
+            assert!(g.length() < 1.0 + 1e-4, "slope {} at {p}", g.length());
+        }
     }
 
     #[test]

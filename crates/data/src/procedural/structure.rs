@@ -16,8 +16,9 @@
 //! make them, each arm is one part, and every base box is a part.
 //!
 //! Geometry: each box is filled by a rounded box, or, for long parts, a
-//! rounded bar or a cylinder along its longest side, with the generator's
-//! fine detail; parts meet through the generator's smooth union.
+//! rounded bar or a cylinder along its longest side, or, for some backs and
+//! arms, a sheet or bar bent across it; with the generator's fine detail;
+//! parts meet through the generator's smooth union.
 
 use super::furniture::Gen;
 use super::sdf::{Element, Primitive};
@@ -218,7 +219,9 @@ pub fn from_structure(
             };
             let rotation = frame.rotation.transpose() * b.rotation;
             let offset = to_local.transform_point3(b.center);
-            let element = if role.elongated() && round && *role != Role::Apron {
+            let element = if let Some(e) = bent_element(&mut g, *role, &b, offset, rotation) {
+                e
+            } else if role.elongated() && round && *role != Role::Apron {
                 // A cylinder along local y, turned onto the box's longest side.
                 let onto = match long {
                     0 => DMat3::from_rotation_z(-std::f64::consts::FRAC_PI_2),
@@ -255,6 +258,55 @@ pub fn from_structure(
         parts.push(ProceduralPart::new(role.hierarchy(category), elements, detail, transform));
     }
     Ok(ProceduralShape { category: category.to_string(), seed, blend, parts })
+}
+
+/// A back's or an arm's box filled by a sheet or bar bent across it (a
+/// [`Primitive::BentSheet`]), or `None` for the usual filling. Real backs
+/// are often a curved sheet a fraction of their cuboid's depth, real arms a
+/// bar arching from the back to the front; a generator that fills every box
+/// teaches the generalizable network that a part is its box, and on real
+/// chairs it then fills the box (issue 13). Backs bend across their width or
+/// along their height, either way round; arms arch upwards.
+fn bent_element(g: &mut Gen, role: Role, b: &Cuboid, offset: DVec3, rotation: DMat3) -> Option<Element> {
+    let (chance, thickness) = match role {
+        Role::Back => (0.55, g.u(0.012, 0.035)),
+        Role::Arm => (0.4, g.u(0.02, 0.045)),
+        _ => return None,
+    };
+    let flip = g.chance(0.5);
+    if !g.chance(chance) {
+        return None;
+    }
+    let h = b.size * 0.5;
+    let vertical = |k: usize| b.rotation.col(k).y;
+    let up = (0..3).max_by(|&i, &j| vertical(i).abs().total_cmp(&vertical(j).abs()))?;
+    let thin = (0..3).min_by(|&i, &j| h[i].total_cmp(&h[j]))?;
+    let (bulge, chord, apex_sign) = match role {
+        Role::Back => {
+            let across = (0..3).filter(|&k| k != thin).max_by(|&i, &j| h[i].total_cmp(&h[j]))?;
+            let chord = if up != thin && flip { up } else { across };
+            (thin, chord, if g.chance(0.5) { 1.0 } else { -1.0 })
+        }
+        _ if up == thin => return None,
+        // The apex (the arc's -z) upwards in the world.
+        _ => (up, 3 - thin - up, -vertical(up).signum()),
+    };
+    let half_chord = h[chord] - thickness * 0.5;
+    if 2.0 * h[bulge] < 1.8 * thickness || half_chord <= thickness {
+        return None;
+    }
+    let sagitta = (2.0 * h[bulge] - thickness).min(half_chord);
+    let along = 3 - bulge - chord;
+    let axis = |k: usize| DVec3::AXES[k];
+    let (x, y, z) = (axis(chord), axis(along), axis(bulge) * apex_sign);
+    // A proper rotation: the chord's direction is free (the arc is symmetric).
+    let x = if x.cross(y).dot(z) < 0.0 { -x } else { x };
+    let onto = DMat3::from_cols(x, y, z);
+    Some(Element {
+        primitive: Primitive::BentSheet { half_chord, sagitta, thickness, half_length: h[along] },
+        offset,
+        rotation: rotation * onto,
+    })
 }
 
 #[cfg(test)]
@@ -316,12 +368,72 @@ mod tests {
         assert!(b.min.y > -0.02 && (b.max.y - 0.9).abs() < 0.03, "{b:?}");
         let e = shape.evaluator();
         let scale = 0.9 / 0.95;
-        for l in &leaves {
-            let c = (l.cuboid.center + DVec3::new(0.0, 0.0, 0.0)) * scale;
-            assert!(e.sdf(c) < 0.0, "the centre of {:?} is inside", l.cuboid);
+        let bent = |p: &ProceduralPart| p.elements.iter().any(|e| matches!(e.primitive, Primitive::BentSheet { .. }));
+        let hollow: Vec<usize> = (0..leaves.len())
+            .filter(|&i| matches!(roles[i], Role::Back | Role::Arm))
+            .filter(|_| shape.parts.iter().any(bent))
+            .collect();
+        for (i, l) in leaves.iter().enumerate() {
+            // A bent sheet leaves its box's centre hollow.
+            if !hollow.contains(&i) {
+                let c = l.cuboid.center * scale;
+                assert!(e.sdf(c) < 0.0, "the centre of {:?} is inside", l.cuboid);
+            }
         }
         // Deterministic.
         assert_eq!(from_structure("chair", &leaves, &roles, 0.9, 7).unwrap(), shape);
+    }
+
+    /// Some backs and arms are bent sheets and bars, the rest fill their
+    /// boxes, and a bent one stays inside its box and spans it.
+    #[test]
+    fn backs_and_arms_are_sometimes_bent_within_their_boxes() {
+        // The chair with a back deep enough for a curve and arms tall enough for an arch.
+        let mut leaves = chair();
+        leaves[6] = leaf([0.0, 0.8, -0.23], [0.5, 0.3, 0.1]);
+        leaves[7] = leaf([0.0, 0.58, -0.23], [0.05, 0.2, 0.1]);
+        leaves[8] = leaf([-0.24, 0.6, 0.0], [0.04, 0.2, 0.4]);
+        leaves[9] = leaf([0.24, 0.6, 0.0], [0.04, 0.2, 0.4]);
+        let roles = name_leaves("chair", &leaves).unwrap();
+        // `from_structure`'s placement: 0.9 m tall, centred in x and z.
+        let corners: Vec<DVec3> = leaves.iter().flat_map(|l| l.cuboid.corners()).collect();
+        let lo = corners.iter().fold(DVec3::INFINITY, |a, p| a.min(*p));
+        let hi = corners.iter().fold(DVec3::NEG_INFINITY, |a, p| a.max(*p));
+        let scale = 0.9 / (hi.y - lo.y);
+        let shift = DVec3::new(-(lo.x + hi.x) * 0.5, -lo.y, -(lo.z + hi.z) * 0.5);
+        let placed: Vec<Cuboid> = leaves
+            .iter()
+            .map(|l| Cuboid { center: (l.cuboid.center + shift) * scale, size: l.cuboid.size * scale, ..l.cuboid })
+            .collect();
+        let (mut backs, mut arms) = (0, 0);
+        for seed in 0..40 {
+            let shape = from_structure("chair", &leaves, &roles, 0.9, seed).unwrap();
+            for part in &shape.parts {
+                for el in &part.elements {
+                    let Primitive::BentSheet { .. } = el.primitive else { continue };
+                    match part.hierarchy[0].as_str() {
+                        "chair_back" => backs += 1,
+                        "chair_arm" => arms += 1,
+                        other => panic!("a {other} was bent"),
+                    }
+                    let corners = el.bound_corners().map(|c| part.transform.transform_point3(c));
+                    let centre = corners.iter().sum::<DVec3>() / 8.0;
+                    let the_box = *placed
+                        .iter()
+                        .min_by(|a, b| (a.center - centre).length().total_cmp(&(b.center - centre).length()))
+                        .unwrap();
+                    for c in corners {
+                        assert!(the_box.signed_distance(c) < 1e-9, "seed {seed}: {c} is outside {the_box:?}");
+                    }
+                    // It spans its box: its own bound is the box (up to the sheet's round edges).
+                    let spread = corners.iter().map(|c| (*c - the_box.center).abs()).fold(DVec3::ZERO, DVec3::max);
+                    assert!((spread * 2.0 - the_box.size).abs().max_element() < 1e-9, "seed {seed}");
+                }
+            }
+        }
+        // The back has two boxes, so about 40 x 2 x 0.55 bent boxes; the arms 40 x 2 x 0.4.
+        assert!((20..70).contains(&backs), "{backs} bent back boxes");
+        assert!((12..55).contains(&arms), "{arms} bent arm boxes");
     }
 
     #[test]
