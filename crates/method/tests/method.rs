@@ -180,6 +180,26 @@ fn the_overfitted_occupancy_moves_and_stretches_with_its_cuboids() {
     let generalizable_before = base.logits(&points, Variant::Generalizable);
     let generalizable_after = c.logits(&stretched, Variant::Generalizable);
     assert!(generalizable_before.iter().zip(&generalizable_after).any(|(a, b)| (a - b).abs() > 1e-3));
+
+    // Kept ends: the same file serves (they are used only when blending);
+    // where no part changes size nothing changes, and a scaled part's
+    // overfitted field is no longer the uniformly stretched one.
+    let path = tmp.path().join("o.safetensors");
+    o.save(&path).unwrap();
+    let asked = OverfitOptions { kept_ends: 0.1, ..o.record.options.clone() };
+    let kept = Overfitted::load_matching(&path, &generalizable, &shape, &asked).expect("trained alike");
+    assert_eq!(kept.record.options.kept_ends, 0.1);
+    let other = OverfitOptions { steps: 11, ..asked };
+    assert!(Overfitted::load_matching(&path, &generalizable, &shape, &other).is_none());
+    let (c_kept, _) = Composition::edit(&generalizable, &kept, &moved, Policy::All).unwrap();
+    assert_eq!(
+        c_kept.logits(&shifted, Variant::Overfitted),
+        Composition::edit(&generalizable, &o, &moved, Policy::All).unwrap().0.logits(&shifted, Variant::Overfitted)
+    );
+    let (c_kept, _) = Composition::edit(&generalizable, &kept, &scaled, Policy::All).unwrap();
+    let kept_after = c_kept.logits(&stretched, Variant::Overfitted);
+    let moved_most = after.iter().zip(&kept_after).map(|(a, b)| (a - b).abs()).fold(0.0, f64::max);
+    assert!(moved_most > 1e-3, "kept ends changed nothing ({moved_most})");
 }
 
 #[test]

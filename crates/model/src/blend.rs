@@ -224,6 +224,9 @@ pub struct Blended<'a> {
     /// Per part (n, 3): the overfitted side's local coordinates are the
     /// generalizable side's times this (see [`Blended::new`]).
     stretch: Tensor,
+    /// Per part (n, 3), or none: the ends kept at the original scale
+    /// ([`BlendedParts::kept_ends`]).
+    kept_ends: Option<Tensor>,
     /// The nearest-part weights each overfitted network was trained with.
     nearest_modes: Vec<NearestWeights>,
     generalizable_kv: Vec<AttentionMemory>,
@@ -257,6 +260,28 @@ pub struct BlendedParts<'t> {
     /// cuboid as it is; blended points take `(1 - lambda) x_hat + lambda x`,
     /// like every other input of the blend.
     pub stretch: &'t Tensor,
+    /// (n, 3), or none for the uniform stretch: per part and local axis,
+    /// how far in from each face the overfitted side keeps the original
+    /// scale, less than the part's current and frozen half sizes; the interior
+    /// between takes up the whole change of size ([`kept_ends_local`]).
+    pub kept_ends: Option<&'t Tensor>,
+}
+
+/// The overfitted side's local coordinates (N, n, 3) of local points
+/// `local` (N, n, 3) when a part of half sizes `half` (n, 3), frozen at
+/// `half * stretch`, keeps its ends `ends` (n, 3) at the original scale:
+/// along each axis, `|u| >= half - ends` moves by the change of half size
+/// (a part's end and what lies beyond its face keep their shape), the
+/// interior is scaled to fit. Continuous, and the identity where the size
+/// did not change.
+pub fn kept_ends_local(local: &Tensor, half: &Tensor, stretch: &Tensor, ends: &Tensor) -> Tensor {
+    let frozen = half * stretch;
+    let inner_new = (half - ends).clamp_min(1e-9).unsqueeze(0);
+    let inner_frozen = (&frozen - ends).unsqueeze(0);
+    let a = local.abs();
+    let inner = &a * (&inner_frozen / &inner_new);
+    let outer = &a - (half - &frozen).unsqueeze(0);
+    local.sign() * inner.where_self(&a.lt_tensor(&inner_new), &outer)
 }
 
 impl<'a> Blended<'a> {
@@ -268,13 +293,14 @@ impl<'a> Blended<'a> {
         overfits: Vec<(&'a NeuFormNet, NearestWeights)>,
         parts: BlendedParts<'_>,
     ) -> Result<Self, ModelError> {
-        let BlendedParts { cuboids, generalizable_latents, frozen_latents, sources, stretch } = parts;
+        let BlendedParts { cuboids, generalizable_latents, frozen_latents, sources, stretch, kept_ends } = parts;
         let (overfits, nearest_modes): (Vec<&NeuFormNet>, Vec<NearestWeights>) = overfits.into_iter().unzip();
         let n = cuboids.size()[0];
         if generalizable_latents.size()[0] != n
             || frozen_latents.size()[0] != n
             || sources.len() as i64 != n
             || stretch.size() != [n, 3]
+            || kept_ends.is_some_and(|e| e.size() != [n, 3])
         {
             return Err(ModelError::Invalid(format!(
                 "a part set of {n} cuboids needs {n} latents of each kind, {n} sources and ({n}, 3) stretches"
@@ -319,6 +345,7 @@ impl<'a> Blended<'a> {
                 sources: Tensor::from_slice(&idx).to(cuboids.device()),
                 source_list: sources.to_vec(),
                 stretch: stretch.shallow_clone(),
+                kept_ends: kept_ends.map(Tensor::shallow_clone),
                 nearest_modes,
                 generalizable_kv,
                 overfit_kv,
@@ -355,7 +382,10 @@ impl<'a> Blended<'a> {
     fn logits_split(&self, x: &Tensor, lambda_query: &Tensor, lambda_occupancy: &Tensor) -> Tensor {
         let frames_span = profile::span("frames and weights");
         let local = self.frames.local(x);
-        let local_overfitted = &local * self.stretch.unsqueeze(0);
+        let local_overfitted = match &self.kept_ends {
+            None => &local * self.stretch.unsqueeze(0),
+            Some(ends) => kept_ends_local(&local, &self.frames.half_sizes, &self.stretch, ends),
+        };
         let sd = self.frames.signed_distance(&local);
         let kernel = triweight(&sd, self.generalizable.config.rho);
         let nearest = sd.argmin(1, false);
@@ -492,5 +522,44 @@ impl<'a> Blended<'a> {
         }
         let _s = profile::span("f^x blended: output norm");
         mix_layer_norm(&go.norm_out, &gg.norm_out, &h, &nu, &mu)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn at(local: &Tensor, i: i64) -> Vec<f32> {
+        Vec::<f32>::try_from(&local.get(i).get(0)).unwrap()
+    }
+
+    /// A part stretched from half size 0.2 to 0.3 along y (stretch 2/3)
+    /// with ends of 0.1 kept: its faces map to the frozen faces, points
+    /// within 0.1 of a face and beyond it move by the 0.1 change of half
+    /// size, the interior scales by 0.1 / 0.2, and an unchanged axis is
+    /// left alone.
+    #[test]
+    fn kept_ends_move_the_ends_and_scale_the_interior() {
+        let half = Tensor::from_slice(&[0.1f32, 0.3, 0.1]).view([1, 3]);
+        let stretch = Tensor::from_slice(&[1.0f32, 0.2 / 0.3, 1.0]).view([1, 3]);
+        let ends = Tensor::from_slice(&[0.05f32, 0.1, 0.05]).view([1, 3]);
+        let points = [[0.07f32, 0.3, 0.0], [0.0, -0.25, 0.0], [0.0, 0.4, -0.2], [0.0, 0.1, 0.0], [0.0, 0.2, 0.0]];
+        let flat: Vec<f32> = points.iter().flatten().copied().collect();
+        let local = Tensor::from_slice(&flat).view([5, 1, 3]);
+        let mapped = kept_ends_local(&local, &half, &stretch, &ends);
+        let want = [[0.07f32, 0.2, 0.0], [0.0, -0.15, 0.0], [0.0, 0.3, -0.2], [0.0, 0.05, 0.0], [0.0, 0.1, 0.0]];
+        for (i, w) in want.iter().enumerate() {
+            let got = at(&mapped, i as i64);
+            for k in 0..3 {
+                assert!((got[k] - w[k]).abs() < 1e-6, "point {i}: {got:?} against {w:?}");
+            }
+        }
+        // Without kept ends it is the uniform stretch inside the cuboid.
+        let none = kept_ends_local(&local, &half, &stretch, &ends.zeros_like());
+        let uniform = &local * stretch.unsqueeze(0);
+        for i in [1, 3, 4] {
+            let (a, b) = (at(&none, i), at(&uniform, i));
+            assert!(a.iter().zip(&b).all(|(x, y)| (x - y).abs() < 1e-6), "{a:?} against {b:?}");
+        }
     }
 }

@@ -113,6 +113,7 @@ fn blended_evaluation_matches_the_interpolated_network() {
             frozen_latents: &frozen,
             sources: &[0; 5],
             stretch: &stretch,
+            kept_ends: None,
         };
         let blended = Blended::new(&generalizable, vec![(over, nearest)], set).unwrap();
         let (x, lambda) = points_and_factors(40);
@@ -160,6 +161,7 @@ fn mixing_uses_the_overfitted_network_of_the_nearest_part() {
         frozen_latents: &frozen,
         sources: &sources,
         stretch: &stretch,
+        kept_ends: None,
     };
     let blended =
         Blended::new(&generalizable, overfits.iter().map(|(_, n)| n).zip(modes.iter().copied()).collect(), set)
@@ -206,6 +208,7 @@ fn bf16_logits_stay_close_to_f32() {
             frozen_latents: &frozen,
             sources: &[0; 5],
             stretch: &stretch,
+            kept_ends: None,
         },
     )
     .unwrap();

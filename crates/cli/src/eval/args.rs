@@ -50,6 +50,13 @@ pub struct EvalArgs {
     /// its parts' cuboids and the extraction cube); 0 is the paper's sampling.
     #[arg(long, default_value_t = OverfitOptions::default().empty_points)]
     pub(super) empty_points: usize,
+    /// When blending a scaled part, how far in from each face of its
+    /// cuboid the overfitted side keeps the original scale (each end at
+    /// most a quarter of the part; the interior takes up the change of
+    /// size), e.g. 0.16, where the joint band ends; 0 is the
+    /// paper's uniform stretch. Overfitted files are reused whatever it is.
+    #[arg(long, default_value_t = OverfitOptions::default().kept_ends)]
+    pub(super) kept_ends: f64,
     /// The blending field NeuForm is evaluated with: `all` (every joint
     /// takes the generalizable network) or `changed` (only the joints of
     /// changed parts). Regions are split by `all` either way.

@@ -67,8 +67,12 @@ fn run_protocol(a: &EvalArgs, protocol: Protocol) -> Result<()> {
         joint_threshold: a.joint_threshold,
         uniform_fraction: a.uniform_fraction,
         empty_points: a.empty_points,
+        kept_ends: a.kept_ends,
         ..Default::default()
     };
+    if !(a.kept_ends.is_finite() && a.kept_ends >= 0.0) {
+        bail!("--kept-ends {}: give a length of 0 or more (0: the uniform stretch)", a.kept_ends);
+    }
     if !(a.sample_fraction > 0.0 && a.sample_fraction <= 1.0) {
         bail!("--sample-fraction {} must lie in (0, 1]", a.sample_fraction);
     }

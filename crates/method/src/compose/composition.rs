@@ -114,6 +114,17 @@ impl<'a> Composition<'a> {
             })
             .collect();
         let stretch = Tensor::from_slice(&stretch).view([parts.len() as i64, 3]).to(device);
+        let kept_ends = parts.iter().any(|p| overfits[p.source().shape].record.options.kept_ends > 0.0).then(|| {
+            let ends: Vec<f32> = parts
+                .iter()
+                .flat_map(|p| {
+                    let margin = overfits[p.source().shape].record.options.kept_ends.max(0.0);
+                    let frozen = frozen_cuboids[p.source().shape][p.source().part].size;
+                    (frozen.min(p.cuboid().size) * 0.5 * 0.5).min(DVec3::splat(margin)).to_array().map(|v| v as f32)
+                })
+                .collect();
+            Tensor::from_slice(&ends).view([parts.len() as i64, 3]).to(device)
+        });
         let blended = Blended::new(
             &generalizable.net,
             overfits.iter().map(|o| (&o.net, o.record.options.nearest_weights)).collect(),
@@ -123,6 +134,7 @@ impl<'a> Composition<'a> {
                 frozen_latents: &frozen,
                 sources: &source_nets,
                 stretch: &stretch,
+                kept_ends: kept_ends.as_ref(),
             },
         )?;
         let original = frozen_cuboids.into_iter().next().expect("checked: at least one overfitted shape");

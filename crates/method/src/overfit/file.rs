@@ -134,8 +134,12 @@ impl Overfitted {
         prepared: &PreparedShape,
         options: &OverfitOptions,
     ) -> Option<Self> {
-        let o = Self::load(path, generalizable).ok()?;
-        (o.record.options == *options && o.check_shape(&prepared.id, &prepared.cuboids).is_ok()).then_some(o)
+        let mut o = Self::load(path, generalizable).ok()?;
+        // `kept_ends` is used only when blending: a file trained alike
+        // serves, and blends as asked.
+        let trained_alike = OverfitOptions { kept_ends: options.kept_ends, ..o.record.options.clone() } == *options;
+        o.record.options.kept_ends = options.kept_ends;
+        (trained_alike && o.check_shape(&prepared.id, &prepared.cuboids).is_ok()).then_some(o)
     }
 
     /// Refuses to blend with a shape other than the one overfitted: the

@@ -34,6 +34,17 @@ pub struct OverfitOptions {
     pub joint_threshold: f64,
     /// The nearest-part weights trained towards (and used when blending).
     pub nearest_weights: NearestWeights,
+    /// When blending a scaled part, how far in from each face of its cuboid
+    /// the overfitted side keeps the original scale (the rest of the part,
+    /// its interior, is stretched to fit), each end at most a quarter of the
+    /// part: 0 is the paper's uniform `T_i^{-1}`. A uniform stretch carries
+    /// the part's own joint band, which overfitting never saw
+    /// (`joint_threshold`), out beyond the new joint band; kept ends leave
+    /// it where the blending field hands it to the generalizable network
+    /// (issue 11, item 4). Used only when blending; records written before
+    /// it had none.
+    #[serde(default)]
+    pub kept_ends: f64,
     pub seed: u64,
 }
 
@@ -48,6 +59,7 @@ impl Default for OverfitOptions {
             empty_points: 256,
             joint_threshold: 0.5,
             nearest_weights: NearestWeights::Kernel,
+            kept_ends: 0.0,
             seed: 0,
         }
     }
