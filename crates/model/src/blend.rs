@@ -303,7 +303,8 @@ impl<'a> Blended<'a> {
             || kept_ends.is_some_and(|e| e.size() != [n, 3])
         {
             return Err(ModelError::Invalid(format!(
-                "a part set of {n} cuboids needs {n} latents of each kind, {n} sources and ({n}, 3) stretches"
+                "a part set of {n} cuboids needs {n} latents of each kind, {n} sources and ({n}, 3) stretches \
+                 (and kept ends, if any)"
             )));
         }
         if let Some(&s) = sources.iter().find(|&&s| s >= overfits.len()) {

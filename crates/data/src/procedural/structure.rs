@@ -369,13 +369,10 @@ mod tests {
         let e = shape.evaluator();
         let scale = 0.9 / 0.95;
         let bent = |p: &ProceduralPart| p.elements.iter().any(|e| matches!(e.primitive, Primitive::BentSheet { .. }));
-        let hollow: Vec<usize> = (0..leaves.len())
-            .filter(|&i| matches!(roles[i], Role::Back | Role::Arm))
-            .filter(|_| shape.parts.iter().any(bent))
-            .collect();
+        let any_bent = shape.parts.iter().any(bent);
         for (i, l) in leaves.iter().enumerate() {
             // A bent sheet leaves its box's centre hollow.
-            if !hollow.contains(&i) {
+            if !(any_bent && matches!(roles[i], Role::Back | Role::Arm)) {
                 let c = l.cuboid.center * scale;
                 assert!(e.sdf(c) < 0.0, "the centre of {:?} is inside", l.cuboid);
             }

@@ -106,24 +106,22 @@ impl<'a> Composition<'a> {
         // so that an edit's transformation is applied to the overfitted
         // occupancy (paper, Section "Overfitted Shape Representation").
         let frozen_cuboids: Vec<Vec<Cuboid>> = overfits.iter().map(|o| o.cuboids()).collect();
-        let stretch: Vec<f32> = parts
-            .iter()
-            .flat_map(|p| {
-                let frozen = frozen_cuboids[p.source().shape][p.source().part];
-                (frozen.size / p.cuboid().size.max(DVec3::splat(1e-9))).to_array().map(|v| v as f32)
-            })
-            .collect();
-        let stretch = Tensor::from_slice(&stretch).view([parts.len() as i64, 3]).to(device);
-        let kept_ends = parts.iter().any(|p| overfits[p.source().shape].record.options.kept_ends > 0.0).then(|| {
-            let ends: Vec<f32> = parts
+        // One (n, 3) row per part of what it is now against its frozen self.
+        let per_part = |row: &dyn Fn(&ComposedPart, &Cuboid, f64) -> DVec3| -> Tensor {
+            let flat: Vec<f32> = parts
                 .iter()
                 .flat_map(|p| {
-                    let margin = overfits[p.source().shape].record.options.kept_ends.max(0.0);
-                    let frozen = frozen_cuboids[p.source().shape][p.source().part].size;
-                    (frozen.min(p.cuboid().size) * 0.5 * 0.5).min(DVec3::splat(margin)).to_array().map(|v| v as f32)
+                    let PartSource { shape, part } = p.source();
+                    row(p, &frozen_cuboids[shape][part], overfits[shape].record.options.kept_ends)
+                        .to_array()
+                        .map(|v| v as f32)
                 })
                 .collect();
-            Tensor::from_slice(&ends).view([parts.len() as i64, 3]).to(device)
+            Tensor::from_slice(&flat).view([parts.len() as i64, 3]).to(device)
+        };
+        let stretch = per_part(&|p, frozen, _| frozen.size / p.cuboid().size.max(DVec3::splat(1e-9)));
+        let kept_ends = parts.iter().any(|p| overfits[p.source().shape].record.options.kept_ends > 0.0).then(|| {
+            per_part(&|p, frozen, margin| (frozen.size.min(p.cuboid().size) * 0.25).min(DVec3::splat(margin.max(0.0))))
         });
         let blended = Blended::new(
             &generalizable.net,
