@@ -8,11 +8,15 @@ use neuform_method::edit::{EditFile, PartRef};
 use neuform_method::overfit::{overfit, OverfitOptions, OverfitTarget, Overfitted};
 use neuform_method::{BlendMode, MethodError, Policy};
 use neuform_model::checkpoint::{load_model, save_model, LoadedModel};
-use neuform_model::{Config, ModelConfig, NeuFormNet, TrainConfig};
+use neuform_model::{Config, ModelConfig, NeuFormNet, PartFrames, TrainConfig};
 use std::path::Path;
 use tch::{nn, Device};
 
 fn tiny_model(dir: &Path, seed: i64) -> LoadedModel {
+    tiny_model_in(dir, seed, PartFrames::Unscaled)
+}
+
+fn tiny_model_in(dir: &Path, seed: i64, frames: PartFrames) -> LoadedModel {
     let config = Config {
         model: ModelConfig {
             width: 32,
@@ -25,6 +29,7 @@ fn tiny_model(dir: &Path, seed: i64) -> LoadedModel {
             positional_w0: 10.0,
             rho: 0.35,
             max_parts: 16,
+            frames,
         },
         train: TrainConfig::default(),
     };
@@ -139,11 +144,17 @@ fn overfitting_fits_the_shape_and_its_file_round_trips_and_refuses_mismatches() 
 
 #[test]
 fn the_overfitted_occupancy_moves_and_stretches_with_its_cuboids() {
+    for frames in [PartFrames::Unscaled, PartFrames::Scaled] {
+        moves_and_stretches(frames);
+    }
+}
+
+fn moves_and_stretches(frames: PartFrames) {
     // Paper: sigma_hat_{P'}(x) = sigma_hat_P(T^{-1}(x)). Moving every part
     // by t, or scaling every part about the origin, keeps which cuboid is
     // nearest, so the whole overfitted field must move or scale with them.
     let tmp = tempfile::tempdir().unwrap();
-    let generalizable = tiny_model(&tmp.path().join("model"), 1);
+    let generalizable = tiny_model_in(&tmp.path().join("model"), 1, frames);
     let shape = chair(tmp.path(), 3);
     let o = overfit(&generalizable, &OverfitTarget::from_prepared(&shape, Device::Cpu), &quick(10), |_, _| {}).unwrap();
     let all: Vec<PartRef> = (0..shape.cuboids.len()).map(PartRef::Index).collect();
@@ -162,7 +173,7 @@ fn the_overfitted_occupancy_moves_and_stretches_with_its_cuboids() {
     let shifted: Vec<DVec3> = points.iter().map(|p| *p + t).collect();
     let after = c.logits(&shifted, Variant::Overfitted);
     let worst = before.iter().zip(&after).map(|(a, b)| (a - b).abs()).fold(0.0, f64::max);
-    assert!(worst < 1e-4, "translation: worst difference {worst}");
+    assert!(worst < 1e-4, "{frames:?} frames, translation: worst difference {worst}");
     let scaled = EditFile {
         edits: vec![neuform_method::edit::Edit {
             parts: all,
@@ -175,7 +186,7 @@ fn the_overfitted_occupancy_moves_and_stretches_with_its_cuboids() {
     let stretched: Vec<DVec3> = points.iter().map(|p| *p * 1.3).collect();
     let after = c.logits(&stretched, Variant::Overfitted);
     let worst = before.iter().zip(&after).map(|(a, b)| (a - b).abs()).fold(0.0, f64::max);
-    assert!(worst < 1e-4, "scaling: worst difference {worst}");
+    assert!(worst < 1e-4, "{frames:?} frames, scaling: worst difference {worst}");
     // The generalizable network sees the new part set: it does not simply move.
     let generalizable_before = base.logits(&points, Variant::Generalizable);
     let generalizable_after = c.logits(&stretched, Variant::Generalizable);

@@ -34,8 +34,8 @@
 
 use crate::error::ModelError;
 use crate::network::{
-    box_signed_distance, nearest_weights, softmax_last, triweight, AttentionMemory, CrossBlock, CuboidFrames,
-    NearestWeights, NeuFormNet,
+    box_signed_distance, frame_coordinates, nearest_weights, softmax_last, triweight, AttentionMemory, CrossBlock,
+    CuboidFrames, NearestWeights, NeuFormNet,
 };
 use crate::precision::{self, Precision};
 use crate::profile;
@@ -388,12 +388,16 @@ impl<'a> Blended<'a> {
             Some(ends) => kept_ends_local(&local, &self.frames.half_sizes, &self.stretch, ends),
         };
         let sd = self.frames.signed_distance(&local);
+        let own_half_sizes = &self.frames.half_sizes * &self.stretch;
+        // The overfitted side's weights, in its own (frozen) cuboids' frames.
+        let own_sd = box_signed_distance(&local_overfitted, &own_half_sizes);
+        let frames = self.generalizable.config.frames;
+        let local = frame_coordinates(&local, &self.frames.half_sizes, frames);
+        let local_overfitted = frame_coordinates(&local_overfitted, &own_half_sizes, frames);
         let kernel = triweight(&sd, self.generalizable.config.rho);
         let nearest = sd.argmin(1, false);
         let n = self.parts() as i64;
         let source = self.sources.index_select(0, &nearest);
-        // The overfitted side's weights, in its own (frozen) cuboids' frames.
-        let own_sd = box_signed_distance(&local_overfitted, &(&self.frames.half_sizes * &self.stretch));
         let mut overfitted_weights = Tensor::zeros_like(&kernel);
         for (k, &mode) in self.nearest_modes.iter().enumerate() {
             let mine = source.eq(k as i64).to_kind(Kind::Float).unsqueeze(-1);

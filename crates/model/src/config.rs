@@ -30,6 +30,44 @@ pub struct ModelConfig {
     pub rho: f64,
     /// Most parts a shape may have.
     pub max_parts: usize,
+    /// The frame part points and query points enter the networks in
+    /// (issue 11, item 2). Left out of the file when unscaled, so that the
+    /// models made before it keep their config and content hash.
+    #[serde(default, skip_serializing_if = "PartFrames::is_unscaled")]
+    pub frames: PartFrames,
+}
+
+/// How a point enters the networks relative to its part's cuboid. The paper
+/// writes the overfitted occupancy of an edited part as
+/// `sigma_hat(T^-1 x)` and says part points are taken "in the local
+/// coordinate frame of the cuboid", which leaves open whether that frame is
+/// scaled by the cuboid's size.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum PartFrames {
+    /// Rotated and centred on the cuboid, in the shape's units: a part's
+    /// features `g_i` and its queries know its size from the points.
+    #[default]
+    Unscaled,
+    /// Rotated, centred and divided per axis by the cuboid's half sizes
+    /// (at least [`SCALED_FRAME_MIN_HALF_SIZE`]): the cuboid is the unit
+    /// cube, so a part's features say nothing of its size, which only the
+    /// cuboid codes carry, and a scaled cuboid stretches what the query
+    /// network sees with it.
+    Scaled,
+}
+
+/// The least divisor of a scaled frame's axis. Thin panels and bars have
+/// half sizes of 0.005-0.02 in the normalised frame; dividing by those would
+/// put points a kernel radius (0.35) away at 17-70 cuboid units, far beyond
+/// the range of the positional encoding's training. At 0.05 they stay
+/// within about 8.
+pub const SCALED_FRAME_MIN_HALF_SIZE: f64 = 0.05;
+
+impl PartFrames {
+    pub fn is_unscaled(&self) -> bool {
+        *self == PartFrames::Unscaled
+    }
 }
 
 impl ModelConfig {
@@ -46,6 +84,7 @@ impl ModelConfig {
             positional_w0: 30.0,
             rho: 0.35,
             max_parts: 16,
+            frames: PartFrames::Unscaled,
         }
     }
 

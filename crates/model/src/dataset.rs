@@ -16,6 +16,9 @@ pub struct TrainShape {
     pub cuboids: Tensor,
     /// (n, m, 6): local positions and local SDF gradients.
     pub part_points: Tensor,
+    /// (n, 3): the half sizes of the cuboids `part_points` are expressed in
+    /// (an edited configuration's are its original's; [`load_dir`] sets them).
+    pub point_half_sizes: Tensor,
     pub uniform: Tensor,
     pub uniform_occupancy: Tensor,
     pub near: Tensor,
@@ -40,10 +43,12 @@ impl TrainShape {
         let pts: Vec<f32> = p.part_points.iter().flatten().flatten().copied().collect();
         let (uniform, uniform_occupancy) = queries(&p.uniform, device);
         let (near, near_occupancy) = queries(&p.near, device);
+        let cuboids = Tensor::from_slice(&cuboid_codes(p)).view([n, 12]).to(device);
         Self {
             id: p.id.clone(),
             edited_from: p.edited_from.clone(),
-            cuboids: Tensor::from_slice(&cuboid_codes(p)).view([n, 12]).to(device),
+            point_half_sizes: cuboids.narrow(1, 3, 3) * 0.5,
+            cuboids,
             part_points: Tensor::from_slice(&pts).view([n, m, 6]).to(device),
             uniform,
             uniform_occupancy,
@@ -66,12 +71,20 @@ impl TrainShape {
             let idx = random_indices(m, encoder_points, rng, self.part_points.device());
             self.part_points.index_select(1, &idx)
         };
-        PartSet { cuboids: self.cuboids.shallow_clone(), points }
+        PartSet {
+            cuboids: self.cuboids.shallow_clone(),
+            points,
+            point_half_sizes: self.point_half_sizes.shallow_clone(),
+        }
     }
 
     /// All points of every part (for inference: no randomness).
     pub fn full_part_set(&self) -> PartSet {
-        PartSet { cuboids: self.cuboids.shallow_clone(), points: self.part_points.shallow_clone() }
+        PartSet {
+            cuboids: self.cuboids.shallow_clone(),
+            points: self.part_points.shallow_clone(),
+            point_half_sizes: self.point_half_sizes.shallow_clone(),
+        }
     }
 
     /// `count` query points, `uniform_fraction` of them from the uniform set
@@ -127,6 +140,27 @@ pub fn load_dir(dir: &Path, device: Device, max_parts: usize) -> Result<Vec<Trai
                 )));
             }
             out.push(TrainShape::new(&p, device));
+        }
+    }
+    // An edited configuration keeps its original's part points, so their
+    // frames are the original's cuboids.
+    let originals: std::collections::HashMap<String, Tensor> = out
+        .iter()
+        .filter(|s| s.edited_from.is_none())
+        .map(|s| (s.id.clone(), s.point_half_sizes.shallow_clone()))
+        .collect();
+    for s in out.iter_mut() {
+        if let Some(from) = &s.edited_from {
+            let half = originals.get(from).ok_or_else(|| {
+                ModelError::file(
+                    dir,
+                    format!(
+                        "holds the edited configuration {} but not its original {from}, whose part points it uses",
+                        s.id
+                    ),
+                )
+            })?;
+            s.point_half_sizes = half.shallow_clone();
         }
     }
     Ok(out)

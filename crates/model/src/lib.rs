@@ -12,6 +12,6 @@ pub mod precision;
 pub mod profile;
 pub mod train;
 
-pub use config::{Config, ModelConfig, TrainConfig};
+pub use config::{Config, ModelConfig, PartFrames, TrainConfig};
 pub use error::ModelError;
 pub use network::NeuFormNet;

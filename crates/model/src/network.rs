@@ -17,7 +17,7 @@
 //! point. Variables live under the paths `encoder`, `mixing`, `query` and
 //! `occupancy`, so that a copy of `query` and `occupancy` can be overfitted.
 
-use crate::config::ModelConfig;
+use crate::config::{ModelConfig, PartFrames, SCALED_FRAME_MIN_HALF_SIZE};
 use crate::precision::{addmm, linear};
 use crate::profile;
 use tch::nn::{self, Module};
@@ -316,6 +316,39 @@ impl OccupancyNetwork {
 pub struct PartSet {
     pub cuboids: Tensor,
     pub points: Tensor,
+    /// (n, 3) the half sizes of the cuboids the points are expressed in:
+    /// those of `cuboids`, except for an edited configuration, whose points
+    /// are its original's (edit-supervised training).
+    pub point_half_sizes: Tensor,
+}
+
+/// Local points (..., n, 3) of cuboids with half sizes (n, 3) as the query
+/// network takes them under `frames` ([`PartFrames`]).
+pub fn frame_coordinates(local: &Tensor, half_sizes: &Tensor, frames: PartFrames) -> Tensor {
+    match frames {
+        PartFrames::Unscaled => local.shallow_clone(),
+        PartFrames::Scaled => local / half_sizes.clamp_min(SCALED_FRAME_MIN_HALF_SIZE),
+    }
+}
+
+/// Encoder points (n, m, 6) in the local frames of cuboids with half sizes
+/// (n, 3) as the encoder takes them under `frames`. In a scaled frame the
+/// SDF gradient is the gradient with respect to the scaled coordinates
+/// (times the divisor per axis), rescaled to its original length so that
+/// only its direction changes.
+pub fn encoder_input(points: &Tensor, half_sizes: &Tensor, frames: PartFrames) -> Tensor {
+    match frames {
+        PartFrames::Unscaled => points.shallow_clone(),
+        PartFrames::Scaled => {
+            let d = half_sizes.clamp_min(SCALED_FRAME_MIN_HALF_SIZE).unsqueeze(1);
+            let position = points.narrow(2, 0, 3) / &d;
+            let gradient = points.narrow(2, 3, 3);
+            let length = gradient.norm_scalaropt_dim(2.0, [2], true);
+            let scaled = &gradient * &d;
+            let scaled_length = scaled.norm_scalaropt_dim(2.0, [2], true).clamp_min(1e-12);
+            Tensor::cat(&[position, scaled * (length / scaled_length)], 2)
+        }
+    }
 }
 
 /// The cuboid geometry the weights and local frames need, as tensors.
@@ -460,9 +493,10 @@ impl NeuFormNet {
         self.query.b0.device()
     }
 
-    /// `g_i = h(points_i)`: (n, m, 6) → (n, d).
-    pub fn encode_parts(&self, points: &Tensor) -> Tensor {
-        let mut h = points.shallow_clone();
+    /// `g_i = h(points_i)`: (n, m, 6) → (n, d), of points in the local
+    /// frames of cuboids with half sizes `half_sizes` (n, 3).
+    pub fn encode_parts(&self, points: &Tensor, half_sizes: &Tensor) -> Tensor {
+        let mut h = encoder_input(points, half_sizes, self.config.frames);
         for l in &self.encoder_points {
             h = linear(l, &h).relu();
         }
@@ -483,7 +517,7 @@ impl NeuFormNet {
 
     /// Everything per shape: done once, whatever the number of query points.
     pub fn context(&self, parts: &PartSet) -> ShapeContext {
-        let latents = self.mix_parts(&self.encode_parts(&parts.points), &parts.cuboids);
+        let latents = self.mix_parts(&self.encode_parts(&parts.points, &parts.point_half_sizes), &parts.cuboids);
         self.context_from_latents(latents, &parts.cuboids)
     }
 
@@ -506,8 +540,10 @@ impl NeuFormNet {
         self.logits_with_weights(ctx, &local, &w)
     }
 
-    /// As [`NeuFormNet::logits`] with given aggregation weights (N, n).
+    /// As [`NeuFormNet::logits`] with given aggregation weights (N, n), at
+    /// points `local` (N, n, 3) in every cuboid's frame ([`CuboidFrames::local`]).
     pub fn logits_with_weights(&self, ctx: &ShapeContext, local: &Tensor, weights: &Tensor) -> Tensor {
+        let local = frame_coordinates(local, &ctx.frames.half_sizes, self.config.frames);
         let (npts, nparts) = weights.size2().unwrap();
         let mut aggregated = Tensor::zeros([npts, self.config.width], (Kind::Float, local.device()));
         for i in 0..nparts {
@@ -531,6 +567,7 @@ impl NeuFormNet {
     pub fn logits_dense(&self, ctx: &ShapeContext, x: &Tensor) -> Tensor {
         let local = ctx.frames.local(x);
         let w = triweight(&ctx.frames.signed_distance(&local), self.config.rho);
+        let local = frame_coordinates(&local, &ctx.frames.half_sizes, self.config.frames);
         let nparts = w.size()[1];
         let mut aggregated = Tensor::zeros([x.size()[0], self.config.width], (Kind::Float, x.device()));
         for i in 0..nparts {
@@ -576,6 +613,55 @@ mod tests {
             let b = block.forward_unfolded(&x, &memories.get(part));
             let diff = (&a - &b).abs().max().double_value(&[]);
             assert!(diff < 1e-4 * (1.0 + b.abs().max().double_value(&[])), "part {part}: {diff}");
+        }
+    }
+
+    /// In scaled frames a part stretched with its cuboid is, to the encoder
+    /// and the query network, the part it was; unscaled frames pass points
+    /// through; axes thinner than the least divisor are divided by it.
+    #[test]
+    fn scaled_frames_see_a_stretched_part_as_it_was() {
+        tch::manual_seed(5);
+        let opts = (Kind::Float, Device::Cpu);
+        let half = Tensor::from_slice(&[0.3f32, 0.1, 0.2, 0.08, 0.4, 0.06]).view([2, 3]);
+        let stretch = Tensor::from_slice(&[1.5f32, 0.7, 1.2, 0.9, 1.7, 1.3]).view([2, 3]);
+        let position = (Tensor::rand([2, 50, 3], opts) * 2.0 - 1.0) * half.unsqueeze(1);
+        let gradient = Tensor::randn([2, 50, 3], opts);
+        let gradient = &gradient / gradient.norm_scalaropt_dim(2.0, [2], true);
+        let points = Tensor::cat(&[&position, &gradient], 2);
+        // The stretched part's field f(y / s): positions times s, gradients
+        // divided by s (kept at their length: only directions enter).
+        let g = &gradient / stretch.unsqueeze(1);
+        let g = &g / g.norm_scalaropt_dim(2.0, [2], true);
+        let stretched = Tensor::cat(&[&position * stretch.unsqueeze(1), g], 2);
+        let stretched_half = &half * &stretch;
+        let a = encoder_input(&points, &half, PartFrames::Scaled);
+        let b = encoder_input(&stretched, &stretched_half, PartFrames::Scaled);
+        let diff = (&a - &b).abs().max().double_value(&[]);
+        assert!(diff < 1e-5, "encoder inputs differ by {diff}");
+        assert!(a.narrow(2, 0, 3).abs().max().double_value(&[]) <= 1.0 + 1e-6, "the cuboid is the unit cube");
+        let lengths = a.narrow(2, 3, 3).norm_scalaropt_dim(2.0, [2], false);
+        assert!((lengths - 1.0).abs().max().double_value(&[]) < 1e-5, "gradients keep their length");
+        let unscaled = encoder_input(&points, &half, PartFrames::Unscaled);
+        assert_eq!((&unscaled - &points).abs().max().double_value(&[]), 0.0);
+
+        // Query points (N, n, 3), the same way.
+        let local = (Tensor::rand([40, 2, 3], opts) * 3.0 - 1.5) * half.unsqueeze(0);
+        let a = frame_coordinates(&local, &half, PartFrames::Scaled);
+        let b = frame_coordinates(&(&local * stretch.unsqueeze(0)), &stretched_half, PartFrames::Scaled);
+        assert!((&a - &b).abs().max().double_value(&[]) < 1e-5);
+        assert_eq!(
+            (frame_coordinates(&local, &half, PartFrames::Unscaled) - &local).abs().max().double_value(&[]),
+            0.0
+        );
+
+        // A panel 0.02 thick: its thin axis is divided by the least divisor.
+        let thin = Tensor::from_slice(&[0.3f32, 0.01, 0.2]).view([1, 3]);
+        let x = Tensor::from_slice(&[0.15f32, 0.02, -0.1]).view([1, 1, 3]);
+        let y = frame_coordinates(&x, &thin, PartFrames::Scaled);
+        let expected = [0.5, 0.02 / SCALED_FRAME_MIN_HALF_SIZE, -0.5];
+        for (k, e) in expected.iter().enumerate() {
+            assert!((y.double_value(&[0, 0, k as i64]) - e).abs() < 1e-6, "axis {k}: {y:?}");
         }
     }
 }

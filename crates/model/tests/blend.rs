@@ -6,18 +6,20 @@ mod common;
 use common::{random_parts, tiny};
 
 use neuform_model::blend::{BlendMode, Blended, BlendedParts};
+use neuform_model::config::SCALED_FRAME_MIN_HALF_SIZE;
 use neuform_model::network::{
-    box_signed_distance, nearest_weights, triweight, CuboidFrames, NearestWeights, NeuFormNet,
+    box_signed_distance, frame_coordinates, nearest_weights, triweight, CuboidFrames, NearestWeights, NeuFormNet,
 };
+use neuform_model::{ModelConfig, PartFrames};
 use tch::{nn, Device, Kind, Tensor};
 
 /// A network whose every parameter is perturbed (zero-initialised residual
 /// outputs and unit LayerNorms would hide mistakes), and copies of it whose
 /// f^x and f^o are perturbed again, as overfitting would.
-fn networks(copies: usize) -> (nn::VarStore, NeuFormNet, Vec<(nn::VarStore, NeuFormNet)>) {
+fn networks(copies: usize, config: &ModelConfig) -> (nn::VarStore, NeuFormNet, Vec<(nn::VarStore, NeuFormNet)>) {
     tch::manual_seed(7);
     let vs = nn::VarStore::new(Device::Cpu);
-    let generalizable = NeuFormNet::new(&vs.root(), &tiny());
+    let generalizable = NeuFormNet::new(&vs.root(), config);
     tch::no_grad(|| {
         for (_, mut v) in vs.variables() {
             let _ = v.g_add_(&(v.randn_like() * 0.2));
@@ -26,7 +28,7 @@ fn networks(copies: usize) -> (nn::VarStore, NeuFormNet, Vec<(nn::VarStore, NeuF
     let mut overfits = Vec::new();
     for _ in 0..copies {
         let mut ovs = nn::VarStore::new(Device::Cpu);
-        let o = NeuFormNet::new(&ovs.root(), &tiny());
+        let o = NeuFormNet::new(&ovs.root(), config);
         ovs.copy(&vs).unwrap();
         tch::no_grad(|| {
             for (name, mut v) in ovs.variables() {
@@ -50,11 +52,12 @@ fn naive(
     parts: BlendedParts,
     x: &Tensor,
     (lq, lo): (f64, f64),
+    config: &ModelConfig,
 ) -> f64 {
     let (generalizable_vs, overfitted_vs, mode) = pair;
     let BlendedParts { cuboids, generalizable_latents, frozen_latents: frozen, stretch, .. } = parts;
     let vs = nn::VarStore::new(Device::Cpu);
-    let net = NeuFormNet::new(&vs.root(), &tiny());
+    let net = NeuFormNet::new(&vs.root(), config);
     let (g, o) = (generalizable_vs.variables(), overfitted_vs.variables());
     tch::no_grad(|| {
         for (name, mut v) in vs.variables() {
@@ -75,9 +78,17 @@ fn naive(
         // The overfitted side's coordinates are stretched back to its frozen
         // cuboids, and its weights are taken there.
         let local_hat = &local * stretch.unsqueeze(0);
-        let own_sd = box_signed_distance(&local_hat, &(&frames.half_sizes * stretch));
+        let own_half_sizes = &frames.half_sizes * stretch;
+        let own_sd = box_signed_distance(&local_hat, &own_half_sizes);
         let w = nearest_weights(&sd, &own_sd, 0.35, mode) * (1.0 - lq) + triweight(&sd, 0.35) * lq;
-        let local = local_hat * (1.0 - lq) + &local * lq;
+        // The networks' inputs are mixed; `logits_with_weights` takes points
+        // in the cuboids' frames and scales them itself, which is undone here.
+        let mixed = frame_coordinates(&local_hat, &own_half_sizes, config.frames) * (1.0 - lq)
+            + frame_coordinates(&local, &frames.half_sizes, config.frames) * lq;
+        let local = match config.frames {
+            PartFrames::Unscaled => mixed,
+            PartFrames::Scaled => mixed * frames.half_sizes.clamp_min(SCALED_FRAME_MIN_HALF_SIZE),
+        };
         net.logits_with_weights(&ctx, &local, &w).double_value(&[0])
     })
 }
@@ -99,7 +110,13 @@ fn points_and_factors(count: i64) -> (Tensor, Vec<f64>) {
 
 #[test]
 fn blended_evaluation_matches_the_interpolated_network() {
-    let (gvs, generalizable, overfits) = networks(1);
+    for frames in [PartFrames::Unscaled, PartFrames::Scaled] {
+        blend_matches_interpolation(&ModelConfig { frames, ..tiny() });
+    }
+}
+
+fn blend_matches_interpolation(config: &ModelConfig) {
+    let (gvs, generalizable, overfits) = networks(1, config);
     let (ovs, over) = &overfits[0];
     let parts = random_parts(5, 40);
     let generalizable_latents = tch::no_grad(|| generalizable.context(&parts).latents);
@@ -126,11 +143,12 @@ fn blended_evaluation_matches_the_interpolated_network() {
                     BlendMode::QueryOnly => (l, 1.0),
                     _ => (1.0, l),
                 };
-                let reference = naive((&gvs, ovs, nearest), set, &x.narrow(0, k as i64, 1), (lq, lo));
+                let reference = naive((&gvs, ovs, nearest), set, &x.narrow(0, k as i64, 1), (lq, lo), config);
                 let got = fast.double_value(&[k as i64]);
                 assert!(
                     (got - reference).abs() <= 1e-5 * reference.abs().max(1.0),
-                    "{mode:?} point {k}, lambda {l}: {got} vs {reference}"
+                    "{:?} frames, {mode:?} point {k}, lambda {l}: {got} vs {reference}",
+                    config.frames
                 );
             }
         }
@@ -138,7 +156,7 @@ fn blended_evaluation_matches_the_interpolated_network() {
         let occ = blended.logits(&x, &lt, BlendMode::Occupancy);
         for (k, &l) in lambda.iter().enumerate() {
             let xk = x.narrow(0, k as i64, 1);
-            let s = |lq: f64| 1.0 / (1.0 + (-naive((&gvs, ovs, nearest), set, &xk, (lq, lq))).exp());
+            let s = |lq: f64| 1.0 / (1.0 + (-naive((&gvs, ovs, nearest), set, &xk, (lq, lq), config)).exp());
             let p = (1.0 - l) * s(0.0) + l * s(1.0);
             let got = 1.0 / (1.0 + (-occ.double_value(&[k as i64])).exp());
             assert!((got - p).abs() < 1e-5, "occupancy blend at point {k}: {got} vs {p}");
@@ -148,7 +166,7 @@ fn blended_evaluation_matches_the_interpolated_network() {
 
 #[test]
 fn mixing_uses_the_overfitted_network_of_the_nearest_part() {
-    let (gvs, generalizable, overfits) = networks(2);
+    let (gvs, generalizable, overfits) = networks(2, &tiny());
     let parts = random_parts(4, 40);
     let generalizable_latents = tch::no_grad(|| generalizable.context(&parts).latents);
     let frozen = tch::no_grad(|| generalizable.context(&random_parts(4, 40)).latents);
@@ -173,7 +191,7 @@ fn mixing_uses_the_overfitted_network_of_the_nearest_part() {
     let nearest = frames.signed_distance(&frames.local(&x)).argmin(1, false);
     for (k, &l) in lambda.iter().enumerate() {
         let src = sources[nearest.int64_value(&[k as i64]) as usize];
-        let reference = naive((&gvs, &overfits[src].0, modes[src]), set, &x.narrow(0, k as i64, 1), (l, l));
+        let reference = naive((&gvs, &overfits[src].0, modes[src]), set, &x.narrow(0, k as i64, 1), (l, l), &tiny());
         let got = fast.double_value(&[k as i64]);
         assert!(
             (got - reference).abs() <= 1e-5 * reference.abs().max(1.0),
@@ -193,7 +211,7 @@ fn mixing_uses_the_overfitted_network_of_the_nearest_part() {
 #[test]
 fn bf16_logits_stay_close_to_f32() {
     use neuform_model::precision::{scoped, Precision};
-    let (_gvs, generalizable, overfits) = networks(1);
+    let (_gvs, generalizable, overfits) = networks(1, &tiny());
     let (_ovs, over) = &overfits[0];
     let parts = random_parts(5, 40);
     let ctx = tch::no_grad(|| generalizable.context(&parts));

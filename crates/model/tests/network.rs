@@ -12,13 +12,17 @@ use neuform_model::checkpoint::{self, Checkpoint};
 use neuform_model::dataset::TrainShape;
 use neuform_model::network::{NeuFormNet, PartSet};
 use neuform_model::train::{self, batch_loss};
-use neuform_model::{Config, ModelConfig, TrainConfig};
+use neuform_model::{Config, ModelConfig, PartFrames, TrainConfig};
 use tch::{nn, Device, Kind, Tensor};
 
 fn net(seed: i64) -> (nn::VarStore, NeuFormNet) {
+    net_in(seed, PartFrames::Unscaled)
+}
+
+fn net_in(seed: i64, frames: PartFrames) -> (nn::VarStore, NeuFormNet) {
     tch::manual_seed(seed);
     let vs = nn::VarStore::new(Device::Cpu);
-    let net = NeuFormNet::new(&vs.root(), &tiny());
+    let net = NeuFormNet::new(&vs.root(), &ModelConfig { frames, ..tiny() });
     (vs, net)
 }
 
@@ -41,15 +45,21 @@ fn tensor_shapes_for_1_to_12_parts() {
 
 #[test]
 fn sparse_aggregation_equals_the_dense_sum() {
+    for frames in [PartFrames::Unscaled, PartFrames::Scaled] {
+        sparse_equals_dense(frames);
+    }
+}
+
+fn sparse_equals_dense(frames: PartFrames) {
     let _serial = serial();
-    let (_vs, net) = net(1);
+    let (_vs, net) = net_in(1, frames);
     let parts = random_parts(7, 64);
     let ctx = net.context(&parts);
     let x = Tensor::rand([2000, 3], (Kind::Float, Device::Cpu)) * 2.4 - 1.2;
     let sparse = net.logits(&ctx, &x);
     let dense = net.logits_dense(&ctx, &x);
     let diff = (&sparse - &dense).abs().max().double_value(&[]);
-    assert!(diff < 1e-5, "max difference {diff}");
+    assert!(diff < 1e-5, "{frames:?}: max difference {diff}");
     // Far from every cuboid, no part contributes: f^o sees the zero vector.
     let far = Tensor::from_slice(&[9.0f32, 9.0, 9.0]).view([1, 3]);
     let zero = net.occupancy.forward(&Tensor::zeros([1, 32], (Kind::Float, Device::Cpu)));
@@ -59,11 +69,14 @@ fn sparse_aggregation_equals_the_dense_sum() {
 #[test]
 fn permuting_parts_changes_nothing() {
     let _serial = serial();
-    let (_vs, net) = net(2);
+    let (_vs, net) = net_in(2, PartFrames::Scaled);
     let parts = random_parts(6, 40);
     let perm = Tensor::from_slice(&[3i64, 0, 5, 1, 4, 2]);
-    let permuted =
-        PartSet { cuboids: parts.cuboids.index_select(0, &perm), points: parts.points.index_select(0, &perm) };
+    let permuted = PartSet {
+        cuboids: parts.cuboids.index_select(0, &perm),
+        points: parts.points.index_select(0, &perm),
+        point_half_sizes: parts.point_half_sizes.index_select(0, &perm),
+    };
     let x = Tensor::rand([500, 3], (Kind::Float, Device::Cpu)) * 2.0 - 1.0;
     let a = net.logits(&net.context(&parts), &x);
     let b = net.logits(&net.context(&permuted), &x);
@@ -181,6 +194,7 @@ fn resume_equals_uninterrupted_training() {
                 edited_from: s.edited_from.clone(),
                 cuboids: s.cuboids.copy(),
                 part_points: s.part_points.copy(),
+                point_half_sizes: s.point_half_sizes.copy(),
                 uniform: s.uniform.copy(),
                 uniform_occupancy: s.uniform_occupancy.copy(),
                 near: s.near.copy(),
@@ -271,4 +285,44 @@ fn refused_file(e: neuform_model::ModelError) -> (String, String) {
         }
         other => panic!("not a refused file: {other}"),
     }
+}
+
+#[test]
+fn an_edited_configuration_takes_its_originals_point_frames() {
+    use neuform_data::edited::EditedConfiguration;
+    use neuform_data::prepare::{prepare_all, EditedVariants, PreparedShape};
+    let tmp = tempfile::tempdir().unwrap();
+    let dir = synth_shape("lamp", 0, tmp.path(), 40).unwrap();
+    let opts = PrepareOptions { part_points: 64, uniform_points: 500, near_points: 500, ..Default::default() };
+    let taller = |p: &PreparedShape, _seed: u64| {
+        let cuboids = p.cuboids.iter().map(|c| c.scaled_local(glam::DVec3::new(1.0, 1.4, 1.0))).collect();
+        Some(EditedConfiguration { cuboids, description: "every part 1.4x along its y".into() })
+    };
+    let variants = EditedVariants { per_shape: 1, sample: &taller };
+    let out = tmp.path().join("prepared");
+    prepare_all(std::slice::from_ref(&dir), &out, &opts, Some(&variants), &|| ()).unwrap();
+    let shapes = neuform_model::dataset::load_dir(&out, Device::Cpu, 16).unwrap();
+    let original = shapes.iter().find(|s| s.edited_from.is_none()).unwrap();
+    let edited = shapes.iter().find(|s| s.edited_from.is_some()).unwrap();
+    assert_eq!(edited.point_half_sizes, original.point_half_sizes, "its points are the original's");
+    assert_eq!(original.point_half_sizes, original.cuboids.narrow(1, 3, 3) * 0.5);
+    let own = edited.cuboids.narrow(1, 3, 3) * 0.5;
+    assert!((own - &edited.point_half_sizes).abs().max().double_value(&[]) > 0.01, "not its own cuboids'");
+
+    // Without its original, the folder is refused rather than read wrongly.
+    std::fs::remove_dir_all(out.join(&original.id)).unwrap();
+    let err = neuform_model::dataset::load_dir(&out, Device::Cpu, 16).err().unwrap().to_string();
+    assert!(err.contains("not its original"), "{err}");
+}
+
+#[test]
+fn the_frames_are_written_only_when_scaled() {
+    // Unscaled configs keep the text (and so the content hash) of models
+    // made before the option existed.
+    let unscaled = Config { model: ModelConfig::small(), train: TrainConfig::default() };
+    assert!(!unscaled.to_toml().contains("frames"));
+    let scaled = Config { model: ModelConfig { frames: PartFrames::Scaled, ..ModelConfig::small() }, ..unscaled };
+    let text = scaled.to_toml();
+    assert!(text.contains("frames = \"scaled\""), "{text}");
+    assert_eq!(Config::from_toml(&text).unwrap(), scaled);
 }

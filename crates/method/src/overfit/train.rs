@@ -153,7 +153,7 @@ pub fn untrained(
 fn frozen_latents(generalizable: &LoadedModel, target: &OverfitTarget) -> (Tensor, Tensor) {
     let s = &target.shape;
     tch::no_grad(|| {
-        let g = generalizable.net.encode_parts(&s.part_points);
+        let g = generalizable.net.encode_parts(&s.part_points, &s.point_half_sizes);
         let p = generalizable.net.mix_parts(&g, &s.cuboids);
         (g, p)
     })

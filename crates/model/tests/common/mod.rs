@@ -4,7 +4,7 @@
 #![allow(dead_code)]
 
 use neuform_model::network::PartSet;
-use neuform_model::ModelConfig;
+use neuform_model::{ModelConfig, PartFrames};
 use tch::{Device, Kind, Tensor};
 
 pub fn tiny() -> ModelConfig {
@@ -19,6 +19,7 @@ pub fn tiny() -> ModelConfig {
         positional_w0: 10.0,
         rho: 0.35,
         max_parts: 16,
+        frames: PartFrames::Unscaled,
     }
 }
 
@@ -27,7 +28,8 @@ pub fn random_parts(n: i64, m: i64) -> PartSet {
     let sizes = Tensor::rand([n, 3], (Kind::Float, Device::Cpu)) * 0.4 + 0.1;
     let rot = Tensor::randn([n, 6], (Kind::Float, Device::Cpu));
     PartSet {
-        cuboids: Tensor::cat(&[centers, sizes, rot], 1),
+        point_half_sizes: &sizes * 0.5,
+        cuboids: Tensor::cat(&[&centers, &sizes, &rot], 1),
         points: Tensor::randn([n, m, 6], (Kind::Float, Device::Cpu)),
     }
 }
