@@ -207,9 +207,7 @@ fn bench_network(
             [x, y, z, 0.3, 0.8, 0.3, 1.0, 0.0, 0.0, 0.0, 1.0, 0.0]
         })
         .collect();
-    let cuboids = Tensor::from_slice(&codes).view([8, 12]);
-    let parts =
-        PartSet { point_half_sizes: cuboids.narrow(1, 3, 3) * 0.5, cuboids, points: Tensor::randn([8, 4096, 6], opts) };
+    let parts = PartSet::new(Tensor::from_slice(&codes).view([8, 12]), Tensor::randn([8, 4096, 6], opts));
     let x = Tensor::rand([65536, 3], opts) * 2.0 - 1.0;
     Ok((vs, net, parts, x))
 }

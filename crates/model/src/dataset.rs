@@ -47,7 +47,7 @@ impl TrainShape {
         Self {
             id: p.id.clone(),
             edited_from: p.edited_from.clone(),
-            point_half_sizes: cuboids.narrow(1, 3, 3) * 0.5,
+            point_half_sizes: crate::network::half_sizes(&cuboids),
             cuboids,
             part_points: Tensor::from_slice(&pts).view([n, m, 6]).to(device),
             uniform,

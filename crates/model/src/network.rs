@@ -322,12 +322,30 @@ pub struct PartSet {
     pub point_half_sizes: Tensor,
 }
 
+impl PartSet {
+    /// A part set whose points are in the frames of its own cuboids.
+    pub fn new(cuboids: Tensor, points: Tensor) -> Self {
+        Self { point_half_sizes: half_sizes(&cuboids), cuboids, points }
+    }
+}
+
+/// Half sizes (n, 3) of cuboid codes (n, 12).
+pub fn half_sizes(codes: &Tensor) -> Tensor {
+    codes.narrow(1, 3, 3) * 0.5
+}
+
+/// What a scaled frame divides each axis by: the half size, at least
+/// [`SCALED_FRAME_MIN_HALF_SIZE`].
+pub fn scaled_frame_divisor(half_sizes: &Tensor) -> Tensor {
+    half_sizes.clamp_min(SCALED_FRAME_MIN_HALF_SIZE)
+}
+
 /// Local points (..., n, 3) of cuboids with half sizes (n, 3) as the query
 /// network takes them under `frames` ([`PartFrames`]).
 pub fn frame_coordinates(local: &Tensor, half_sizes: &Tensor, frames: PartFrames) -> Tensor {
     match frames {
         PartFrames::Unscaled => local.shallow_clone(),
-        PartFrames::Scaled => local / half_sizes.clamp_min(SCALED_FRAME_MIN_HALF_SIZE),
+        PartFrames::Scaled => local / scaled_frame_divisor(half_sizes),
     }
 }
 
@@ -340,7 +358,7 @@ pub fn encoder_input(points: &Tensor, half_sizes: &Tensor, frames: PartFrames) -
     match frames {
         PartFrames::Unscaled => points.shallow_clone(),
         PartFrames::Scaled => {
-            let d = half_sizes.clamp_min(SCALED_FRAME_MIN_HALF_SIZE).unsqueeze(1);
+            let d = scaled_frame_divisor(half_sizes).unsqueeze(1);
             let position = points.narrow(2, 0, 3) / &d;
             let gradient = points.narrow(2, 3, 3);
             let length = gradient.norm_scalaropt_dim(2.0, [2], true);
@@ -363,7 +381,7 @@ impl CuboidFrames {
     /// From the 12-d cuboid codes (n, 12).
     pub fn from_codes(codes: &Tensor) -> Self {
         let centers = codes.narrow(1, 0, 3);
-        let half_sizes = codes.narrow(1, 3, 3) * 0.5;
+        let half_sizes = half_sizes(codes);
         let a = codes.narrow(1, 6, 3);
         let b = codes.narrow(1, 9, 3);
         // Gram-Schmidt, as Cuboid::rotation_from_6d.

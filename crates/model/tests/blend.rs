@@ -6,9 +6,9 @@ mod common;
 use common::{random_parts, tiny};
 
 use neuform_model::blend::{BlendMode, Blended, BlendedParts};
-use neuform_model::config::SCALED_FRAME_MIN_HALF_SIZE;
 use neuform_model::network::{
-    box_signed_distance, frame_coordinates, nearest_weights, triweight, CuboidFrames, NearestWeights, NeuFormNet,
+    box_signed_distance, frame_coordinates, nearest_weights, scaled_frame_divisor, triweight, CuboidFrames,
+    NearestWeights, NeuFormNet,
 };
 use neuform_model::{ModelConfig, PartFrames};
 use tch::{nn, Device, Kind, Tensor};
@@ -87,7 +87,7 @@ fn naive(
             + frame_coordinates(&local, &frames.half_sizes, config.frames) * lq;
         let local = match config.frames {
             PartFrames::Unscaled => mixed,
-            PartFrames::Scaled => mixed * frames.half_sizes.clamp_min(SCALED_FRAME_MIN_HALF_SIZE),
+            PartFrames::Scaled => mixed * scaled_frame_divisor(&frames.half_sizes),
         };
         net.logits_with_weights(&ctx, &local, &w).double_value(&[0])
     })

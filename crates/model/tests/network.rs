@@ -10,7 +10,7 @@ use neuform_model::adam::Adam;
 use neuform_model::checkpoint::TrainState;
 use neuform_model::checkpoint::{self, Checkpoint};
 use neuform_model::dataset::TrainShape;
-use neuform_model::network::{NeuFormNet, PartSet};
+use neuform_model::network::{half_sizes, NeuFormNet, PartSet};
 use neuform_model::train::{self, batch_loss};
 use neuform_model::{Config, ModelConfig, PartFrames, TrainConfig};
 use tch::{nn, Device, Kind, Tensor};
@@ -72,11 +72,7 @@ fn permuting_parts_changes_nothing() {
     let (_vs, net) = net_in(2, PartFrames::Scaled);
     let parts = random_parts(6, 40);
     let perm = Tensor::from_slice(&[3i64, 0, 5, 1, 4, 2]);
-    let permuted = PartSet {
-        cuboids: parts.cuboids.index_select(0, &perm),
-        points: parts.points.index_select(0, &perm),
-        point_half_sizes: parts.point_half_sizes.index_select(0, &perm),
-    };
+    let permuted = PartSet::new(parts.cuboids.index_select(0, &perm), parts.points.index_select(0, &perm));
     let x = Tensor::rand([500, 3], (Kind::Float, Device::Cpu)) * 2.0 - 1.0;
     let a = net.logits(&net.context(&parts), &x);
     let b = net.logits(&net.context(&permuted), &x);
@@ -305,8 +301,8 @@ fn an_edited_configuration_takes_its_originals_point_frames() {
     let original = shapes.iter().find(|s| s.edited_from.is_none()).unwrap();
     let edited = shapes.iter().find(|s| s.edited_from.is_some()).unwrap();
     assert_eq!(edited.point_half_sizes, original.point_half_sizes, "its points are the original's");
-    assert_eq!(original.point_half_sizes, original.cuboids.narrow(1, 3, 3) * 0.5);
-    let own = edited.cuboids.narrow(1, 3, 3) * 0.5;
+    assert_eq!(original.point_half_sizes, half_sizes(&original.cuboids));
+    let own = half_sizes(&edited.cuboids);
     assert!((own - &edited.point_half_sizes).abs().max().double_value(&[]) > 0.01, "not its own cuboids'");
 
     // Without its original, the folder is refused rather than read wrongly.

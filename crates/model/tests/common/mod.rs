@@ -27,11 +27,7 @@ pub fn random_parts(n: i64, m: i64) -> PartSet {
     let centers = Tensor::rand([n, 3], (Kind::Float, Device::Cpu)) * 1.2 - 0.6;
     let sizes = Tensor::rand([n, 3], (Kind::Float, Device::Cpu)) * 0.4 + 0.1;
     let rot = Tensor::randn([n, 6], (Kind::Float, Device::Cpu));
-    PartSet {
-        point_half_sizes: &sizes * 0.5,
-        cuboids: Tensor::cat(&[&centers, &sizes, &rot], 1),
-        points: Tensor::randn([n, m, 6], (Kind::Float, Device::Cpu)),
-    }
+    PartSet::new(Tensor::cat(&[centers, sizes, rot], 1), Tensor::randn([n, m, 6], (Kind::Float, Device::Cpu)))
 }
 
 /// Serialises the tests of one binary that seed libtorch's global generator
