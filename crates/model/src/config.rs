@@ -71,6 +71,14 @@ impl PartFrames {
 }
 
 impl ModelConfig {
+    /// Whether weights made for `other` fit this config: every setting but
+    /// the frames the same. Frames change what the weights see, not their
+    /// shapes, so a model can be fine-tuned from weights trained in the
+    /// other frames (`neuform train --init`).
+    pub fn same_weights_as(&self, other: &ModelConfig) -> bool {
+        ModelConfig { frames: self.frames, ..other.clone() } == *self
+    }
+
     /// The CPU default: width 128.
     pub fn small() -> Self {
         Self {

@@ -150,8 +150,19 @@ pub fn train(
         Start::Resume | Start::Init(_) => {
             let from = if let Start::Init(dir) = &start { dir.as_path() } else { out };
             let ck = Checkpoint::open(from)?;
-            if ck.config.model != config.model {
+            let fits = match start {
+                Start::Resume => ck.config.model == config.model,
+                _ => ck.config.model.same_weights_as(&config.model),
+            };
+            if !fits {
                 return Err(ModelError::file(from, "the checkpoint's model config differs from the one given"));
+            }
+            if ck.config.model.frames != config.model.frames {
+                tracing::info!(
+                    "initialising a model in {:?} frames from weights trained in {:?} frames",
+                    config.model.frames,
+                    ck.config.model.frames
+                );
             }
             ck.load_weights(&mut vs)?;
             if start == Start::Resume {

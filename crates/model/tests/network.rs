@@ -227,6 +227,42 @@ fn resume_equals_uninterrupted_training() {
     }
 }
 
+#[test]
+fn weights_from_the_other_frames_initialise_but_do_not_resume() {
+    let _serial = serial();
+    let config = tiny_train_config();
+    let unscaled = tempfile::tempdir().unwrap();
+    train_steps(tiny_dataset(2), &config, unscaled.path(), 1);
+    let mut scaled = config.clone();
+    scaled.model.frames = PartFrames::Scaled;
+    scaled.train.max_steps = 1;
+    // At learning rate 0 the weights it ends with are the ones it started from.
+    scaled.train.learning_rate = 0.0;
+    let out = tempfile::tempdir().unwrap();
+    let start = train::Start::Init(unscaled.path().to_path_buf());
+    let state = train::train(tiny_dataset(2), &scaled, out.path(), start, |_| {}).unwrap();
+    assert!(state.initialised_from.is_some());
+    let read = |p: &std::path::Path| {
+        let mut w = Tensor::read_safetensors(p.join("model.safetensors")).unwrap();
+        w.sort_by(|x, y| x.0.cmp(&y.0));
+        w
+    };
+    let (first, then) = (read(unscaled.path()), read(out.path()));
+    assert_eq!(first.len(), then.len());
+    for ((na, ta), (nb, tb)) in first.iter().zip(&then) {
+        assert_eq!(na, nb);
+        assert_eq!((ta - tb).abs().max().double_value(&[]), 0.0, "{na} was not taken from the unscaled weights");
+    }
+    // Resuming needs the very same config, and other settings never mix.
+    let err = train::train(tiny_dataset(2), &scaled, unscaled.path(), train::Start::Resume, |_| {}).err().unwrap();
+    assert!(err.to_string().contains("differs"), "{err}");
+    let mut wider = scaled.clone();
+    wider.model.width *= 2;
+    let start = train::Start::Init(unscaled.path().to_path_buf());
+    let err = train::train(tiny_dataset(2), &wider, tempfile::tempdir().unwrap().path(), start, |_| {}).err().unwrap();
+    assert!(err.to_string().contains("differs"), "{err}");
+}
+
 /// Trains for exactly `steps` steps, leaving a checkpoint there.
 fn train_steps(data: Vec<TrainShape>, config: &Config, out: &std::path::Path, steps: u64) -> TrainState {
     let mut c = config.clone();
