@@ -209,12 +209,7 @@ fn resume_equals_uninterrupted_training() {
     assert_eq!(partial.step, 3);
     let resumed = train::train(clone(&data), &config, c.path(), train::Start::Resume, |_| {}).unwrap();
     assert_eq!(resumed.step, full.step);
-    let read = |p: &std::path::Path| {
-        let mut w = Tensor::read_safetensors(p.join("model.safetensors")).unwrap();
-        w.sort_by(|x, y| x.0.cmp(&y.0));
-        w
-    };
-    let (wa, wc) = (read(a.path()), read(c.path()));
+    let (wa, wc) = (weights_by_name(a.path()), weights_by_name(c.path()));
     assert_eq!(wa.len(), wc.len());
     for ((na, ta), (nc, tc)) in wa.iter().zip(&wc) {
         assert_eq!(na, nc);
@@ -242,12 +237,7 @@ fn weights_from_the_other_frames_initialise_but_do_not_resume() {
     let start = train::Start::Init(unscaled.path().to_path_buf());
     let state = train::train(tiny_dataset(2), &scaled, out.path(), start, |_| {}).unwrap();
     assert!(state.initialised_from.is_some());
-    let read = |p: &std::path::Path| {
-        let mut w = Tensor::read_safetensors(p.join("model.safetensors")).unwrap();
-        w.sort_by(|x, y| x.0.cmp(&y.0));
-        w
-    };
-    let (first, then) = (read(unscaled.path()), read(out.path()));
+    let (first, then) = (weights_by_name(unscaled.path()), weights_by_name(out.path()));
     assert_eq!(first.len(), then.len());
     for ((na, ta), (nb, tb)) in first.iter().zip(&then) {
         assert_eq!(na, nb);
@@ -261,6 +251,13 @@ fn weights_from_the_other_frames_initialise_but_do_not_resume() {
     let start = train::Start::Init(unscaled.path().to_path_buf());
     let err = train::train(tiny_dataset(2), &wider, tempfile::tempdir().unwrap().path(), start, |_| {}).err().unwrap();
     assert!(err.to_string().contains("differs"), "{err}");
+}
+
+/// A checkpoint's weights, sorted by name.
+fn weights_by_name(dir: &std::path::Path) -> Vec<(String, Tensor)> {
+    let mut w = Tensor::read_safetensors(dir.join("model.safetensors")).unwrap();
+    w.sort_by(|x, y| x.0.cmp(&y.0));
+    w
 }
 
 /// Trains for exactly `steps` steps, leaving a checkpoint there.
