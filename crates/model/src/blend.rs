@@ -75,10 +75,13 @@ impl BlendMode {
 /// Per-shape constants of one cross-attention block for the blend of one
 /// overfitted network with the generalizable one (see the module doc).
 struct BlockTerms {
-    /// Cubic coefficients of the keys (4, n, n, d), before division by the
-    /// per-row standard deviation.
+    /// Cubic coefficients of the keys, before division by the per-row
+    /// standard deviation, arranged for one batched product per head:
+    /// `keys[i, h, t * dh + e, j]` is coefficient `t`, component `e` of head
+    /// `h` of memory row `j` of part `i`: (n, heads, 4 dh, n).
     keys: Tensor,
-    /// The same for the values.
+    /// The values' coefficients likewise, `values[i, h, t * n + j, e]`:
+    /// (n, heads, 4 n, dh).
     values: Tensor,
     /// Quadratic coefficients of the value shift `W~ beta~ + b~`: (3, d).
     value_shift: Tensor,
@@ -121,9 +124,18 @@ impl BlockTerms {
         let (vbh, vb) = (vh.bs.as_ref().unwrap(), v.bs.as_ref().unwrap());
         let value_shift =
             Tensor::stack(&[no_bias(vh, bh) + vbh, no_bias(vh, b) + no_bias(v, bh) + vbh + vb, no_bias(v, b) + vb], 0);
+        // (4, n, n, d) -> the per-head layouts of the fields' docs.
+        let heads = generalizable.attention.heads;
+        let per_head = |t: Tensor| {
+            let (_, n, _, d) = t.size4().unwrap();
+            t.view([4, n, n, heads, d / heads])
+        };
+        let keys = per_head(cubic(&overfitted.attention.k, &generalizable.attention.k));
+        let (n, dh) = (keys.size()[1], keys.size()[4]);
+        let values = per_head(cubic(vh, v));
         Self {
-            keys: cubic(&overfitted.attention.k, &generalizable.attention.k),
-            values: cubic(vh, v),
+            keys: keys.permute([1, 3, 0, 4, 2]).reshape([n, heads, 4 * dh, n]),
+            values: values.permute([1, 3, 0, 2, 4]).reshape([n, heads, 4 * n, dh]),
             value_shift,
             variance,
             eps: 1e-5,
@@ -133,21 +145,26 @@ impl BlockTerms {
 
 /// A linear layer of the overfitted network and the same layer of the
 /// generalizable one, applied together: `(1 - lambda) lo(x) + lambda lg(x)`
-/// with one matrix product of the two weight matrices side by side (one
-/// pass overfitted `x`, one cast under bf16), then `lg(x) + nu (lo(x) - lg(x))`.
+/// as `lg(x) + nu (lo - lg)(x)`, with one matrix product of the difference
+/// of the two weight matrices and the generalizable one side by side (one
+/// pass over `x`, one cast under bf16) and one fused multiply-add: the
+/// difference comes out of the product, where forming `lo(x) - lg(x)` took
+/// a pass of its own over every row (the blend is bound by such passes, see
+/// BENCHMARKS.md).
 struct PairLinear {
-    /// (in, 2 out): `[W_o^T | W_g^T]`, and its bfloat16 copy.
+    /// (in, 2 out): `[(W_o - W_g)^T | W_g^T]`, and its bfloat16 copy.
     weights: Tensor,
     weights_bf16: Tensor,
-    /// (2 out).
+    /// (2 out): `[b_o - b_g | b_g]`.
     bias: Tensor,
     out: i64,
 }
 
 impl PairLinear {
     fn new(lo: &nn::Linear, lg: &nn::Linear) -> Self {
-        let weights = Tensor::cat(&[&lo.ws, &lg.ws], 0).tr().contiguous();
-        let bias = Tensor::cat(&[lo.bs.as_ref().expect("biases"), lg.bs.as_ref().expect("biases")], 0);
+        let weights = Tensor::cat(&[&lo.ws - &lg.ws, lg.ws.shallow_clone()], 0).tr().contiguous();
+        let (bo, bg) = (lo.bs.as_ref().expect("biases"), lg.bs.as_ref().expect("biases"));
+        let bias = Tensor::cat(&[bo - bg, bg.shallow_clone()], 0);
         Self { weights_bf16: weights.to_kind(Kind::BFloat16), out: lo.ws.size()[0], weights, bias }
     }
 
@@ -157,8 +174,8 @@ impl PairLinear {
             Precision::F32 => self.bias.addmm(x, &self.weights),
             Precision::Bf16 => x.to_kind(Kind::BFloat16).matmul(&self.weights_bf16).to_kind(Kind::Float) + &self.bias,
         };
-        let (yo, yg) = (y.narrow(1, 0, self.out), y.narrow(1, self.out, self.out));
-        &yg + nu * (&yo - &yg)
+        let (difference, yg) = (y.narrow(1, 0, self.out), y.narrow(1, self.out, self.out));
+        yg.addcmul(nu, &difference)
     }
 }
 
@@ -199,12 +216,19 @@ impl PairedLayers {
     }
 }
 
-fn mix_layer_norm(no: &nn::LayerNorm, ng: &nn::LayerNorm, x: &Tensor, nu: &Tensor, mu: &Tensor) -> Tensor {
+/// A LayerNorm whose affine is interpolated per point, `nu (n go + bo) +
+/// mu (n gg + bg)` for the plain normalisation `n`, written as `n go + bo +
+/// mu (n (gg - go) + (bg - bo))` (`nu + mu = 1`): three fused passes over
+/// the rows instead of seven.
+fn mix_layer_norm(no: &nn::LayerNorm, ng: &nn::LayerNorm, x: &Tensor, mu: &Tensor) -> Tensor {
     let d = *x.size().last().unwrap();
     let n = x.layer_norm([d].as_slice(), None::<Tensor>, None::<Tensor>, 1e-5, false);
     let (go, bo) = layer_norm_affine(no);
     let (gg, bg) = layer_norm_affine(ng);
-    nu * (&n * go + bo) + mu * (&n * gg + bg)
+    let change = (bg - bo).addcmul(&n, &(gg - go));
+    let mut out = bo.addcmul(&n, go);
+    let _ = out.addcmul_(mu, &change);
+    out
 }
 
 /// Indices (as a 1-d i64 tensor) where the boolean mask `m` (N) holds.
@@ -501,32 +525,34 @@ impl<'a> Blended<'a> {
             let heads = bg.attention.heads;
             let d = h.size()[1];
             let dh = d / heads;
-            let n = t.keys.size()[2];
+            let n = t.keys.size()[3];
             let var = variance_basis.matmul(&t.variance.select(1, i)); // (P, n)
             let inv_std = (var + t.eps).rsqrt();
             // Coefficient of term t for memory row j: cubic_t / std_j, (P, 4, n).
             let coef = cubic.unsqueeze(-1) * inv_std.unsqueeze(1);
-            let hn = mix_layer_norm(&bo.norm_query, &bg.norm_query, &h, &nu, &mu);
+            let hn = mix_layer_norm(&bo.norm_query, &bg.norm_query, &h, &mu);
             let [pq, po, pa, pb] = &paired.blocks[b];
-            let q = pq.forward(&hn, &nu).view([p, heads, dh]);
-            let keys = t.keys.select(1, i).reshape([4 * n, heads, dh]);
-            let values = t.values.select(1, i).reshape([4 * n, heads, dh]);
-            let raw = Tensor::einsum("phd,mhd->phm", &[q, keys], None::<i64>).reshape([p, heads, 4, n]);
-            let scores =
-                (raw * coef.unsqueeze(1)).sum_dim_intlist([2i64].as_slice(), false, Kind::Float) / (dh as f64).sqrt();
-            let att = softmax_last(&scores); // (P, heads, n)
-            let weighted = (att.unsqueeze(2) * coef.unsqueeze(1)).reshape([p, heads, 4 * n]);
-            let out = Tensor::einsum("phm,mhd->phd", &[weighted, values], None::<i64>).reshape([p, d])
-                + quadratic.matmul(&t.value_shift);
-            h = &h + po.forward(&out, &nu);
+            // Head-major (heads, P, .) throughout, so that both products with
+            // the memory are one batched product each. The score of row j is
+            // `sum_t coef_tj q . k_tj`, and `coef` factors into the cubic
+            // (per point) and 1 / std_j: the cubic scales the query's four
+            // copies before the product, 1 / std_j the (heads, P, n) scores
+            // after it, instead of a (P, heads, 4, n) product and sum.
+            let q = pq.forward(&hn, &nu).view([p, heads, dh]).transpose(0, 1).contiguous();
+            let q = (q.unsqueeze(2) * cubic.view([1, p, 4, 1])).reshape([heads, p, 4 * dh]);
+            let scores = q.bmm(&t.keys.get(i)) * (inv_std / (dh as f64).sqrt()).unsqueeze(0); // (heads, P, n)
+            let att = softmax_last(&scores);
+            let weighted = (att.unsqueeze(2) * coef.unsqueeze(0)).reshape([heads, p, 4 * n]);
+            let out = weighted.bmm(&t.values.get(i)).transpose(0, 1).reshape([p, d]) + quadratic.matmul(&t.value_shift);
+            h += po.forward(&out, &nu);
             drop(attention);
             let _s = profile::span("f^x blended: feed-forward");
-            let hn = mix_layer_norm(&bo.ffn.norm, &bg.ffn.norm, &h, &nu, &mu);
+            let hn = mix_layer_norm(&bo.ffn.norm, &bg.ffn.norm, &h, &mu);
             let a = pa.forward(&hn, &nu).gelu("none");
-            h = &h + pb.forward(&a, &nu);
+            h += pb.forward(&a, &nu);
         }
         let _s = profile::span("f^x blended: output norm");
-        mix_layer_norm(&go.norm_out, &gg.norm_out, &h, &nu, &mu)
+        mix_layer_norm(&go.norm_out, &gg.norm_out, &h, &mu)
     }
 }
 
