@@ -30,6 +30,10 @@ pub struct DemoArgs {
     /// Marching-cubes resolution.
     #[arg(long, default_value_t = 128)]
     resolution: usize,
+    /// The generalizable model (a folder `neuform train` wrote); the shipped
+    /// chair model by default: to see the demo with a model of your own.
+    #[arg(long)]
+    model: Option<PathBuf>,
     #[arg(long)]
     cuda: bool,
 }
@@ -86,8 +90,8 @@ pub fn run_demo(a: DemoArgs) -> Result<()> {
         );
     }
 
-    // 2. The shipped model, and each chair overfitted.
-    let generalizable = model_for(&None, "chair", a.cuda)?;
+    // 2. The model (the shipped one unless --model), and each chair overfitted.
+    let generalizable = model_for(&a.model, "chair", a.cuda)?;
     let options = OverfitOptions { steps: a.steps, ..Default::default() };
     let start = Instant::now();
     let overfitted = overfit_with_progress(&generalizable, shape, &options)?;
