@@ -272,7 +272,7 @@ fn the_shipped_models_load_and_a_damaged_copy_is_refused() {
     // Weights scaled by 50 loaded without a word and gave an 8-triangle
     // mesh; the shipped models' state.json names their files' hashes.
     let models = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../../models");
-    for category in ["table", "lamp", "chair-scaled"] {
+    for category in ["table", "lamp"] {
         assert!(checkpoint::load_model(&models.join(category), Device::Cpu).is_ok(), "models/{category}");
     }
     let shipped = models.join("chair");
