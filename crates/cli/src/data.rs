@@ -5,6 +5,7 @@ use clap::{Args, Subcommand};
 use indicatif::{MultiProgress, ParallelProgressIterator, ProgressBar, ProgressStyle};
 use neuform_data::import::{import_shape, Axis, ImportOptions};
 use neuform_data::partnet::{list_shapes, read_shape};
+use neuform_data::prepare::PrepareOptions;
 use neuform_data::procedural::CATEGORIES;
 use neuform_data::synth::synth_shape;
 use neuform_geometry::obb::oriented_bounding_box;
@@ -130,6 +131,33 @@ pub struct PrepareArgs {
     /// those of its held-out shapes.
     #[arg(long, default_value_t = 0)]
     edited_per_shape: usize,
+    #[command(flatten)]
+    sampling: SamplingArgs,
+}
+
+/// How the near-surface query points are drawn (`neuform data prepare`, and
+/// the shapes `neuform eval` prepares itself).
+#[derive(Args, Clone)]
+pub struct SamplingArgs {
+    /// Standard deviations of the near-surface points' offsets from the
+    /// surface, comma-separated, in equal shares; `0.05` alone is the paper's.
+    #[arg(long, value_delimiter = ',', default_values_t = PrepareOptions::default().near_sigmas)]
+    pub near_sigmas: Vec<f64>,
+    /// The share of near-surface points split equally over the parts' pieces
+    /// of the surface, so that small and thin parts get points; the rest by
+    /// area (0 is the paper's).
+    #[arg(long, default_value_t = PrepareOptions::default().near_part_share)]
+    pub near_part_share: f64,
+}
+
+impl SamplingArgs {
+    /// `options` with these sampling choices, checked.
+    pub fn apply(&self, options: PrepareOptions) -> Result<PrepareOptions> {
+        let options =
+            PrepareOptions { near_sigmas: self.near_sigmas.clone(), near_part_share: self.near_part_share, ..options };
+        options.check().map_err(anyhow::Error::msg)?;
+        Ok(options)
+    }
 }
 
 #[derive(Args)]
@@ -261,7 +289,7 @@ fn prepare(a: PrepareArgs) -> Result<()> {
     if dirs.is_empty() {
         bail!("{} holds no shape folders (folders with a meta.json)", a.input.display());
     }
-    let options = neuform_data::prepare::PrepareOptions { seed: a.seed, force: a.force, ..Default::default() };
+    let options = a.sampling.apply(PrepareOptions { seed: a.seed, force: a.force, ..Default::default() })?;
     let bar = progress(dirs.len() as u64, "prepare");
     let sampler = neuform_method::edit::edited_configuration;
     let edited = neuform_data::prepare::EditedVariants { per_shape: a.edited_per_shape, sample: &sampler };

@@ -200,8 +200,13 @@ fn moves_and_stretches(frames: PartFrames) {
     let asked = OverfitOptions { kept_ends: 0.1, ..o.record.options.clone() };
     let kept = Overfitted::load_matching(&path, &generalizable, &shape, &asked).expect("trained alike");
     assert_eq!(kept.record.options.kept_ends, 0.1);
-    let other = OverfitOptions { steps: 11, ..asked };
+    let other = OverfitOptions { steps: 11, ..asked.clone() };
     assert!(Overfitted::load_matching(&path, &generalizable, &shape, &other).is_none());
+    // The same shape and cuboids with other samples (another near-surface
+    // sampling) is not the file's training data.
+    let mut resampled = shape.clone();
+    resampled.near.points[0][0] += 1e-3;
+    assert!(Overfitted::load_matching(&path, &generalizable, &resampled, &asked).is_none());
     let (c_kept, _) = Composition::edit(&generalizable, &kept, &moved, Policy::All).unwrap();
     assert_eq!(
         c_kept.logits(&shifted, Variant::Overfitted),

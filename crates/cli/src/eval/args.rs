@@ -92,6 +92,10 @@ pub struct EvalArgs {
     /// format of `neuform edit`'s files.
     #[arg(long)]
     pub(super) edits: Option<PathBuf>,
+    /// How the overfitting's near-surface points are drawn; the scores are
+    /// measured on the paper's samples whatever these are.
+    #[command(flatten)]
+    pub(super) sampling: crate::data::SamplingArgs,
     #[arg(long)]
     pub(super) cuda: bool,
 }

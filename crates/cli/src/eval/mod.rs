@@ -18,6 +18,7 @@ use shape::{eval_shape, ShapeContext, ShapeResult};
 use crate::data::progress;
 use crate::method::model_for;
 use anyhow::{bail, Context, Result};
+use neuform_data::prepare::PrepareOptions;
 use neuform_method::compose::Variant;
 use neuform_method::edit::EditCases;
 use neuform_method::evaluate::{CaseScores, EvalOptions, Regions, VariantScores};
@@ -107,8 +108,10 @@ fn run_protocol(a: &EvalArgs, protocol: Protocol) -> Result<()> {
         tch::set_num_threads(1);
     }
     let bar = progress(dirs.len() as u64, "eval");
+    let sampling = a.sampling.apply(PrepareOptions::default())?;
     let ctx = ShapeContext {
         a,
+        sampling: &sampling,
         protocol,
         category: &category,
         overfit_options: &overfit_options,
@@ -196,6 +199,7 @@ fn run_protocol(a: &EvalArgs, protocol: Protocol) -> Result<()> {
         model_hash: generalizable.hash.clone(),
         category,
         overfit: overfit_options,
+        sampling: sampling.clone(),
         options,
         cases,
         overfit_seconds,

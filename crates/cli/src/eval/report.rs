@@ -2,6 +2,7 @@
 //! `report.md`'s tables, beside the paper's own figures.
 
 use super::args::Protocol;
+use neuform_data::prepare::PrepareOptions;
 use neuform_method::evaluate::{CaseScores, EvalOptions, Regions, VariantScores};
 use neuform_method::overfit::OverfitOptions;
 use serde::Serialize;
@@ -13,6 +14,8 @@ pub(super) struct Report {
     pub(super) model_hash: String,
     pub(super) category: String,
     pub(super) overfit: OverfitOptions,
+    /// How the overfitting's samples were drawn (scores use the paper's).
+    pub(super) sampling: PrepareOptions,
     pub(super) options: EvalOptions,
     pub(super) cases: Vec<CaseScores>,
     pub(super) overfit_seconds: Vec<(String, f64)>,
@@ -99,8 +102,8 @@ pub(super) fn markdown(r: &Report, protocol: Protocol) -> String {
     let _ = writeln!(s, "# {}: {}s\n", r.protocol, r.category);
     let _ = writeln!(
         s,
-        "Model `{}` (hash {}); {} cases; overfitting {} steps, points with unedited lambda >= {} left out; NeuForm blends with policy `{}`, scaled parts' ends kept within {} of their faces (0: uniform stretch); meshes at {}^3. Joint regions: lambda >= 0.5 (policy `all`); \"all\" = the unweighted mean of the two regions. CD: mean squared nearest-neighbour distance both ways, summed, x10^2, on up to {} / {} surface samples (non-joint / joint). EMD: sum of matched distances over {} points per region. SDF: mean absolute error x10^2 at up to {} / {} points drawn like the training queries, both sides measured as the distance to their surface signed by inside/outside. IoU at the same points. Ablation rows are split into regions by the same (policy `all`) field.\n",
-        r.model, r.model_hash, r.cases.len(), r.overfit.steps, r.overfit.joint_threshold, o.policy.name(), r.overfit.kept_ends, o.resolution, o.chamfer_non_joint, o.chamfer_joint, o.emd_points, o.sdf_non_joint, o.sdf_joint
+        "Model `{}` (hash {}); {} cases; overfitting {} steps on near-surface points of sigma {} ({:.0}% split equally over the parts), points with unedited lambda >= {} left out; NeuForm blends with policy `{}`, scaled parts' ends kept within {} of their faces (0: uniform stretch); meshes at {}^3. Joint regions: lambda >= 0.5 (policy `all`); \"all\" = the unweighted mean of the two regions. CD: mean squared nearest-neighbour distance both ways, summed, x10^2, on up to {} / {} surface samples (non-joint / joint). EMD: sum of matched distances over {} points per region. SDF: mean absolute error x10^2 at up to {} / {} points drawn like the training queries, both sides measured as the distance to their surface signed by inside/outside. IoU at the same points. Ablation rows are split into regions by the same (policy `all`) field.\n",
+        r.model, r.model_hash, r.cases.len(), r.overfit.steps, r.sampling.near_sigmas.iter().map(|s| s.to_string()).collect::<Vec<_>>().join(", "), r.sampling.near_part_share * 100.0, r.overfit.joint_threshold, o.policy.name(), r.overfit.kept_ends, o.resolution, o.chamfer_non_joint, o.chamfer_joint, o.emd_points, o.sdf_non_joint, o.sdf_joint
     );
     let _ = writeln!(s, "## Mean over cases\n\n| variant | joint CD | joint EMD | joint SDF | non-joint CD | non-joint EMD | non-joint SDF | all CD | all EMD | all SDF | IoU joint | IoU non-joint |\n|---|---|---|---|---|---|---|---|---|---|---|---|");
     for (v, [iou, cd, emd, sdf]) in &r.mean {

@@ -5,7 +5,7 @@ use super::args::{EditSet, EvalArgs, Protocol};
 use crate::data::bars;
 use crate::method::overfit_with_progress;
 use anyhow::{bail, Result};
-use neuform_data::prepare::PreparedShape;
+use neuform_data::prepare::{prepare_shape, PrepareOptions, PreparedShape};
 use neuform_geometry::render::write_png;
 use neuform_geometry::TriMesh;
 use neuform_method::compose::Variant;
@@ -45,6 +45,8 @@ pub(super) struct ShapeContext<'a> {
     pub(super) options: &'a EvalOptions,
     pub(super) variants: &'a [Variant],
     pub(super) cases: Option<&'a EditCases>,
+    /// How the samples that overfitting trains on are drawn.
+    pub(super) sampling: &'a PrepareOptions,
 }
 
 impl ShapeContext<'_> {
@@ -79,7 +81,11 @@ pub(super) fn eval_shape(
     if shape.category != category {
         bail!("{}: a {} among {}s; one category per run", dir.display(), shape.category, category);
     }
-    let prepared = neuform_data::prepare::prepare_shape(&shape, &Default::default())?;
+    // Scored on the paper's samples; overfitted on the asked-for ones.
+    let prepared = prepare_shape(&shape, &PrepareOptions::paper())?;
+    let resampled =
+        (*ctx.sampling != PrepareOptions::paper()).then(|| prepare_shape(&shape, ctx.sampling)).transpose()?;
+    let train = resampled.as_ref().unwrap_or(&prepared);
     if prepared.cuboids.len() > generalizable.config.model.max_parts {
         bars().suspend(|| {
             tracing::warn!(
@@ -95,7 +101,7 @@ pub(super) fn eval_shape(
     let mut scored: Vec<CaseScores> = Vec::new();
     match protocol {
         Protocol::Reconstruct => {
-            let overfitted = cached_overfit(generalizable, &prepared, overfit_options, &overfit_path(""))?;
+            let overfitted = cached_overfit(generalizable, train, overfit_options, &overfit_path(""))?;
             seconds = overfitted.record.seconds;
             scored.push(score_reconstruction(generalizable, &overfitted, &prepared, variants, options)?);
             picture(
@@ -116,7 +122,7 @@ pub(super) fn eval_shape(
                 no_edit_applies(&prepared, category);
                 return Ok(None);
             }
-            let overfitted = cached_overfit(generalizable, &prepared, overfit_options, &overfit_path(""))?;
+            let overfitted = cached_overfit(generalizable, train, overfit_options, &overfit_path(""))?;
             seconds = overfitted.record.seconds;
             let generated = GeneratedShape { prepared: &prepared, procedural: &procedural };
             for (j, (label, edit)) in edits.iter().enumerate() {
@@ -144,7 +150,7 @@ pub(super) fn eval_shape(
             seconds = 0.0;
             for (j, (label, edit)) in edits.iter().enumerate() {
                 let edited = edit.apply(&prepared.cuboids, &prepared.part_names)?;
-                let target_shape = edited_target(&prepared, &edited);
+                let target_shape = edited_target(train, &edited);
                 let suffix = if edits.len() == 1 { "-edited".to_string() } else { format!("-edited-{j}") };
                 let overfitted = cached_overfit(generalizable, &target_shape, overfit_options, &overfit_path(&suffix))?;
                 seconds += overfitted.record.seconds;

@@ -43,6 +43,7 @@ pub fn prepare_all(
     tick: &(dyn Fn() + Sync),
 ) -> Result<Summary, DataError> {
     let start = std::time::Instant::now();
+    options.check().map_err(DataError::Other)?;
     std::fs::create_dir_all(out).map_err(|e| DataError::Other(format!("cannot create {}: {e}", out.display())))?;
     struct Outcome {
         prepared: Option<String>,

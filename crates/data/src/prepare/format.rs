@@ -14,7 +14,7 @@ pub const FORMAT_VERSION: u32 = 1;
 /// could divide by.
 pub const MIN_CUBOID_SIDE: f64 = 0.01;
 
-#[derive(Clone, Debug, Serialize, Deserialize)]
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct PrepareOptions {
     pub seed: u64,
     /// Redo shapes that are up to date.
@@ -24,8 +24,15 @@ pub struct PrepareOptions {
     pub part_points: usize,
     pub uniform_points: usize,
     pub near_points: usize,
-    /// Standard deviation of the near-surface offsets.
-    pub near_sigma: f64,
+    /// Standard deviations of the near-surface offsets, in equal shares
+    /// (the paper: one, 0.05). Smaller ones put points inside and just
+    /// outside parts thinner than 0.05, which one wide Gaussian mostly
+    /// jumps over.
+    pub near_sigmas: Vec<f64>,
+    /// The share of the near-surface points spread equally over the parts'
+    /// pieces of the surface; the rest are spread by area (the paper: all by
+    /// area), which leaves a foot or a thin rail a few dozen points.
+    pub near_part_share: f64,
     /// Marching-cubes resolution of the watertight surface of mesh shapes.
     pub surface_resolution: usize,
 }
@@ -38,9 +45,30 @@ impl Default for PrepareOptions {
             part_points: 5000,
             uniform_points: 50_000,
             near_points: 50_000,
-            near_sigma: 0.05,
+            near_sigmas: vec![0.05],
+            near_part_share: 0.0,
             surface_resolution: 128,
         }
+    }
+}
+
+impl PrepareOptions {
+    /// The paper's sampling: near-surface offsets of one standard deviation
+    /// (0.05), spread by area. The evaluation measures on these samples
+    /// whatever the overfitting was given, so that figures stay comparable.
+    pub fn paper() -> Self {
+        Self { near_sigmas: vec![0.05], near_part_share: 0.0, ..Self::default() }
+    }
+
+    /// Why these options cannot make samples, if they cannot.
+    pub fn check(&self) -> Result<(), String> {
+        if self.near_sigmas.is_empty() || self.near_sigmas.iter().any(|s| !(s.is_finite() && *s > 0.0)) {
+            return Err(format!("near-surface sigmas {:?}: give one or more positive numbers", self.near_sigmas));
+        }
+        if !(0.0..=1.0).contains(&self.near_part_share) {
+            return Err(format!("near-surface part share {}: give a number in [0, 1]", self.near_part_share));
+        }
+        Ok(())
     }
 }
 
@@ -73,6 +101,22 @@ pub struct PreparedShape {
     /// For an edited training configuration ([`crate::edited`]): the id of
     /// the shape whose part points it keeps.
     pub edited_from: Option<String>,
+}
+
+impl PreparedShape {
+    /// A hash of the labelled query points (uniform and near-surface):
+    /// what overfitting trains on, so that a network overfitted to other
+    /// samples of the same shape is not taken for this one's.
+    pub fn samples_hash(&self) -> u64 {
+        let mut bytes = Vec::new();
+        for q in [&self.uniform, &self.near] {
+            for (x, o) in q.points.iter().zip(&q.occupancy) {
+                x.iter().for_each(|v| bytes.extend_from_slice(&v.to_le_bytes()));
+                bytes.push(*o);
+            }
+        }
+        neuform_geometry::fnv1a(&bytes)
+    }
 }
 
 /// The normalisation of a shape from its part meshes' bounding box.

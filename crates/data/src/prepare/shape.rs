@@ -22,6 +22,7 @@ use rayon::prelude::*;
 /// Prepares one shape (already read). Deterministic for a given seed.
 pub fn prepare_shape(shape: &PartShape, options: &PrepareOptions) -> Result<PreparedShape, DataError> {
     let err = |m: String| DataError::shape(&shape.id, m);
+    options.check().map_err(DataError::Other)?;
     let mut soup = shape.mesh();
     if soup.aabb().extent().max_element() <= 0.0 || !soup.aabb().extent().is_finite() {
         return Err(err("the shape has no extent".into()));
@@ -147,7 +148,7 @@ pub fn prepare_shape(shape: &PartShape, options: &PrepareOptions) -> Result<Prep
     // Query points.
     let uniform_pts: Vec<DVec3> =
         (0..options.uniform_points).map(|_| uniform_in_box(DVec3::splat(-1.0), DVec3::splat(1.0), &mut rng)).collect();
-    let near_pts = near_surface_points(&surface, options.near_points, options.near_sigma, &mut rng);
+    let near_pts = near_surface_points(&surface, options, &mut rng);
     let sdf = |p: DVec3| oracle.sdf(p);
     Ok(PreparedShape {
         id: shape.id.clone(),
@@ -165,12 +166,32 @@ pub fn prepare_shape(shape: &PartShape, options: &PrepareOptions) -> Result<Prep
     })
 }
 
-/// `count` points near `surface`: area-weighted surface samples moved by
-/// Gaussian offsets of standard deviation `sigma`.
-pub(crate) fn near_surface_points(surface: &TriMesh, count: usize, sigma: f64, rng: &mut ChaCha8Rng) -> Vec<DVec3> {
-    sample_surface(surface, count, rng)
+/// `options.near_points` points near `surface`: surface samples moved by
+/// Gaussian offsets, the k-th of standard deviation `near_sigmas[k % len]`;
+/// a share `near_part_share` of the samples split equally over the parts'
+/// pieces of the surface (`face_parts`), the rest spread by area.
+pub(crate) fn near_surface_points(surface: &TriMesh, options: &PrepareOptions, rng: &mut ChaCha8Rng) -> Vec<DVec3> {
+    let count = options.near_points;
+    let per_parts = ((count as f64 * options.near_part_share).round() as usize).min(count);
+    let parts = surface.face_parts.iter().max().map_or(0, |&m| m as usize + 1);
+    let pieces: Vec<TriMesh> = if per_parts > 0 {
+        (0..parts as u32).map(|i| surface.part_submesh(i)).filter(|m| m.area() > 0.0).collect()
+    } else {
+        Vec::new()
+    };
+    let mut points = Vec::with_capacity(count);
+    for (j, piece) in pieces.iter().enumerate() {
+        let k = per_parts / pieces.len() + usize::from(j < per_parts % pieces.len());
+        points.extend(sample_surface(piece, k, rng).into_iter().map(|s| s.point));
+    }
+    points.extend(sample_surface(surface, count - points.len(), rng).into_iter().map(|s| s.point));
+    let sigmas = &options.near_sigmas;
+    points
         .into_iter()
-        .map(|s| s.point + DVec3::new(standard_normal(rng), standard_normal(rng), standard_normal(rng)) * sigma)
+        .enumerate()
+        .map(|(k, p)| {
+            p + DVec3::new(standard_normal(rng), standard_normal(rng), standard_normal(rng)) * sigmas[k % sigmas.len()]
+        })
         .collect()
 }
 

@@ -160,3 +160,56 @@ fn walk(dir: &Path) -> Vec<PathBuf> {
     }
     out
 }
+
+#[test]
+fn near_surface_sigmas_and_part_share_reach_thin_and_small_parts() {
+    let tmp = tempfile::tempdir().unwrap();
+    let dir = synth_shape("chair", 1, tmp.path(), 64).unwrap();
+    let shape = read_shape(&dir).unwrap();
+    let paper = prepare_shape(&shape, &PrepareOptions { near_sigmas: vec![0.05], ..small() }).unwrap();
+    let tight = prepare_shape(&shape, &PrepareOptions { near_sigmas: vec![0.05, 0.003], ..small() }).unwrap();
+    let evaluator = shape.procedural.as_ref().unwrap().mapped(normaliser(DVec3::from_array(paper.center), paper.scale));
+    let e = evaluator.evaluator();
+    let close = |p: &PreparedShape| {
+        p.near.points.iter().filter(|x| e.sdf(DVec3::new(x[0] as f64, x[1] as f64, x[2] as f64)).abs() < 0.006).count()
+    };
+    // Half the points at 0.003: about half of them lie within two sigmas,
+    // where one wide Gaussian puts a few percent.
+    let (c_paper, c_tight) = (close(&paper), close(&tight));
+    assert!(c_tight > c_paper + 3000 / 4, "points within 0.006 of the surface: {c_paper} -> {c_tight}");
+    assert!(tight.near.points.len() == 3000 && tight.near.occupancy.len() == 3000);
+
+    // Part share: the part with the least surface gets its equal share of
+    // points near it (by nearest face label), where area weighting gives it
+    // its fraction of the area.
+    let parts = paper.cuboids.len();
+    let areas: Vec<f64> = (0..parts as u32).map(|i| paper.surface.part_submesh(i).area()).collect();
+    let smallest = (0..parts).filter(|&i| areas[i] > 0.0).min_by(|&a, &b| areas[a].total_cmp(&areas[b])).unwrap();
+    let options = PrepareOptions { near_sigmas: vec![0.003], near_part_share: 1.0, ..small() };
+    let shared = prepare_shape(&shape, &options).unwrap();
+    let piece = paper.surface.part_submesh(smallest as u32);
+    let d = neuform_geometry::distance::SurfaceDistance::new(&piece).unwrap();
+    let near_piece = |p: &PreparedShape| {
+        p.near
+            .points
+            .iter()
+            .filter(|x| d.unsigned_distance(DVec3::new(x[0] as f64, x[1] as f64, x[2] as f64)) < 0.01)
+            .count()
+    };
+    let with_area = prepare_shape(&shape, &PrepareOptions { near_part_share: 0.0, ..options.clone() }).unwrap();
+    let (by_area, by_part) = (near_piece(&with_area), near_piece(&shared));
+    let pieces = areas.iter().filter(|&&a| a > 0.0).count();
+    assert!(by_part >= 3000 / pieces * 9 / 10, "{by_part} points near the smallest of {pieces} parts");
+    assert!(by_part > by_area, "part share {by_part} vs area {by_area}");
+
+    // Bad options are refused with a reason, before any work.
+    for bad in [
+        PrepareOptions { near_sigmas: vec![], ..small() },
+        PrepareOptions { near_sigmas: vec![0.05, -0.01], ..small() },
+        PrepareOptions { near_sigmas: vec![f64::NAN], ..small() },
+        PrepareOptions { near_part_share: 1.5, ..small() },
+    ] {
+        let e = prepare_shape(&shape, &bad).unwrap_err().to_string();
+        assert!(e.contains("near-surface"), "{e}");
+    }
+}

@@ -127,7 +127,7 @@ impl Overfitted {
     }
 
     /// A cached overfitted file, when it was made with this model and these
-    /// options from this part set (`None` otherwise: overfit again).
+    /// options from this part set and these samples (`None` otherwise: overfit again).
     pub fn load_matching(
         path: &Path,
         generalizable: &LoadedModel,
@@ -139,7 +139,8 @@ impl Overfitted {
         // serves, and blends as asked.
         let trained_alike = OverfitOptions { kept_ends: options.kept_ends, ..o.record.options.clone() } == *options;
         o.record.options.kept_ends = options.kept_ends;
-        (trained_alike && o.check_shape(&prepared.id, &prepared.cuboids).is_ok()).then_some(o)
+        let same_samples = o.record.samples == prepared.samples_hash();
+        (trained_alike && same_samples && o.check_shape(&prepared.id, &prepared.cuboids).is_ok()).then_some(o)
     }
 
     /// Refuses to blend with a shape other than the one overfitted: the

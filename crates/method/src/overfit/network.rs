@@ -90,6 +90,10 @@ pub struct OverfitRecord {
     pub iou_after: f64,
     pub training_points: usize,
     pub joint_points_left_out: usize,
+    /// [`neuform_data::prepare::PreparedShape::samples_hash`] of the points it was trained on (0:
+    /// unknown, a file from before it was recorded).
+    #[serde(default)]
+    pub samples: u64,
 }
 
 /// An overfitted network with its frozen part set.

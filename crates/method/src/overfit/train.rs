@@ -28,6 +28,8 @@ pub struct OverfitTarget<'a> {
     /// which overfitting is told where no prepared sample says so
     /// ([`OverfitOptions::empty_points`]).
     pub occupied: Aabb,
+    /// [`PreparedShape::samples_hash`] of the prepared shape it was made from.
+    pub samples: u64,
 }
 
 /// How far the box around a prepared shape's surface and inside samples is
@@ -46,6 +48,7 @@ impl<'a> OverfitTarget<'a> {
             cuboids: &p.cuboids,
             shape: TrainShape::new(p, device),
             occupied: occupied_box(p),
+            samples: p.samples_hash(),
         }
     }
 }
@@ -145,6 +148,7 @@ pub fn untrained(
         iou_after: f64::NAN,
         training_points: 0,
         joint_points_left_out: 0,
+        samples: target.samples,
     };
     Ok(Overfitted { vs, net, features, latents, record })
 }
