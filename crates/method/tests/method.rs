@@ -174,6 +174,9 @@ fn moves_and_stretches(frames: PartFrames) {
     let after = c.logits(&shifted, Variant::Overfitted);
     let worst = before.iter().zip(&after).map(|(a, b)| (a - b).abs()).fold(0.0, f64::max);
     assert!(worst < 1e-4, "{frames:?} frames, translation: worst difference {worst}");
+    // A move is edited along the axes it moved along, and stretches none.
+    let axes = neuform_method::evaluate::edited_axes(&c);
+    assert!(!axes.is_empty() && axes.iter().all(|a| !a.stretched), "{axes:?}");
     let scaled = EditFile {
         edits: vec![neuform_method::edit::Edit {
             parts: all,
@@ -187,6 +190,9 @@ fn moves_and_stretches(frames: PartFrames) {
     let after = c.logits(&stretched, Variant::Overfitted);
     let worst = before.iter().zip(&after).map(|(a, b)| (a - b).abs()).fold(0.0, f64::max);
     assert!(worst < 1e-4, "{frames:?} frames, scaling: worst difference {worst}");
+    let axes = neuform_method::evaluate::edited_axes(&c);
+    assert_eq!(axes.len(), 3 * shape.cuboids.len(), "{axes:?}");
+    assert!(axes.iter().all(|a| a.stretched), "a uniform scale stretches every axis of every part: {axes:?}");
     // The generalizable network sees the new part set: it does not simply move.
     let generalizable_before = base.logits(&points, Variant::Generalizable);
     let generalizable_after = c.logits(&stretched, Variant::Generalizable);

@@ -3,7 +3,7 @@
 
 use super::args::Protocol;
 use neuform_data::prepare::PrepareOptions;
-use neuform_method::evaluate::{CaseScores, EvalOptions, Regions, VariantScores};
+use neuform_method::evaluate::{CaseScores, EvalOptions, Regions, VariantScores, REACH_TOLERANCE};
 use neuform_method::overfit::OverfitOptions;
 use serde::Serialize;
 
@@ -37,6 +37,14 @@ pub(super) struct Structure {
     /// Mean and largest |worst reach| over those cases.
     pub(super) mean_abs_reach: f64,
     pub(super) max_abs_reach: f64,
+    /// Those cases whose every edited axis ends within
+    /// [`REACH_TOLERANCE`](neuform_method::evaluate::REACH_TOLERANCE).
+    pub(super) within_cases: usize,
+    /// Cases that stretched a part, and those whose every stretched axis
+    /// ends within the tolerance (issue 11's bar; moved or turned axes of
+    /// the same case are not counted here).
+    pub(super) stretched_cases: usize,
+    pub(super) stretched_within: usize,
     /// Cases with a part covered less than half, those parts in all, and the
     /// truth parts they are counted among.
     pub(super) lost_part_cases: usize,
@@ -50,12 +58,17 @@ impl Structure {
     pub(super) fn of(scores: &[(&CaseScores, &VariantScores)]) -> Self {
         let reach: Vec<f64> =
             scores.iter().filter(|(_, v)| !v.reach.is_empty()).map(|(_, v)| v.worst_reach().abs()).collect();
+        let stretched: Vec<f64> = scores.iter().filter_map(|(_, v)| v.worst_stretched_reach()).map(f64::abs).collect();
+        let within = |r: &[f64]| r.iter().filter(|&&x| x <= REACH_TOLERANCE).count();
         Structure {
             cases: scores.len(),
             loose_cases: scores.iter().filter(|(c, v)| v.pieces > c.truth_pieces).count(),
             reach_cases: reach.len(),
             mean_abs_reach: if reach.is_empty() { f64::NAN } else { reach.iter().sum::<f64>() / reach.len() as f64 },
             max_abs_reach: reach.iter().copied().fold(f64::NAN, f64::max),
+            within_cases: within(&reach),
+            stretched_cases: stretched.len(),
+            stretched_within: within(&stretched),
             lost_part_cases: scores.iter().filter(|(_, v)| v.lost_parts > 0).count(),
             lost_parts: scores.iter().map(|(_, v)| v.lost_parts).sum(),
             parts: scores.iter().map(|(_, v)| v.coverage.iter().filter(|c| c.is_finite()).count()).sum(),
@@ -134,18 +147,22 @@ pub(super) fn markdown(r: &Report, protocol: Protocol) -> String {
     }
     let _ = writeln!(
         s,
-        "\n## Do the parts hold?\n\nLoose: cases whose mesh has more connected pieces (each at least {:.1}% of the mesh's area) than the truth's surface. Reach: per edited part and axis of its edited cuboid, how far the output's extent falls short of the truth's (positive) or overshoots it (negative), at the worse end; per case the worst part and axis. Coverage: per part, the fraction of the truth part's surface samples within 0.01 (or one marching-cubes cell, if coarser) of the output's surface; a part covered less than half is lost.\n\n| variant | cases | loose cases | cases with edited parts | mean abs reach | max abs reach | mean part coverage | cases with a lost part | lost parts (of all) |\n|---|---|---|---|---|---|---|---|---|",
-        100.0 * neuform_method::evaluate::PIECE_MIN_AREA_SHARE
+        "\n## Do the parts hold?\n\nLoose: cases whose mesh has more connected pieces (each at least {:.1}% of the mesh's area) than the truth's surface. Reach: per edited part and axis of its edited cuboid, how far the output's extent falls short of the truth's (positive) or overshoots it (negative), at the worse end; per case the worst part and axis; within: every edited axis ends within {:.4} (1/64) of the truth's, and the same over the stretched axes alone (those whose size the edit changed; a moved or turned part has none). Coverage: per part, the fraction of the truth part's surface samples within 0.01 (or one marching-cubes cell, if coarser) of the output's surface; a part covered less than half is lost.\n\n| variant | cases | loose cases | cases with edited parts | within 1/64 | mean abs reach | max abs reach | cases with stretched parts | stretched within 1/64 | mean part coverage | cases with a lost part | lost parts (of all) |\n|---|---|---|---|---|---|---|---|---|---|---|---|",
+        100.0 * neuform_method::evaluate::PIECE_MIN_AREA_SHARE,
+        REACH_TOLERANCE
     );
     for (v, st) in &r.structure {
         let _ = writeln!(
             s,
-            "| {v} | {} | {} | {} | {:.4} | {:.4} | {:.3} | {} | {} ({}) |",
+            "| {v} | {} | {} | {} | {} | {:.4} | {:.4} | {} | {} | {:.3} | {} | {} ({}) |",
             st.cases,
             st.loose_cases,
             st.reach_cases,
+            st.within_cases,
             st.mean_abs_reach,
             st.max_abs_reach,
+            st.stretched_cases,
+            st.stretched_within,
             st.mean_coverage,
             st.lost_part_cases,
             st.lost_parts,

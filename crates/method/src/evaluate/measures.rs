@@ -49,7 +49,16 @@ pub struct Reach {
     pub axis: usize,
     pub short_low: f64,
     pub short_high: f64,
+    /// Whether the edit changed the cuboid's size along this axis (a
+    /// stretch), not only moved or turned it (see [`EditedAxis`]).
+    #[serde(default)]
+    pub stretched: bool,
 }
+
+/// How far a stretched part may end from the truth's extent and still
+/// count as reaching it: 1/64, one cell of a 128^3 grid over the
+/// normalised cube's half extent (issue 11's bar).
+pub const REACH_TOLERANCE: f64 = 1.0 / 64.0;
 
 impl Reach {
     /// The end that is further off, signed.
@@ -62,10 +71,20 @@ impl Reach {
     }
 }
 
-/// The (part, local axis) pairs an edit changed: the axes of the edited
-/// cuboid along which its size changed or its centre moved, and every axis
-/// of a turned one.
-pub fn edited_axes(comp: &Composition) -> Vec<(usize, usize)> {
+/// One local axis of an edited part's cuboid that its edit changed.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct EditedAxis {
+    pub part: usize,
+    pub axis: usize,
+    /// The cuboid's size along the axis changed: the part was stretched (or
+    /// shrunk) along it, where the other edited axes were only moved along
+    /// or turned. Issue 11's reach bar is on these.
+    pub stretched: bool,
+}
+
+/// The axes an edit changed: those of the edited cuboid along which its
+/// size changed or its centre moved, and every axis of a turned one.
+pub fn edited_axes(comp: &Composition) -> Vec<EditedAxis> {
     let mut out = Vec::new();
     for (i, part) in comp.parts().iter().enumerate() {
         let Some(o) = part.origin().map(|j| &comp.original[j]) else { continue };
@@ -76,8 +95,9 @@ pub fn edited_axes(comp: &Composition) -> Vec<(usize, usize)> {
         let turned = (c.rotation - o.rotation).abs().to_cols_array().iter().any(|v| *v > 1e-6);
         let moved = c.world_dir_to_local(c.center - o.center);
         for k in 0..3 {
-            if turned || (c.size[k] - o.size[k]).abs() > 1e-6 || moved[k].abs() > 1e-6 {
-                out.push((i, k));
+            let stretched = (c.size[k] - o.size[k]).abs() > 1e-6;
+            if turned || stretched || moved[k].abs() > 1e-6 {
+                out.push(EditedAxis { part: i, axis: k, stretched });
             }
         }
     }
@@ -104,17 +124,17 @@ pub fn reach(
     output: (&[DVec3], &[u32]),
     truth: Option<(&[DVec3], &[u32])>,
     cuboids: &[Cuboid],
-    axes: &[(usize, usize)],
+    axes: &[EditedAxis],
 ) -> Vec<Reach> {
     axes.iter()
-        .filter_map(|&(part, axis)| {
+        .filter_map(|&EditedAxis { part, axis, stretched }| {
             let c = &cuboids[part];
             let want = match truth {
                 Some((points, nearest)) => part_extent(points, nearest, part, c, axis)?,
                 None => (-0.5 * c.size[axis], 0.5 * c.size[axis]),
             };
             let got = part_extent(output.0, output.1, part, c, axis).unwrap_or((want.1, want.0));
-            Some(Reach { part, axis, short_low: got.0 - want.0, short_high: want.1 - got.1 })
+            Some(Reach { part, axis, short_low: got.0 - want.0, short_high: want.1 - got.1, stretched })
         })
         .collect()
 }
@@ -143,16 +163,18 @@ mod tests {
         let truth = column(0.0, 1.0);
         let output = column(0.1, 1.02);
         let (tn, on) = (nearest(&truth), nearest(&output));
-        let r = reach((&output, &on), Some((&truth, &tn)), &cuboids, &[(0, 1)]);
+        let leg_y = EditedAxis { part: 0, axis: 1, stretched: true };
+        let r = reach((&output, &on), Some((&truth, &tn)), &cuboids, &[leg_y]);
         assert_eq!(r.len(), 1);
         assert!((r[0].short_low - 0.1).abs() < 1e-9, "{r:?}");
         assert!((r[0].short_high + 0.02).abs() < 1e-9, "{r:?}");
         assert!((r[0].worst() - 0.1).abs() < 1e-9);
+        assert!(r[0].stretched, "the axis's stretch is carried into its reach");
         // Without a truth, against the cuboid's faces (y = 0 and y = 1).
-        let r = reach((&output, &on), None, &cuboids, &[(0, 1)]);
+        let r = reach((&output, &on), None, &cuboids, &[leg_y]);
         assert!((r[0].short_low - 0.1).abs() < 1e-9 && (r[0].short_high + 0.02).abs() < 1e-9, "{r:?}");
         // A part the output lost falls short by its whole extent.
-        let r = reach((&[], &[]), None, &cuboids, &[(0, 1)]);
+        let r = reach((&[], &[]), None, &cuboids, &[leg_y]);
         assert!((r[0].short_low - 1.0).abs() < 1e-9 && (r[0].short_high - 1.0).abs() < 1e-9, "{r:?}");
     }
 

@@ -29,7 +29,9 @@ mod report;
 mod truth;
 
 pub use edit_sets::{generator_edits, hard_edits, pick_edit};
-pub use measures::{edited_axes, part_coverage, reach, Reach, LOST_PART_COVERAGE, PIECE_MIN_AREA_SHARE};
+pub use measures::{
+    edited_axes, part_coverage, reach, EditedAxis, Reach, LOST_PART_COVERAGE, PIECE_MIN_AREA_SHARE, REACH_TOLERANCE,
+};
 pub use protocols::{case_rng, edited_target, score, score_edit, score_reconstruction, score_undo, GeneratedShape};
 pub use report::{finite_mean, undefined_rows, CaseScores, EvalOptions, Regions, VariantScores};
 pub use truth::{edited_truth, Truth};

@@ -79,7 +79,14 @@ impl VariantScores {
     /// The largest shortfall or overshoot over every edited part and axis
     /// (0 when nothing was edited).
     pub fn worst_reach(&self) -> f64 {
-        self.reach.iter().map(Reach::worst).fold(0.0, |a, b| if b.abs() > a.abs() { b } else { a })
+        worst_of(self.reach.iter())
+    }
+
+    /// [`worst_reach`](Self::worst_reach) over the stretched axes alone
+    /// (`None` when the edit stretched nothing: it only moved or turned).
+    pub fn worst_stretched_reach(&self) -> Option<f64> {
+        let stretched = self.reach.iter().filter(|r| r.stretched);
+        stretched.clone().next().is_some().then(|| worst_of(stretched))
     }
 }
 
@@ -185,4 +192,9 @@ impl Default for EvalOptions {
             policy: Policy::All,
         }
     }
+}
+
+/// The signed value of largest magnitude of the reaches' worse ends (0 for none).
+fn worst_of<'a>(reach: impl Iterator<Item = &'a Reach>) -> f64 {
+    reach.map(Reach::worst).fold(0.0, |a, b| if b.abs() > a.abs() { b } else { a })
 }
