@@ -38,7 +38,7 @@ pub(super) struct Structure {
     pub(super) mean_abs_reach: f64,
     pub(super) max_abs_reach: f64,
     /// Those cases whose every edited axis ends within
-    /// [`REACH_TOLERANCE`](neuform_method::evaluate::REACH_TOLERANCE).
+    /// [`REACH_TOLERANCE`].
     pub(super) within_cases: usize,
     /// Cases that stretched a part, and those whose every stretched axis
     /// ends within the tolerance (issue 11's bar; moved or turned axes of
