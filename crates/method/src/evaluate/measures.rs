@@ -56,8 +56,8 @@ pub struct Reach {
 }
 
 /// How far a stretched part may end from the truth's extent and still
-/// count as reaching it: 1/64, one cell of a 128^3 grid over the
-/// normalised cube's half extent (issue 11's bar).
+/// count as reaching it: 1/64, one cell of a 128^3 grid across the
+/// normalised cube (side 2; issue 11's bar).
 pub const REACH_TOLERANCE: f64 = 1.0 / 64.0;
 
 impl Reach {
