@@ -37,6 +37,7 @@ use crate::network::{
     box_signed_distance, frame_coordinates, nearest_weights, softmax_last, triweight, AttentionMemory, CrossBlock,
     CuboidFrames, NearestWeights, NeuFormNet,
 };
+use crate::parallel::{self, Shared};
 use crate::precision::{self, Precision};
 use crate::profile;
 use tch::nn;
@@ -401,6 +402,36 @@ impl<'a> Blended<'a> {
                 (&p / q).log()
             }
         })
+    }
+
+    /// [`Blended::logits`] on `workers` threads of one libtorch thread each
+    /// ([`crate::parallel`]): row `i` goes to worker `i % workers`, so that
+    /// each gets its share of the costly blended rows, which gather at the
+    /// joints of a batch sorted by position (marching cubes' batches are).
+    /// The same logits as one call but for the rounding of products whose
+    /// row counts differ.
+    #[allow(unsafe_code)]
+    pub fn logits_parallel(&self, x: &Tensor, lambda: &Tensor, mode: BlendMode, workers: usize) -> Tensor {
+        let n = x.size()[0];
+        let workers = workers.clamp(1, n.max(1) as usize);
+        if workers == 1 {
+            return self.logits(x, lambda, mode);
+        }
+        // SAFETY: `logits` writes into none of the blend's tensors, nor into
+        // `x` or `lambda` (it is out of place throughout); the slices below
+        // are new views, read only.
+        let (me, x_all, lambda_all) = unsafe { (Shared::new(self), Shared::new(x), Shared::new(lambda)) };
+        let step = workers as i64;
+        let shares = parallel::run(workers, |k| {
+            let rows = |t: &Tensor| t.slice(0, k as i64, n, step).contiguous();
+            tch::no_grad(|| me.get().logits(&rows(x_all.get()), &rows(lambda_all.get()), mode))
+        });
+        let out = Tensor::zeros([n], (Kind::Float, x.device()));
+        for (k, share) in shares.iter().enumerate() {
+            let mut rows = out.slice(0, k as i64, n, step);
+            rows.copy_(share);
+        }
+        out
     }
 
     /// Logits with separate factors for f^x (with weights and latents) and for f^o.

@@ -8,6 +8,8 @@ pub mod config;
 pub mod dataset;
 pub mod error;
 pub mod network;
+#[allow(unsafe_code)]
+pub mod parallel;
 pub mod precision;
 pub mod profile;
 pub mod train;

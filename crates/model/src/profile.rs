@@ -69,6 +69,32 @@ pub fn record<T>(f: impl FnOnce() -> T) -> (T, f64, Vec<Stage>) {
     (out, total, stages)
 }
 
+/// Whether this thread is recording ([`record`]).
+pub fn recording() -> bool {
+    STAGES.with(|s| s.borrow().is_some())
+}
+
+/// Adds `stages` (a worker's, [`crate::parallel::run`]), their times
+/// divided by `divisor`, to what this thread is recording: split over `n`
+/// workers, a stage counts the mean of their times, which is its share of
+/// the wall time when the workers are balanced.
+pub fn merge(stages: &[Stage], divisor: f64) {
+    STAGES.with(|s| {
+        if let Some(totals) = s.borrow_mut().as_mut() {
+            for st in stages {
+                let d = Duration::from_secs_f64(st.seconds / divisor);
+                match totals.iter_mut().find(|(n, _, _)| *n == st.name) {
+                    Some(entry) => {
+                        entry.1 += d;
+                        entry.2 += st.calls;
+                    }
+                    None => totals.push((st.name, d, st.calls)),
+                }
+            }
+        }
+    });
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

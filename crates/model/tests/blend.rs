@@ -249,3 +249,49 @@ fn bf16_logits_stay_close_to_f32() {
         assert!(diff < 0.05 * scale, "max logit difference {diff} at scale {scale}");
     }
 }
+
+/// Dealt out to worker threads (one libtorch thread each), the blend gives
+/// the logits of one call, every row in its place: on every path (lambda 0,
+/// between, 1), for 2 and 3 workers (rows not divisible by the count), and
+/// in bf16, whose mode the workers inherit. Products of fewer rows may take
+/// other kernels, so the logits agree to rounding: float32's, or bfloat16's
+/// 8 bits of mantissa (relative to the logits' scale).
+#[test]
+fn logits_on_worker_threads_equal_one_call() {
+    use neuform_model::precision::{scoped, Precision};
+    let (_gvs, generalizable, overfits) = networks(1, &tiny());
+    let (_ovs, over) = &overfits[0];
+    let parts = random_parts(5, 40);
+    let ctx = tch::no_grad(|| generalizable.context(&parts));
+    let frozen = tch::no_grad(|| generalizable.context(&random_parts(5, 40)).latents);
+    let stretch = Tensor::ones([5, 3], (Kind::Float, Device::Cpu));
+    let blended = Blended::new(
+        &generalizable,
+        vec![(over, NearestWeights::Kernel)],
+        BlendedParts {
+            cuboids: &parts.cuboids,
+            generalizable_latents: &ctx.latents,
+            frozen_latents: &frozen,
+            sources: &[0; 5],
+            stretch: &stretch,
+            kept_ends: None,
+        },
+    )
+    .unwrap();
+    let (x, lambda) = points_and_factors(301);
+    let lt = Tensor::from_slice(&lambda).to_kind(Kind::Float);
+    for precision in [Precision::F32, Precision::Bf16] {
+        let _p = scoped(precision);
+        for mode in [BlendMode::Parameters, BlendMode::Occupancy] {
+            let one = blended.logits(&x, &lt, mode);
+            let scale = one.abs().max().double_value(&[]).max(1.0);
+            let bound = if precision == Precision::F32 { 1e-5 } else { 2e-2 } * scale;
+            for workers in [2, 3] {
+                let split = blended.logits_parallel(&x, &lt, mode, workers);
+                assert_eq!(split.size(), one.size());
+                let diff = (&split - &one).abs().max().double_value(&[]);
+                assert!(diff < bound, "{precision:?} {mode:?}, {workers} workers: max logit difference {diff}");
+            }
+        }
+    }
+}

@@ -14,7 +14,7 @@ use neuform_geometry::mesh::Aabb;
 use neuform_geometry::Cuboid;
 use neuform_model::blend::{BlendMode, Blended, BlendedParts};
 use neuform_model::checkpoint::LoadedModel;
-use neuform_model::profile;
+use neuform_model::{parallel, profile};
 use tch::{Kind, Tensor};
 
 pub struct Composition<'a> {
@@ -337,7 +337,8 @@ impl<'a> Composition<'a> {
         self.field.lambda(x)
     }
 
-    /// Logits at `points` (world, normalised frame).
+    /// Logits at `points` (world, normalised frame), on this thread's
+    /// libtorch thread count of workers on the CPU ([`Blended::logits_parallel`]).
     pub fn logits(&self, points: &[DVec3], variant: Variant) -> Vec<f64> {
         let device = self.generalizable.vs.device();
         let (lambda, mode): (Vec<f32>, BlendMode) = {
@@ -354,7 +355,8 @@ impl<'a> Composition<'a> {
         let lambda = Tensor::from_slice(&lambda).to(device);
         drop(copies);
         let t = std::time::Instant::now();
-        let logits = self.blended.logits(&x, &lambda, mode);
+        let workers = if points.len() >= MIN_SPLIT { parallel::workers(device) } else { 1 };
+        let logits = self.blended.logits_parallel(&x, &lambda, mode, workers);
         let _s = profile::span("copies between Rust and tensors");
         let logits = logits.to_kind(Kind::Double).to(tch::Device::Cpu);
         tracing::trace!("{} points {}: {:.3} s", points.len(), variant.name(), t.elapsed().as_secs_f64());
@@ -374,6 +376,10 @@ impl<'a> Composition<'a> {
 /// points/s in batches of 16,384, 22.4k in batches of 65,536, `neuform bench
 /// --which blend`, 2 threads). Memory stays small (tens of MB).
 pub const BATCH: usize = 65_536;
+
+/// Fewer points than this are evaluated on one worker: splitting them would
+/// cost more in thread starts than it saves.
+const MIN_SPLIT: usize = 2048;
 
 /// A [`Composition`] as a marching-cubes field (negative inside).
 pub struct CompositionField<'a> {
