@@ -47,8 +47,15 @@ pub fn run(a: BenchArgs) -> Result<()> {
     if !all && !["winding", "marching", "pipeline", "model", "blend", "profile"].contains(&a.which.as_str()) {
         bail!("unknown benchmark {:?}: expected winding, marching, pipeline, model, blend, profile or all", a.which);
     }
-    println!("threads: {}\n", rayon::current_num_threads());
+    let native_bf16 = neuform_model::precision::native_bf16();
+    println!(
+        "threads: {} (libtorch: {}); native bf16 products: {}\n",
+        rayon::current_num_threads(),
+        tch::get_num_threads(),
+        if native_bf16 { "yes" } else { "no (bf16 is emulated here, and slow)" }
+    );
     let mut out = serde_json::Map::new();
+    out.insert("native_bf16".into(), native_bf16.into());
     if all || a.which == "winding" {
         out.insert("winding".into(), winding()?);
     }
@@ -412,8 +419,31 @@ fn blend(steps: usize, precisions: &[Precision]) -> Result<serde_json::Value> {
         }
     }
     println!("\n(NeuForm's figure includes computing lambda for every point.)\n");
+    // The worker split (`neuform_model::parallel`) against one call on
+    // this thread's libtorch threads, alternated so that both see the
+    // same minutes of a shared machine.
+    let workers = neuform_model::parallel::workers(tch::Device::Cpu);
+    let neuform = Variant::NeuForm(BlendMode::Parameters);
+    let mut rates: [Vec<f64>; 2] = Default::default();
+    for _ in 0..3 {
+        for (slot, w) in [(0, 1), (1, workers)] {
+            let t = Instant::now();
+            for chunk in points.chunks(neuform_method::compose::BATCH) {
+                let _ = c.logits_on(chunk, neuform, w);
+            }
+            rates[slot].push(points.len() as f64 / t.elapsed().as_secs_f64());
+        }
+    }
+    let fmt = |r: &[f64]| r.iter().map(|v| format!("{v:.0}")).collect::<Vec<_>>().join(", ");
+    println!(
+        "NeuForm (f32), three alternations: one call on {} libtorch threads {} points/s; {workers} workers of one \
+         thread {} points/s\n",
+        tch::get_num_threads(),
+        fmt(&rates[0]),
+        fmt(&rates[1])
+    );
     Ok(
-        json!({"overfit_steps": steps, "overfit_seconds": case.overfit_seconds, "lambda_zero": share(&|l| l == 0.0), "lambda_between": share(&|l| l > 0.0 && l < 1.0), "variants": rows}),
+        json!({"overfit_steps": steps, "overfit_seconds": case.overfit_seconds, "lambda_zero": share(&|l| l == 0.0), "lambda_between": share(&|l| l > 0.0 && l < 1.0), "variants": rows, "neuform_one_call": rates[0], "neuform_workers": rates[1], "workers": workers}),
     )
 }
 
@@ -476,7 +506,11 @@ fn profile(steps: usize, precisions: &[Precision]) -> Result<serde_json::Value> 
         table("small preset, 3 training steps of 4,096 points (forward + backward)", total, &stages, "");
     }
     let case = BlendCase::new(steps)?;
+    // What every request of the Studio pays before it evaluates a point.
+    let t = Instant::now();
     let c = case.edited()?;
+    let composition_seconds = t.elapsed().as_secs_f64();
+    println!("### Making the composition of the demo's edit (per Studio request): {composition_seconds:.3} s\n");
     let points = case.points();
     for &precision in precisions {
         let _p = neuform_model::precision::scoped(precision);
@@ -496,6 +530,13 @@ fn profile(steps: usize, precisions: &[Precision]) -> Result<serde_json::Value> 
         );
     }
     let field = c.field(Variant::NeuForm(BlendMode::Parameters));
+    let ((mesh, st), total, stages) = record(|| neuform_method::output::extract_preview(&field, c.extent(), 48));
+    table(
+        "NeuForm's preview extraction at 48^3 (same case, as the Studio's drag previews)",
+        total,
+        &stages,
+        &format!(" ({} evaluations, {} triangles)", st.evaluations, mesh.faces.len()),
+    );
     let ((mesh, st), total, stages) = record(|| neuform_method::output::extract(&field, c.extent(), 128));
     table(
         "NeuForm's refined extraction at 128^3 (same case)",
@@ -503,5 +544,6 @@ fn profile(steps: usize, precisions: &[Precision]) -> Result<serde_json::Value> 
         &stages,
         &format!(" ({} evaluations, {} triangles)", st.evaluations, mesh.faces.len()),
     );
+    out.insert("composition".into(), json!({"seconds": composition_seconds}));
     Ok(serde_json::Value::Object(out))
 }

@@ -25,10 +25,12 @@ Set RUST_LOG=debug for more detail in the logs."
 )]
 struct Cli {
     /// Precision of the networks' matrix products: f32, or bf16 on the CPU's
-    /// matrix units (float32 weights, norms and sums; mixed precision). bf16
-    /// doubles the paper preset's inference and makes the small preset's
-    /// blended evaluation up to 1.25x faster, with logits within about 0.7
-    /// of f32's (BENCHMARKS.md); f32 is exact and the default.
+    /// matrix units (float32 weights, norms and sums; mixed precision). On a
+    /// CPU with AMX, bf16 doubles the paper preset's inference and makes the
+    /// small preset's blended evaluation up to 1.25x faster, with logits
+    /// within about 0.7 of f32's (BENCHMARKS.md); on one without bfloat16
+    /// products (AVX-512 BF16) it is several times slower. f32 is exact and
+    /// the default.
     #[arg(long, global = true, default_value = "f32", value_parser = parse_precision)]
     precision: neuform_model::precision::Precision,
     #[command(subcommand)]
@@ -74,6 +76,12 @@ fn main() {
         .init();
     let cli = Cli::parse();
     neuform_model::precision::set(cli.precision);
+    if cli.precision == neuform_model::precision::Precision::Bf16 && !neuform_model::precision::native_bf16() {
+        tracing::warn!(
+            "--precision bf16: this CPU has no native bfloat16 products (AVX-512 BF16 or AMX), so they are \
+             emulated and run several times slower than f32; f32 is faster here"
+        );
+    }
     let result = match cli.command {
         Command::Data(c) => data::run(c),
         Command::Bench(b) => bench::run(b),

@@ -75,6 +75,26 @@ impl Drop for Scope {
     }
 }
 
+/// Whether this CPU multiplies bfloat16 natively (x86's AVX-512 BF16,
+/// which every CPU with AMX also has; Arm's BF16). Without it oneDNN
+/// emulates the products: on an AVX-512 CPU without BF16, (4096 x 128) ·
+/// (128 x 1024) ran at 51-57 GFLOP/s in bf16 against 150-250 in f32 (2
+/// threads, libtorch 2.11), so bf16 makes everything slower there.
+pub fn native_bf16() -> bool {
+    #[cfg(target_arch = "x86_64")]
+    {
+        std::arch::is_x86_feature_detected!("avx512bf16")
+    }
+    #[cfg(target_arch = "aarch64")]
+    {
+        std::arch::is_aarch64_feature_detected!("bf16")
+    }
+    #[cfg(not(any(target_arch = "x86_64", target_arch = "aarch64")))]
+    {
+        false
+    }
+}
+
 /// `x W^T + b` in this thread's precision (float32 in and out).
 pub fn linear(l: &nn::Linear, x: &Tensor) -> Tensor {
     match current() {

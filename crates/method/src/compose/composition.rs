@@ -340,6 +340,13 @@ impl<'a> Composition<'a> {
     /// Logits at `points` (world, normalised frame), on this thread's
     /// libtorch thread count of workers on the CPU ([`Blended::logits_parallel`]).
     pub fn logits(&self, points: &[DVec3], variant: Variant) -> Vec<f64> {
+        let workers = parallel::workers(self.generalizable.vs.device());
+        self.logits_on(points, variant, workers)
+    }
+
+    /// [`Composition::logits`] on `workers` workers (1: one call on this
+    /// thread's libtorch threads), for benchmarks that compare the two.
+    pub fn logits_on(&self, points: &[DVec3], variant: Variant, workers: usize) -> Vec<f64> {
         let device = self.generalizable.vs.device();
         let (lambda, mode): (Vec<f32>, BlendMode) = {
             let _s = profile::span("lambda (Rust, per point)");
@@ -355,7 +362,7 @@ impl<'a> Composition<'a> {
         let lambda = Tensor::from_slice(&lambda).to(device);
         drop(copies);
         let t = std::time::Instant::now();
-        let workers = if points.len() >= MIN_SPLIT { parallel::workers(device) } else { 1 };
+        let workers = if points.len() >= MIN_SPLIT { workers } else { 1 };
         let logits = self.blended.logits_parallel(&x, &lambda, mode, workers);
         let _s = profile::span("copies between Rust and tensors");
         let logits = logits.to_kind(Kind::Double).to(tch::Device::Cpu);
