@@ -121,6 +121,16 @@ pub fn addmm(bias: &Tensor, a: &Tensor, b: &Tensor) -> Tensor {
 mod tests {
     use super::*;
 
+    /// The detection agrees with what the kernel reports of the CPU.
+    #[cfg(all(target_arch = "x86_64", target_os = "linux"))]
+    #[test]
+    fn native_bf16_matches_the_cpu_flags() {
+        let info = std::fs::read_to_string("/proc/cpuinfo").unwrap();
+        let flags = info.lines().find(|l| l.starts_with("flags")).unwrap_or("");
+        let listed = flags.split_whitespace().any(|f| f == "avx512_bf16");
+        assert_eq!(native_bf16(), listed, "avx512_bf16 in /proc/cpuinfo: {listed}");
+    }
+
     #[test]
     fn scopes_nest_and_restore() {
         assert_eq!(current(), Precision::F32);
