@@ -34,6 +34,12 @@ pub struct OverfitArgs {
     steps: usize,
     #[arg(long, default_value_t = OverfitOptions::default().learning_rate)]
     learning_rate: f64,
+    /// Training points whose blending factor (policy all) is at least this are the joint regions
+    /// and are left out, as the paper does (0.5); 2 overfits on every point, which keeps thin
+    /// parts at joints on real shapes (then blend with `neuform edit --policy changed`; README,
+    /// "Real chairs at 128^3").
+    #[arg(long, default_value_t = OverfitOptions::default().joint_threshold)]
+    joint_threshold: f64,
     #[arg(long)]
     cuda: bool,
 }
@@ -76,7 +82,12 @@ pub fn overfit_with_progress(
 pub fn run_overfit(a: OverfitArgs) -> Result<()> {
     let shape = neuform_data::prepare::load(&a.shape)?;
     let generalizable = model_for(&a.model, &shape.category, a.cuda)?;
-    let options = OverfitOptions { steps: a.steps, learning_rate: a.learning_rate, ..Default::default() };
+    let options = OverfitOptions {
+        steps: a.steps,
+        learning_rate: a.learning_rate,
+        joint_threshold: a.joint_threshold,
+        ..Default::default()
+    };
     let result = overfit_with_progress(&generalizable, &shape, &options)?;
     if let Some(parent) = a.out.parent() {
         std::fs::create_dir_all(parent)?;

@@ -40,6 +40,16 @@ pub struct StudioArgs {
     /// The largest mesh file the page's Import takes, in MiB.
     #[arg(long, default_value_t = 64)]
     import_limit_mib: usize,
+    /// Overfitting leaves out the training points whose blending factor is at least this: the
+    /// joint regions, as the paper does (0.5). 2 overfits on every point. With `--policy changed`
+    /// it keeps what the generalizable network tears on real shapes (README, "Real chairs at
+    /// 128^3"): thin feet, arms and back posts at their joints.
+    #[arg(long, default_value_t = neuform_method::OverfitOptions::default().joint_threshold)]
+    joint_threshold: f64,
+    /// Which joints the blending field hands to the generalizable network: all (the paper's
+    /// equation) or changed (only the joints of edited or swapped parts).
+    #[arg(long, value_enum, default_value_t = neuform_method::Policy::All)]
+    policy: neuform_method::Policy,
 }
 
 pub fn run(a: StudioArgs) -> Result<()> {
@@ -61,5 +71,7 @@ pub fn run(a: StudioArgs) -> Result<()> {
         refined_resolution: a.refined_resolution,
         threads: a.threads.unwrap_or_else(|| std::thread::available_parallelism().map_or(1, |n| n.get())),
         import_limit_mib: a.import_limit_mib,
+        joint_threshold: a.joint_threshold,
+        policy: a.policy,
     })
 }

@@ -329,7 +329,9 @@ fn overfit_edit_and_mix_with_a_tiny_model_and_refuse_bad_input() {
     std::fs::write(&other, std::fs::read_to_string(&config).unwrap() + "seed = 9\n").unwrap();
     let (ok, log) = neuform(&["train", "--data", &t("prepared"), "--config", &other, "--out", &t("other-model")]);
     assert!(ok, "{log}");
-    for (shape, file) in [("chair-000003", "a.safetensors"), ("chair-000004", "b.safetensors")] {
+    // The second on every point (`--joint-threshold 2`), the first with the
+    // paper's joint regions left out.
+    for (shape, file, threshold) in [("chair-000003", "a.safetensors", "0.5"), ("chair-000004", "b.safetensors", "2")] {
         let (ok, log) = neuform(&[
             "overfit",
             "--shape",
@@ -340,9 +342,12 @@ fn overfit_edit_and_mix_with_a_tiny_model_and_refuse_bad_input() {
             &t(file),
             "--steps",
             "8",
+            "--joint-threshold",
+            threshold,
         ]);
         assert!(ok, "{log}");
         assert!(log.contains("IoU on non-joint training points"), "{log}");
+        assert_eq!(log.contains(", 0 joint points left out"), threshold == "2", "{log}");
     }
     std::fs::write(
         tmp.path().join("edit.toml"),

@@ -33,6 +33,12 @@ pub struct StudioOptions {
     pub threads: usize,
     /// The largest upload `/api/import` takes, in MiB.
     pub import_limit_mib: usize,
+    /// Overfitting leaves out training points whose unedited blending
+    /// factor is at least this (`OverfitOptions::joint_threshold`; above 1:
+    /// none).
+    pub joint_threshold: f64,
+    /// Which joints the blending field hands to the generalizable network.
+    pub policy: neuform_method::Policy,
 }
 
 /// The application (model loaded, overfitter started) for `options`.
@@ -51,7 +57,11 @@ pub fn app(options: &StudioOptions) -> Result<axum::Router> {
     // libtorch's default pool (a thread per core) in each would outnumber
     // the cores and spin-wait each other to a crawl.
     tch::set_num_threads(1);
-    let overfit = neuform_method::OverfitOptions { steps: options.overfit_steps, ..Default::default() };
+    let overfit = neuform_method::OverfitOptions {
+        steps: options.overfit_steps,
+        joint_threshold: options.joint_threshold,
+        ..Default::default()
+    };
     let engine = engine::Engine::start(
         root.clone(),
         engine::EngineOptions {
@@ -60,6 +70,7 @@ pub fn app(options: &StudioOptions) -> Result<axum::Router> {
             max_resolution: 256,
             save_resolution: options.refined_resolution,
             threads: options.threads.max(1),
+            policy: options.policy,
         },
     )?;
     let config = api::PageConfig {

@@ -27,6 +27,8 @@ fn options(data: &Path) -> StudioOptions {
         refined_resolution: 32,
         threads: 1,
         import_limit_mib: 1,
+        joint_threshold: neuform_method::OverfitOptions::default().joint_threshold,
+        policy: neuform_method::Policy::All,
     }
 }
 
@@ -247,6 +249,46 @@ async fn every_view_extracts_and_an_edit_changes_the_mesh_and_its_parts() {
     assert_eq!(h["parts"][leg]["changed"], true);
     let leg_height = |h: &Value| h["parts"][leg]["size"][1].as_f64().unwrap();
     assert!((leg_height(&h) - 1.4 * leg_height(&info)).abs() < 1e-6);
+}
+
+/// lambda at each vertex of a mesh answer.
+fn vertex_lambda(bytes: &[u8]) -> Vec<f32> {
+    let n = u32::from_le_bytes(bytes[4..8].try_into().unwrap()) as usize;
+    let nv = mesh_header(bytes)["vertices"].as_u64().unwrap() as usize;
+    let start = 8 + n + nv * 12;
+    bytes[start..start + nv * 4].chunks_exact(4).map(|c| f32::from_le_bytes(c.try_into().unwrap())).collect()
+}
+
+/// `--policy changed` (and `--joint-threshold`) reach the engine: with no
+/// edit no joint is handed to the generalizable network, after one the
+/// edited legs' joints are; the default policy blends every joint.
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn the_policy_option_decides_which_joints_blend() {
+    let _alone = ONE_AT_A_TIME.lock().await;
+    let tmp = tempfile::tempdir().unwrap();
+    let data = tmp.path().join("data");
+    std::fs::create_dir_all(&data).unwrap();
+    let changed = StudioOptions { policy: neuform_method::Policy::Changed, joint_threshold: 2.0, ..options(&data) };
+    let server = app(&changed).unwrap();
+    let (s, _) = post(&server, "/api/procedural", json!({ "category": "chair", "seed": 3 })).await;
+    assert_eq!(s, StatusCode::OK);
+    opened(&server, "chair-000003").await;
+    let lambda = |b: &[u8]| vertex_lambda(b).into_iter().fold(0.0f32, f32::max);
+    let (s, b) = post(&server, "/api/extract", extract("chair-000003", json!([]), "neuform", 24)).await;
+    assert_eq!(s, StatusCode::OK);
+    assert_eq!(lambda(&b), 0.0, "no edit, no changed joint");
+    let (s, b) = post(&server, "/api/extract", extract("chair-000003", longer_legs(), "neuform", 24)).await;
+    assert_eq!(s, StatusCode::OK);
+    assert!(lambda(&b) > 0.5, "the stretched legs' joints blend: max lambda {}", lambda(&b));
+    drop(server);
+    let server = app(&options(&data)).unwrap();
+    // Overfitted again (other options, another cache entry), and waited
+    // for: a process that exits while libtorch runs on another thread may
+    // crash in libtorch's teardown.
+    opened(&server, "chair-000003").await;
+    let (s, b) = post(&server, "/api/extract", extract("chair-000003", json!([]), "neuform", 24)).await;
+    assert_eq!(s, StatusCode::OK);
+    assert!(lambda(&b) > 0.5, "policy all blends every joint: max lambda {}", lambda(&b));
 }
 
 #[tokio::test(flavor = "multi_thread", worker_threads = 2)]

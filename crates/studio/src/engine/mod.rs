@@ -36,7 +36,7 @@ use neuform_geometry::marching::BatchField;
 use neuform_method::compose::{ComposedPart, Variant};
 use neuform_method::edit::mirror_partner;
 use neuform_method::overfit::{untrained, OverfitTarget};
-use neuform_method::{output, Composition, Overfitted, Policy};
+use neuform_method::{output, Composition, Overfitted};
 use neuform_model::checkpoint::LoadedModel;
 use std::collections::HashMap;
 use std::path::{Path, PathBuf};
@@ -278,7 +278,7 @@ impl EngineState {
         };
         let generalizable = self.model_of(spec)?;
         let spec = spec.map(|shape| pick(shape));
-        Ok(Composition::from_spec(generalizable, &spec, Policy::All)?)
+        Ok(Composition::from_spec(generalizable, &spec, self.options.policy)?)
     }
 
     /// The one generalizable model of the (opened) shapes of `spec`: NeuForm
