@@ -8,7 +8,7 @@ use glam::DVec3;
 use neuform_data::prepare::{prepare_all, PrepareOptions};
 use neuform_data::procedural::generate;
 use neuform_data::synth::{labelled_surface, synth_shape};
-use neuform_geometry::marching::{extract_dense, extract_hierarchical, Grid, Hierarchy};
+use neuform_geometry::marching::{extract_dense, extract_hierarchical, BatchField, ExtractionStats, Grid, Hierarchy};
 use neuform_geometry::sampling::uniform_in_box;
 use neuform_geometry::winding::WindingNumber;
 use neuform_model::precision::Precision;
@@ -530,20 +530,19 @@ fn profile(steps: usize, precisions: &[Precision]) -> Result<serde_json::Value> 
         );
     }
     let field = c.field(Variant::NeuForm(BlendMode::Parameters));
-    let ((mesh, st), total, stages) = record(|| neuform_method::output::extract_preview(&field, c.extent(), 48));
-    table(
-        "NeuForm's preview extraction at 48^3 (same case, as the Studio's drag previews)",
-        total,
-        &stages,
-        &format!(" ({} evaluations, {} triangles)", st.evaluations, mesh.faces.len()),
-    );
-    let ((mesh, st), total, stages) = record(|| neuform_method::output::extract(&field, c.extent(), 128));
-    table(
-        "NeuForm's refined extraction at 128^3 (same case)",
-        total,
-        &stages,
-        &format!(" ({} evaluations, {} triangles)", st.evaluations, mesh.faces.len()),
-    );
+    type Extraction = fn(&dyn BatchField, f64, usize) -> (neuform_geometry::TriMesh, ExtractionStats);
+    let extractions: [(&str, Extraction, usize); 2] = [
+        (
+            "NeuForm's preview extraction at 48^3 (same case, as the Studio's drag previews)",
+            neuform_method::output::extract_preview,
+            48,
+        ),
+        ("NeuForm's refined extraction at 128^3 (same case)", neuform_method::output::extract, 128),
+    ];
+    for (title, extract, resolution) in extractions {
+        let ((mesh, st), total, stages) = record(|| extract(&field, c.extent(), resolution));
+        table(title, total, &stages, &format!(" ({} evaluations, {} triangles)", st.evaluations, mesh.faces.len()));
+    }
     out.insert("composition".into(), json!({"seconds": composition_seconds}));
     Ok(serde_json::Value::Object(out))
 }

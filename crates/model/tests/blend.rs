@@ -8,7 +8,7 @@ use common::{random_parts, tiny};
 use neuform_model::blend::{BlendMode, Blended, BlendedParts};
 use neuform_model::network::{
     box_signed_distance, frame_coordinates, nearest_weights, scaled_frame_divisor, triweight, CuboidFrames,
-    NearestWeights, NeuFormNet,
+    NearestWeights, NeuFormNet, ShapeContext,
 };
 use neuform_model::{ModelConfig, PartFrames};
 use tch::{nn, Device, Kind, Tensor};
@@ -204,21 +204,16 @@ fn mixing_uses_the_overfitted_network_of_the_nearest_part() {
     );
 }
 
-/// Mixed precision keeps the answer: bf16 products (float32 weights, norms,
-/// softmax and sums) against float32, on every path of the blend (lambda 0,
-/// between, 1) and on the generalizable network alone. bfloat16 keeps 8
-/// bits of mantissa, so the bound is relative to the logits' scale.
-#[test]
-fn bf16_logits_stay_close_to_f32() {
-    use neuform_model::precision::{scoped, Precision};
-    let (_gvs, generalizable, overfits) = networks(1, &tiny());
-    let (_ovs, over) = &overfits[0];
+/// The blend of `generalizable` with one overfitted copy on five random
+/// parts (other random parts' latents frozen), and the generalizable
+/// network's context of those parts.
+fn five_random_parts<'a>(generalizable: &'a NeuFormNet, over: &'a NeuFormNet) -> (Blended<'a>, ShapeContext) {
     let parts = random_parts(5, 40);
     let ctx = tch::no_grad(|| generalizable.context(&parts));
     let frozen = tch::no_grad(|| generalizable.context(&random_parts(5, 40)).latents);
     let stretch = Tensor::ones([5, 3], (Kind::Float, Device::Cpu));
     let blended = Blended::new(
-        &generalizable,
+        generalizable,
         vec![(over, NearestWeights::Kernel)],
         BlendedParts {
             cuboids: &parts.cuboids,
@@ -230,6 +225,19 @@ fn bf16_logits_stay_close_to_f32() {
         },
     )
     .unwrap();
+    (blended, ctx)
+}
+
+/// Mixed precision keeps the answer: bf16 products (float32 weights, norms,
+/// softmax and sums) against float32, on every path of the blend (lambda 0,
+/// between, 1) and on the generalizable network alone. bfloat16 keeps 8
+/// bits of mantissa, so the bound is relative to the logits' scale.
+#[test]
+fn bf16_logits_stay_close_to_f32() {
+    use neuform_model::precision::{scoped, Precision};
+    let (_gvs, generalizable, overfits) = networks(1, &tiny());
+    let (_ovs, over) = &overfits[0];
+    let (blended, ctx) = five_random_parts(&generalizable, over);
     let (x, lambda) = points_and_factors(300);
     let lt = Tensor::from_slice(&lambda).to_kind(Kind::Float);
     let pairs = [
@@ -261,23 +269,7 @@ fn logits_on_worker_threads_equal_one_call() {
     use neuform_model::precision::{scoped, Precision};
     let (_gvs, generalizable, overfits) = networks(1, &tiny());
     let (_ovs, over) = &overfits[0];
-    let parts = random_parts(5, 40);
-    let ctx = tch::no_grad(|| generalizable.context(&parts));
-    let frozen = tch::no_grad(|| generalizable.context(&random_parts(5, 40)).latents);
-    let stretch = Tensor::ones([5, 3], (Kind::Float, Device::Cpu));
-    let blended = Blended::new(
-        &generalizable,
-        vec![(over, NearestWeights::Kernel)],
-        BlendedParts {
-            cuboids: &parts.cuboids,
-            generalizable_latents: &ctx.latents,
-            frozen_latents: &frozen,
-            sources: &[0; 5],
-            stretch: &stretch,
-            kept_ends: None,
-        },
-    )
-    .unwrap();
+    let (blended, _) = five_random_parts(&generalizable, over);
     let (x, lambda) = points_and_factors(301);
     let lt = Tensor::from_slice(&lambda).to_kind(Kind::Float);
     for precision in [Precision::F32, Precision::Bf16] {

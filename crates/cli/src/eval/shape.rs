@@ -108,6 +108,7 @@ pub(super) fn eval_shape(
                 generalizable,
                 &overfitted,
                 None,
+                options.policy,
                 Some(prepared.surface.clone()),
                 a.resolution,
                 &a.out.join(format!("{}.png", prepared.id)),
@@ -135,6 +136,7 @@ pub(super) fn eval_shape(
                     generalizable,
                     &overfitted,
                     Some(edit),
+                    options.policy,
                     Some(generated.truth_mesh(&edited.maps, a.truth_resolution)),
                     a.resolution,
                     &a.out.join(picture_name(&prepared.id, j, edits.len())),
@@ -164,8 +166,13 @@ pub(super) fn eval_shape(
                     options,
                 )?);
                 // The edited shape's overfitted network, its parts back where they were.
-                let comp =
-                    Composition::placed(generalizable, &overfitted, &prepared.cuboids, &edited.changed, Policy::All)?;
+                let comp = Composition::placed(
+                    generalizable,
+                    &overfitted,
+                    &prepared.cuboids,
+                    &edited.changed,
+                    options.policy,
+                )?;
                 sheet_of(
                     &comp,
                     Some(prepared.surface.clone()),
@@ -258,18 +265,20 @@ fn ablations(
     Ok(out)
 }
 
-/// A case's picture: truth, generalizable, NeuForm, overfitted (meshes at 96^3).
+/// A case's picture: truth, generalizable, NeuForm (blending with the
+/// run's `policy`, as it is scored), overfitted (meshes at 96^3).
 fn picture(
     generalizable: &LoadedModel,
     overfitted: &Overfitted,
     edit: Option<&neuform_method::EditFile>,
+    policy: Policy,
     truth: Option<TriMesh>,
     resolution: usize,
     path: &Path,
 ) -> Result<()> {
     let comp = match edit {
-        Some(e) => Composition::edit(generalizable, overfitted, e, Policy::All)?.0,
-        None => Composition::unedited(generalizable, overfitted, Policy::All)?,
+        Some(e) => Composition::edit(generalizable, overfitted, e, policy)?.0,
+        None => Composition::unedited(generalizable, overfitted, policy)?,
     };
     sheet_of(&comp, truth, resolution, path)
 }
