@@ -106,7 +106,9 @@ pub struct ResultArgs {
     /// Output folder.
     #[arg(long)]
     out: PathBuf,
-    /// Blending-field policy: all (the generalizable network at every joint) or changed (only near changed parts).
+    /// Blending-field policy: all (the generalizable network at every joint), changed (only near
+    /// changed parts) or carried (all, and where an edited part takes its old joints to, which
+    /// overfitting left out).
     #[arg(long, value_enum, default_value_t = Policy::All)]
     policy: Policy,
     /// What is blended: parameters (NeuForm), query-only, occupancy-only, or occupancy (direct blending of the two fields).

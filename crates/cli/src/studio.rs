@@ -47,7 +47,8 @@ pub struct StudioArgs {
     #[arg(long, default_value_t = neuform_method::OverfitOptions::default().joint_threshold)]
     joint_threshold: f64,
     /// Which joints the blending field hands to the generalizable network: all (the paper's
-    /// equation) or changed (only the joints of edited or swapped parts).
+    /// equation), changed (only the joints of edited or swapped parts) or carried (all, and
+    /// where an edited part takes its old joints to, which overfitting left out).
     #[arg(long, value_enum, default_value_t = neuform_method::Policy::All)]
     policy: neuform_method::Policy,
 }

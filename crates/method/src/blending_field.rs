@@ -9,7 +9,7 @@
 //! sentence as the changed cuboids only. Both readings are a [`Policy`];
 //! `All` (the equation) is the default.
 
-use glam::DVec3;
+use glam::{DAffine3, DVec3};
 use neuform_geometry::kernel::triweight;
 use neuform_geometry::Cuboid;
 
@@ -32,6 +32,15 @@ pub enum Policy {
     /// their original and edited places, and every cuboid near a changed
     /// one): with no edit, lambda is 0 everywhere.
     Changed,
+    /// `All`, and also where a changed part carries its original joint
+    /// bands to: a point whose place before the edit (through the affine
+    /// map of its nearest cuboid, the one the overfitted side applies) lay
+    /// within rho of another original cuboid. Overfitting leaves those
+    /// bands out (lambda >= 0.5 there), so after a stretch or a move the
+    /// overfitted values there are untrained: a seat widened 1.3x carries
+    /// its old leg joints out to its new corners, a stretched leg its
+    /// stretcher joint down its length. Not the paper's.
+    Carried,
 }
 
 impl Policy {
@@ -39,6 +48,7 @@ impl Policy {
         match self {
             Policy::All => "all",
             Policy::Changed => "changed",
+            Policy::Carried => "carried",
         }
     }
 }
@@ -63,6 +73,10 @@ pub struct BlendingField {
     /// or not); `None`: it came from elsewhere (a donor shape).
     origin: Vec<Option<usize>>,
     edited_changed: Vec<bool>,
+    /// Per edited part, for [`Policy::Carried`]: the map from its edited
+    /// cuboid back to its original one, for changed parts of the original
+    /// shape (a donor's part was overfitted in another shape).
+    to_original: Vec<Option<(usize, DAffine3)>>,
     pub policy: Policy,
     pub rho: f64,
 }
@@ -80,6 +94,13 @@ impl BlendingField {
             edited: parts.iter().map(|p| *p.cuboid()).collect(),
             origin: parts.iter().map(|p| p.origin()).collect(),
             edited_changed: parts.iter().map(|p| p.changed()).collect(),
+            to_original: parts
+                .iter()
+                .map(|p| {
+                    let j = p.origin().filter(|&j| p.changed() && p.source() == PartSource { shape: 0, part: j })?;
+                    Some((j, p.cuboid().affine_to(original.get(j)?)))
+                })
+                .collect(),
             policy,
             rho,
         }
@@ -98,7 +119,9 @@ impl BlendingField {
         let mut best = f64::INFINITY;
         for (i, &di) in d.iter().enumerate() {
             // `changed`: a joint counts when either of its two parts changed.
-            if i != nearest && (self.policy == Policy::All || self.edited_changed[i] || self.edited_changed[nearest]) {
+            if i != nearest
+                && (self.policy != Policy::Changed || self.edited_changed[i] || self.edited_changed[nearest])
+            {
                 best = best.min(di);
             }
         }
@@ -107,8 +130,25 @@ impl BlendingField {
                 best = best.min(c.signed_distance(x));
             }
         }
-        if best.is_finite() {
-            triweight(best, self.rho)
+        let here = if best.is_finite() { triweight(best, self.rho) } else { 0.0 };
+        match (self.policy, self.to_original[nearest]) {
+            (Policy::Carried, Some((j, back))) => here.max(self.original_joint(j, back.transform_point3(x))),
+            _ => here,
+        }
+    }
+
+    /// The unedited field of the original part set at `x`, a point of its
+    /// part `j`: the kernel of the distance to the nearest other cuboid.
+    fn original_joint(&self, j: usize, x: DVec3) -> f64 {
+        let d = self
+            .original
+            .iter()
+            .enumerate()
+            .filter(|&(k, _)| k != j)
+            .map(|(_, c)| c.signed_distance(x))
+            .fold(f64::INFINITY, f64::min);
+        if d.is_finite() {
+            triweight(d, self.rho)
         } else {
             0.0
         }
@@ -156,6 +196,35 @@ mod tests {
         let g = BlendingField::unedited(&c, Policy::Changed, 0.35);
         assert_eq!(g.lambda(x), 0.0);
         assert!(!g.has_changes());
+    }
+
+    /// The right cube moved 2 up: its face towards the left cube is far
+    /// from every cuboid now, so `All` gives it the overfitted network; its
+    /// place before the move lay 0.15 from the left cube, in a joint band
+    /// overfitting left out, and `Carried` gives it the kernel of that.
+    #[test]
+    fn the_carried_policy_blends_where_a_moved_part_had_its_joints() {
+        let c = two_boxes();
+        let moved = [c[0], c[1].translated(DVec3::new(0.0, 2.0, 0.0))];
+        let parts = [part(0, moved[0], Some(0), false), part(1, moved[1], Some(1), true)];
+        let all = BlendingField::new(&c, &parts, Policy::All, 0.35);
+        let carried = BlendingField::new(&c, &parts, Policy::Carried, 0.35);
+        let face = DVec3::new(0.1, 2.0, 0.0);
+        assert_eq!(all.lambda(face), 0.0);
+        assert!((carried.lambda(face) - triweight(0.15, 0.35)).abs() < 1e-12, "{}", carried.lambda(face));
+        // The moved cube's far side was far from the left cube too.
+        assert_eq!(carried.lambda(DVec3::new(0.9, 2.0, 0.0)), 0.0);
+        // An unchanged part carries nothing: the two agree on the left cube,
+        // at its old joint (now with the empty place of the right cube) too.
+        for x in [DVec3::new(-0.9, 0.0, 0.0), DVec3::new(-0.1, 0.0, 0.0)] {
+            assert_eq!(carried.lambda(x), all.lambda(x), "{x}");
+        }
+        // With no edit the two are one field.
+        let (a, b) =
+            (BlendingField::unedited(&c, Policy::All, 0.35), BlendingField::unedited(&c, Policy::Carried, 0.35));
+        for x in [-0.7, -0.2, 0.0, 0.3] {
+            assert_eq!(a.lambda(DVec3::new(x, 0.1, 0.0)), b.lambda(DVec3::new(x, 0.1, 0.0)));
+        }
     }
 
     #[test]

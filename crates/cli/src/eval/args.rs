@@ -58,8 +58,9 @@ pub struct EvalArgs {
     #[arg(long, default_value_t = OverfitOptions::default().kept_ends)]
     pub(super) kept_ends: f64,
     /// The blending field NeuForm is evaluated with: `all` (every joint
-    /// takes the generalizable network) or `changed` (only the joints of
-    /// changed parts). Regions are split by `all` either way.
+    /// takes the generalizable network), `changed` (only the joints of
+    /// changed parts) or `carried` (`all`, and where an edited part takes
+    /// its old joints to). Regions are split by `all` either way.
     #[arg(long, value_enum, default_value_t = Policy::All)]
     pub(super) policy: Policy,
     /// Marching-cubes resolution of the scored meshes.

@@ -139,6 +139,55 @@ pub fn reach(
         .collect()
 }
 
+/// Where a [`Reach`] comes from, for the debug log: the cuboid's half size
+/// along the axis, the truth's and the output's extents, the output's with
+/// its outermost 1% at each end left out, and the world position and
+/// nearest cuboid of the output's outermost point at the worse end. A speck
+/// or a neighbour's material decides an extent alone; a whole part that
+/// stops short moves the trimmed extent with it.
+pub fn reach_detail(output: (&[DVec3], &[u32]), truth: (&[DVec3], &[u32]), cuboids: &[Cuboid], r: &Reach) -> String {
+    let c = &cuboids[r.part];
+    let along = |(points, nearest): (&[DVec3], &[u32])| -> Vec<(f64, DVec3)> {
+        let mut v: Vec<(f64, DVec3)> = points
+            .iter()
+            .zip(nearest)
+            .filter(|(_, &n)| n as usize == r.part)
+            .map(|(&p, _)| (c.world_to_local(p)[r.axis], p))
+            .collect();
+        v.sort_by(|a, b| a.0.total_cmp(&b.0));
+        v
+    };
+    let (o, t) = (along(output), along(truth));
+    let (Some(o_lo), Some(o_hi), Some(t_lo), Some(t_hi)) = (o.first(), o.last(), t.first(), t.last()) else {
+        return "no points".into();
+    };
+    let k = o.len() / 100;
+    let low_end = r.short_low.abs() >= r.short_high.abs();
+    let extreme = if low_end { o_lo.1 } else { o_hi.1 };
+    let second = cuboids
+        .iter()
+        .enumerate()
+        .filter(|&(i, _)| i != r.part)
+        .map(|(i, b)| (i, b.signed_distance(extreme)))
+        .min_by(|a, b| a.1.total_cmp(&b.1));
+    format!(
+        "half size {:.4}; truth [{:.4}, {:.4}] ({} points); output [{:.4}, {:.4}] ({} points), 1% trimmed [{:.4}, {:.4}]; \
+         outermost at {:?}, {:.4} from its cuboid, next cuboid {:?}",
+        0.5 * c.size[r.axis],
+        t_lo.0,
+        t_hi.0,
+        t.len(),
+        o_lo.0,
+        o_hi.0,
+        o.len(),
+        o[k].0,
+        o[o.len() - 1 - k].0,
+        extreme.to_array().map(|v| (v * 1e4).round() / 1e4),
+        c.signed_distance(extreme),
+        second.map(|(i, d)| (i, (d * 1e4).round() / 1e4)),
+    )
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -176,6 +225,24 @@ mod tests {
         // A part the output lost falls short by its whole extent.
         let r = reach((&[], &[]), None, &cuboids, &[leg_y]);
         assert!((r[0].short_low - 1.0).abs() < 1e-9 && (r[0].short_high - 1.0).abs() < 1e-9, "{r:?}");
+    }
+
+    /// A speck beyond a leg's foot decides its extent alone; the trimmed
+    /// extent the debug log gives beside it stays with the leg.
+    #[test]
+    fn reach_detail_separates_a_speck_from_the_part() {
+        let leg = Cuboid::axis_aligned(DVec3::new(0.0, 0.5, 0.0), DVec3::new(0.1, 1.0, 0.1));
+        let cuboids = [leg];
+        let mut output: Vec<DVec3> = (0..=200).map(|k| DVec3::new(0.05, k as f64 / 200.0, 0.0)).collect();
+        output.push(DVec3::new(0.0, -0.05, 0.0));
+        let truth: Vec<DVec3> = (0..=200).map(|k| DVec3::new(0.05, k as f64 / 200.0, 0.0)).collect();
+        let (on, tn) = (vec![0u32; output.len()], vec![0u32; truth.len()]);
+        let axis = EditedAxis { part: 0, axis: 1, stretched: true };
+        let r = reach((&output, &on), Some((&truth, &tn)), &cuboids, &[axis])[0];
+        assert!((r.short_low + 0.05).abs() < 1e-9, "the speck overshoots the foot: {r:?}");
+        let detail = reach_detail((&output, &on), (&truth, &tn), &cuboids, &r);
+        assert!(detail.contains("1% trimmed [-0.4950, 0.4900]"), "{detail}");
+        assert!(detail.contains("outermost at [0.0, -0.05, 0.0]"), "{detail}");
     }
 
     /// A seat and a leg in the truth; the output has the seat and the top

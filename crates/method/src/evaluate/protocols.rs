@@ -118,7 +118,25 @@ pub fn score(
         tracing::debug!("{}: emd {:.1} s", v.name(), start.elapsed().as_secs_f64());
         let sdf_x100 = Regions::new(region_sdf(true, options.sdf_joint), region_sdf(false, options.sdf_non_joint));
         tracing::debug!("{}: sdf {:.1} s", v.name(), start.elapsed().as_secs_f64());
-        let reach = reach((&surface, &nearest(&surface)), Some((&truth_surface, &truth_nearest)), &cuboids, &axes);
+        let surface_nearest = nearest(&surface);
+        let reach = reach((&surface, &surface_nearest), Some((&truth_surface, &truth_nearest)), &cuboids, &axes);
+        if tracing::enabled!(tracing::Level::DEBUG) {
+            for r in reach.iter().filter(|r| r.worst().abs() > super::measures::REACH_TOLERANCE) {
+                tracing::debug!(
+                    "{}: part {} axis {} off by {:.4}: {}",
+                    v.name(),
+                    r.part,
+                    r.axis,
+                    r.worst(),
+                    super::measures::reach_detail(
+                        (&surface, &surface_nearest),
+                        (&truth_surface, &truth_nearest),
+                        &cuboids,
+                        r
+                    )
+                );
+            }
+        }
         let coverage =
             part_coverage(&truth_surface[..covered], &truth_parts[..covered], distance.as_ref(), cuboids.len(), within);
         let mut scores = VariantScores {
