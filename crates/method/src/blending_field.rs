@@ -130,7 +130,7 @@ impl BlendingField {
                 best = best.min(c.signed_distance(x));
             }
         }
-        let here = if best.is_finite() { triweight(best, self.rho) } else { 0.0 };
+        let here = self.kernel(best);
         match (self.policy, self.to_original[nearest]) {
             (Policy::Carried, Some((j, back))) => here.max(self.original_joint(j, back.transform_point3(x))),
             _ => here,
@@ -147,8 +147,14 @@ impl BlendingField {
             .filter(|&(k, _)| k != j)
             .map(|(_, c)| c.signed_distance(x))
             .fold(f64::INFINITY, f64::min);
-        if d.is_finite() {
-            triweight(d, self.rho)
+        self.kernel(d)
+    }
+
+    /// The kernel of the distance to the nearest cuboid of a set (infinite
+    /// when the set is empty: 0).
+    fn kernel(&self, distance: f64) -> f64 {
+        if distance.is_finite() {
+            triweight(distance, self.rho)
         } else {
             0.0
         }

@@ -104,12 +104,26 @@ pub fn edited_axes(comp: &Composition) -> Vec<EditedAxis> {
     out
 }
 
+/// The points whose nearest cuboid is `part`, each with its coordinate
+/// along local axis `axis` of `cuboid`.
+fn part_points<'p>(
+    points: &'p [DVec3],
+    nearest: &'p [u32],
+    part: usize,
+    cuboid: &'p Cuboid,
+    axis: usize,
+) -> impl Iterator<Item = (f64, DVec3)> + 'p {
+    points
+        .iter()
+        .zip(nearest)
+        .filter(move |(_, &n)| n as usize == part)
+        .map(move |(&p, _)| (cuboid.world_to_local(p)[axis], p))
+}
+
 /// The extent `[min, max]` along local axis `axis` of `cuboid` of the
 /// points whose nearest cuboid is `part`.
 fn part_extent(points: &[DVec3], nearest: &[u32], part: usize, cuboid: &Cuboid, axis: usize) -> Option<(f64, f64)> {
-    let along =
-        points.iter().zip(nearest).filter(|(_, &n)| n as usize == part).map(|(&p, _)| cuboid.world_to_local(p)[axis]);
-    along.fold(None, |acc, v| match acc {
+    part_points(points, nearest, part, cuboid, axis).map(|(v, _)| v).fold(None, |acc, v| match acc {
         None => Some((v, v)),
         Some((lo, hi)) => Some((lo.min(v), hi.max(v))),
     })
@@ -148,12 +162,7 @@ pub fn reach(
 pub fn reach_detail(output: (&[DVec3], &[u32]), truth: (&[DVec3], &[u32]), cuboids: &[Cuboid], r: &Reach) -> String {
     let c = &cuboids[r.part];
     let along = |(points, nearest): (&[DVec3], &[u32])| -> Vec<(f64, DVec3)> {
-        let mut v: Vec<(f64, DVec3)> = points
-            .iter()
-            .zip(nearest)
-            .filter(|(_, &n)| n as usize == r.part)
-            .map(|(&p, _)| (c.world_to_local(p)[r.axis], p))
-            .collect();
+        let mut v: Vec<(f64, DVec3)> = part_points(points, nearest, r.part, c, r.axis).collect();
         v.sort_by(|a, b| a.0.total_cmp(&b.0));
         v
     };
