@@ -15,6 +15,7 @@ use neuform_model::precision::Precision;
 use rand::SeedableRng;
 use serde_json::json;
 use std::path::PathBuf;
+use std::collections::HashMap;
 use std::time::Instant;
 
 #[derive(Args)]
@@ -44,8 +45,8 @@ pub struct BenchArgs {
 
 pub fn run(a: BenchArgs) -> Result<()> {
     let all = a.which == "all";
-    if !all && !["winding", "marching", "pipeline", "model", "blend", "profile"].contains(&a.which.as_str()) {
-        bail!("unknown benchmark {:?}: expected winding, marching, pipeline, model, blend, profile or all", a.which);
+    if !all && !["winding", "marching", "pipeline", "model", "blend", "profile", "extraction"].contains(&a.which.as_str()) {
+        bail!("unknown benchmark {:?}: expected winding, marching, pipeline, model, blend, profile, extraction or all", a.which);
     }
     let native_bf16 = neuform_model::precision::native_bf16();
     println!(
@@ -77,6 +78,9 @@ pub fn run(a: BenchArgs) -> Result<()> {
     }
     if all || a.which == "profile" {
         out.insert("profile".into(), profile(a.steps, &precisions)?);
+    }
+    if all || a.which == "extraction" {
+        out.insert("extraction".into(), extraction(a.steps)?);
     }
     if let Some(p) = a.json {
         neuform_geometry::write_atomic(&p, &serde_json::to_vec_pretty(&out)?)?;
@@ -137,11 +141,11 @@ fn marching(resolution: usize) -> serde_json::Value {
     for (name, h) in [
         (
             "hierarchical, sign change + dilation 1, coarse 32",
-            Hierarchy { coarse_resolution: 32, dilation: 1, lipschitz: None },
+            Hierarchy { coarse_resolution: 32, dilation: 1, lipschitz: None, ..Default::default() },
         ),
         (
             "hierarchical, Lipschitz bound, coarse 32",
-            Hierarchy { coarse_resolution: 32, dilation: 1, lipschitz: Some(1.0) },
+            Hierarchy { coarse_resolution: 32, dilation: 1, lipschitz: Some(1.0), ..Default::default() },
         ),
     ] {
         let t = Instant::now();
@@ -545,4 +549,62 @@ fn profile(steps: usize, precisions: &[Precision]) -> Result<serde_json::Value> 
     }
     out.insert("composition".into(), json!({"seconds": composition_seconds}));
     Ok(serde_json::Value::Object(out))
+}
+
+/// The hierarchical drivers on NeuForm's field (the demo's edit of chair 3,
+/// as the Studio extracts it) against dense marching cubes of the same
+/// field: evaluations, seconds, and the dense triangles each one misses
+/// (every cell a driver polygonises has the dense grid's values, so a
+/// driver's mesh is the dense mesh less the cells it never reached).
+fn extraction(steps: usize) -> Result<serde_json::Value> {
+    use neuform_method::compose::Variant;
+    use neuform_method::output::{self, LOGIT_SLOPE};
+    use neuform_method::BlendMode;
+    let case = BlendCase::new(steps)?;
+    let c = case.edited()?;
+    let field = c.field(Variant::NeuForm(BlendMode::Parameters));
+    let mut rows = Vec::new();
+    for resolution in [48usize, 128] {
+        let grid = output::grid_for(c.extent(), resolution);
+        let t = Instant::now();
+        let (dense, ds) = extract_dense(&field, grid, 0.0);
+        let dense_s = t.elapsed().as_secs_f64();
+        println!("## Extraction of NeuForm's field at {resolution}^3 (the demo's edit of chair 3, {steps} overfitting steps)\n");
+        println!("| driver | evaluations | seconds | triangles | dense triangles missed |");
+        println!("|---|---|---|---|---|");
+        println!("| dense | {} | {dense_s:.2} | {} | 0 |", ds.evaluations, dense.faces.len());
+        let slope = Some(LOGIT_SLOPE);
+        let traced = Hierarchy { coarse_resolution: 0, dilation: 0, lipschitz: None, trace: true, final_straddle_only: true };
+        let variants: Vec<(String, usize, Hierarchy)> = vec![
+            ("sign change + dilation 1 (the preview before)".into(), 4, Hierarchy { lipschitz: None, dilation: 1, ..Default::default() }),
+            ("logit slope + dilation 1 (refined before)".into(), 4, Hierarchy { lipschitz: slope, dilation: 1, ..Default::default() }),
+            ("slope, traced, /4".into(), 4, Hierarchy { lipschitz: slope, ..traced }),
+            ("slope at every level, traced, /4".into(), 4, Hierarchy { lipschitz: slope, final_straddle_only: false, ..traced }),
+            ("slope, traced, /8".into(), 8, Hierarchy { lipschitz: slope, ..traced }),
+            ("slope, traced, /16".into(), 16, Hierarchy { lipschitz: slope, ..traced }),
+            ("slope/2, traced, /8".into(), 8, Hierarchy { lipschitz: Some(LOGIT_SLOPE / 2.0), ..traced }),
+            ("sign, traced, /4".into(), 4, traced),
+            ("sign, traced, /8".into(), 8, traced),
+            ("sign, traced, /16".into(), 16, traced),
+        ];
+        let mut references: HashMap<usize, usize> = HashMap::new();
+        references.insert(grid.resolution, dense.faces.len());
+        for (name, m, h) in variants {
+            let cells = grid.resolution.div_ceil(m) * m;
+            let g = Grid::cube(c.extent(), cells);
+            let reference = *references.entry(cells).or_insert_with(|| {
+                let careful = Hierarchy { lipschitz: slope, dilation: 1, trace: true, coarse_resolution: cells / 4, final_straddle_only: false };
+                extract_hierarchical(&field, g, 0.0, careful).0.faces.len()
+            });
+            let h = Hierarchy { coarse_resolution: cells / m, ..h };
+            let t = Instant::now();
+            let (mesh, hs) = extract_hierarchical(&field, g, 0.0, h);
+            let secs = t.elapsed().as_secs_f64();
+            let missed = reference as i64 - mesh.faces.len() as i64;
+            println!("| {name} ({cells} cells) | {} | {secs:.2} | {} | {missed} |", hs.evaluations, mesh.faces.len());
+            rows.push(json!({"resolution": resolution, "driver": name, "cells": cells, "evaluations": hs.evaluations, "seconds": secs, "triangles": mesh.faces.len(), "dense_triangles": dense.faces.len(), "dense_seconds": dense_s}));
+        }
+        println!();
+    }
+    Ok(json!(rows))
 }

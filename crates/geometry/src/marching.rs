@@ -92,11 +92,23 @@ pub struct Hierarchy {
     /// refined when a corner value is within `L` times the cell diagonal of
     /// the level: then no surface can be missed, however thin.
     pub lipschitz: Option<f64>,
+    /// Refinement tests (dilation and Lipschitz) are applied to levels up
+    /// to but not including the one that gives the finest grid; the last
+    /// subdivision takes only cells whose corners straddle the level.
+    /// Meant together with tracing, which completes any surface the
+    /// finest grid has found.
+    pub final_straddle_only: bool,
+    /// On the finest grid, follow the surface out of the active cells: a
+    /// cell whose face the level crosses gets its neighbour across that
+    /// face, until no face of an active cell leads out. Every surface piece
+    /// the coarse levels found is then the dense grid's whole piece, with no
+    /// hole where the active region ended.
+    pub trace: bool,
 }
 
 impl Default for Hierarchy {
     fn default() -> Self {
-        Self { coarse_resolution: 32, dilation: 1, lipschitz: None }
+        Self { coarse_resolution: 32, dilation: 1, lipschitz: None, final_straddle_only: false, trace: false }
     }
 }
 
@@ -147,6 +159,9 @@ pub fn extract_hierarchical(
         let corner =
             |c: &[u32; 3], o: [u32; 3]| values[&key((c[0] + o[0]) * step, (c[1] + o[1]) * step, (c[2] + o[2]) * step)];
         if res == fine {
+            if h.trace {
+                evaluations += trace_surface(field, grid, level, &mut cells, &mut values, &key);
+            }
             let value = |i: u32, j: u32, k: u32| values[&key(i, j, k)];
             let mesh = polygonise_cells(grid, level, cells.into_iter(), value);
             let dense = (fine + 1).pow(3);
@@ -154,16 +169,18 @@ pub fn extract_hierarchical(
         }
         // Which cells may hold surface at this level?
         let diagonal = (grid.cell_size() * step as f64).length();
+        let last = res * 2 == fine && h.final_straddle_only;
         let near = |c: &[u32; 3]| {
             let vals: [f64; 8] = CORNERS.map(|o| corner(c, o));
             let below = vals.iter().filter(|v| **v < level).count();
             let straddles = below > 0 && below < 8;
-            let close = h.lipschitz.is_some_and(|l| vals.iter().any(|v| (v - level).abs() <= l * diagonal));
+            let close =
+                !last && h.lipschitz.is_some_and(|l| vals.iter().any(|v| (v - level).abs() <= l * diagonal));
             straddles || close
         };
         let mut active: HashSet<[u32; 3]> = cells.iter().filter(|c| near(c)).copied().collect();
         // Safety dilation: neighbours of active cells, within the grid.
-        for _ in 0..h.dilation {
+        for _ in 0..if last { 0 } else { h.dilation } {
             let grown: Vec<[u32; 3]> = active
                 .iter()
                 .flat_map(|c| {
@@ -188,6 +205,74 @@ pub fn extract_hierarchical(
         next.sort_unstable_by_key(|c| (c[2], c[1], c[0]));
         cells = next;
     }
+}
+
+/// Grows `cells` (of the finest grid, corners in `values`) across every
+/// face the level crosses, evaluating new corners in rounds; returns how
+/// many points it evaluated. Afterwards `cells` is sorted as the driver
+/// polygonises them.
+fn trace_surface(
+    field: &dyn BatchField,
+    grid: Grid,
+    level: f64,
+    cells: &mut Vec<[u32; 3]>,
+    values: &mut HashMap<u64, f64>,
+    key: &dyn Fn(u32, u32, u32) -> u64,
+) -> usize {
+    let res = grid.resolution as i64;
+    let mut active: HashSet<[u32; 3]> = cells.iter().copied().collect();
+    let mut frontier: Vec<[u32; 3]> = cells.clone();
+    let mut evaluations = 0;
+    let mut rounds = 0;
+    while !frontier.is_empty() {
+        rounds += 1;
+        let mut grown: Vec<[u32; 3]> = Vec::new();
+        for c in &frontier {
+            let inside: [bool; 8] = CORNERS.map(|o| values[&key(c[0] + o[0], c[1] + o[1], c[2] + o[2])] < level);
+            for axis in 0..3 {
+                for side in 0..2u32 {
+                    let on_face = (0..8).filter(|&b| CORNERS[b][axis] == side);
+                    let below = on_face.clone().filter(|&b| inside[b]).count();
+                    if below == 0 || below == 4 {
+                        continue;
+                    }
+                    let mut q = c.map(|x| x as i64);
+                    q[axis] += if side == 0 { -1 } else { 1 };
+                    if q[axis] < 0 || q[axis] >= res {
+                        continue;
+                    }
+                    let q = q.map(|x| x as u32);
+                    if active.insert(q) {
+                        grown.push(q);
+                    }
+                }
+            }
+        }
+        let mut seen: HashSet<u64> = HashSet::new();
+        let wanted: Vec<[u32; 3]> = grown
+            .iter()
+            .flat_map(|c| CORNERS.map(|o| [c[0] + o[0], c[1] + o[1], c[2] + o[2]]))
+            .filter(|p| {
+                let kk = key(p[0], p[1], p[2]);
+                !values.contains_key(&kk) && seen.insert(kk)
+            })
+            .collect();
+        let points: Vec<DVec3> = wanted.iter().map(|p| grid.point(p[0], p[1], p[2], grid.resolution)).collect();
+        let mut out = vec![0.0; points.len()];
+        evaluate_chunked(field, &points, &mut out);
+        evaluations += points.len();
+        for (p, v) in wanted.iter().zip(out) {
+            values.insert(key(p[0], p[1], p[2]), v);
+        }
+        frontier = grown;
+    }
+    if std::env::var_os("NEUFORM_TRACE_DEBUG").is_some() {
+        eprintln!("trace: {rounds} rounds, {evaluations} evaluations");
+    }
+    cells.clear();
+    cells.extend(active);
+    cells.sort_unstable_by_key(|c| (c[2], c[1], c[0]));
+    evaluations
 }
 
 fn evaluate_chunked(field: &dyn BatchField, points: &[DVec3], out: &mut [f64]) {
@@ -292,8 +377,8 @@ mod tests {
         let grid = Grid::cube(1.0, 64);
         let (dense, ds) = extract_dense(&sphere_torus, grid, 0.0);
         for h in [
-            Hierarchy { coarse_resolution: 16, dilation: 1, lipschitz: None },
-            Hierarchy { coarse_resolution: 8, dilation: 0, lipschitz: Some(1.0) },
+            Hierarchy { coarse_resolution: 16, dilation: 1, lipschitz: None, ..Default::default() },
+            Hierarchy { coarse_resolution: 8, dilation: 0, lipschitz: Some(1.0), ..Default::default() },
         ] {
             let (hier, hs) = extract_hierarchical(&sphere_torus, grid, 0.0, h);
             assert!(hs.evaluations < ds.evaluations / 3, "{h:?}: {} of {}", hs.evaluations, ds.evaluations);
@@ -317,7 +402,7 @@ mod tests {
             &rod,
             grid,
             0.0,
-            Hierarchy { coarse_resolution: 8, dilation: 1, lipschitz: Some(1.0) },
+            Hierarchy { coarse_resolution: 8, dilation: 1, lipschitz: Some(1.0), ..Default::default() },
         );
         assert!(!dense.faces.is_empty());
         assert_eq!(hier.faces.len(), dense.faces.len());

@@ -74,9 +74,16 @@ fn extract_with(
     resolution: usize,
     slope: Option<f64>,
 ) -> (TriMesh, ExtractionStats) {
+    let grid = grid_for(extent, resolution);
+    let coarse_resolution = grid.resolution / 4;
+    extract_hierarchical(field, grid, 0.0, Hierarchy { coarse_resolution, dilation: 1, lipschitz: slope, ..Default::default() })
+}
+
+/// The grid [`extract`] uses: `resolution` cells across the normalised
+/// cube, a multiple of 4 across the cube of half side `extent`.
+pub fn grid_for(extent: f64, resolution: usize) -> Grid {
     let cells = ((resolution as f64) * extent / NORMALISED_EXTENT / 4.0 - 1e-9).ceil().max(2.0) as usize * 4;
-    let grid = Grid::cube(extent, cells);
-    extract_hierarchical(field, grid, 0.0, Hierarchy { coarse_resolution: cells / 4, dilation: 1, lipschitz: slope })
+    Grid::cube(extent, cells)
 }
 
 /// The index of the cuboid nearest to `x` (by signed distance): the part a point belongs to.
