@@ -14,15 +14,17 @@ use neuform_geometry::winding::WindingNumber;
 use neuform_model::precision::Precision;
 use rand::SeedableRng;
 use serde_json::json;
-use std::path::PathBuf;
 use std::collections::HashMap;
+use std::path::PathBuf;
 use std::time::Instant;
 
 #[derive(Args)]
 pub struct BenchArgs {
     /// Which benchmark: winding, marching, pipeline, model, blend (overfitting time and
     /// blended evaluation with the shipped chair model), profile (where the network's,
-    /// the blend's and the extraction's time goes, stage by stage), or all.
+    /// the blend's and the extraction's time goes, stage by stage), extraction (the
+    /// hierarchical marching-cubes drivers on NeuForm's field against dense, at 48^3
+    /// and 128^3), or all.
     #[arg(long, default_value = "all")]
     which: String,
     /// Marching-cubes resolution of the hierarchical-vs-dense comparison.
@@ -45,8 +47,13 @@ pub struct BenchArgs {
 
 pub fn run(a: BenchArgs) -> Result<()> {
     let all = a.which == "all";
-    if !all && !["winding", "marching", "pipeline", "model", "blend", "profile", "extraction"].contains(&a.which.as_str()) {
-        bail!("unknown benchmark {:?}: expected winding, marching, pipeline, model, blend, profile, extraction or all", a.which);
+    if !all
+        && !["winding", "marching", "pipeline", "model", "blend", "profile", "extraction"].contains(&a.which.as_str())
+    {
+        bail!(
+            "unknown benchmark {:?}: expected winding, marching, pipeline, model, blend, profile, extraction or all",
+            a.which
+        );
     }
     let native_bf16 = neuform_model::precision::native_bf16();
     println!(
@@ -141,11 +148,19 @@ fn marching(resolution: usize) -> serde_json::Value {
     for (name, h) in [
         (
             "hierarchical, sign change + dilation 1, coarse 32",
-            Hierarchy { coarse_resolution: 32, dilation: 1, lipschitz: None, ..Default::default() },
+            Hierarchy { coarse_resolution: 32, dilation: 1, lipschitz: None, trace: false },
         ),
         (
-            "hierarchical, Lipschitz bound, coarse 32",
-            Hierarchy { coarse_resolution: 32, dilation: 1, lipschitz: Some(1.0), ..Default::default() },
+            "hierarchical, Lipschitz bound + dilation 1, coarse 32",
+            Hierarchy { coarse_resolution: 32, dilation: 1, lipschitz: Some(1.0), trace: false },
+        ),
+        (
+            "hierarchical, sign change, traced, coarse 32",
+            Hierarchy { coarse_resolution: 32, lipschitz: None, ..Default::default() },
+        ),
+        (
+            "hierarchical, Lipschitz bound, traced, coarse 32",
+            Hierarchy { coarse_resolution: 32, lipschitz: Some(1.0), ..Default::default() },
         ),
     ] {
         let t = Instant::now();
@@ -555,7 +570,10 @@ fn profile(steps: usize, precisions: &[Precision]) -> Result<serde_json::Value> 
 /// as the Studio extracts it) against dense marching cubes of the same
 /// field: evaluations, seconds, and the dense triangles each one misses
 /// (every cell a driver polygonises has the dense grid's values, so a
-/// driver's mesh is the dense mesh less the cells it never reached).
+/// driver's mesh is the dense mesh less the cells it never reached). Rows
+/// that start from 1/8 of the cells need a grid of a multiple of 8 cells;
+/// where that is another grid, they are compared with the most careful
+/// driver on it (logit slope, dilation 1, traced) instead of dense.
 fn extraction(steps: usize) -> Result<serde_json::Value> {
     use neuform_method::compose::Variant;
     use neuform_method::output::{self, LOGIT_SLOPE};
@@ -574,18 +592,27 @@ fn extraction(steps: usize) -> Result<serde_json::Value> {
         println!("|---|---|---|---|---|");
         println!("| dense | {} | {dense_s:.2} | {} | 0 |", ds.evaluations, dense.faces.len());
         let slope = Some(LOGIT_SLOPE);
-        let traced = Hierarchy { coarse_resolution: 0, dilation: 0, lipschitz: None, trace: true, final_straddle_only: true };
+        let before = Hierarchy { dilation: 1, trace: false, ..Default::default() };
         let variants: Vec<(String, usize, Hierarchy)> = vec![
-            ("sign change + dilation 1 (the preview before)".into(), 4, Hierarchy { lipschitz: None, dilation: 1, ..Default::default() }),
-            ("logit slope + dilation 1 (refined before)".into(), 4, Hierarchy { lipschitz: slope, dilation: 1, ..Default::default() }),
-            ("slope, traced, /4".into(), 4, Hierarchy { lipschitz: slope, ..traced }),
-            ("slope at every level, traced, /4".into(), 4, Hierarchy { lipschitz: slope, final_straddle_only: false, ..traced }),
-            ("slope, traced, /8".into(), 8, Hierarchy { lipschitz: slope, ..traced }),
-            ("slope, traced, /16".into(), 16, Hierarchy { lipschitz: slope, ..traced }),
-            ("slope/2, traced, /8".into(), 8, Hierarchy { lipschitz: Some(LOGIT_SLOPE / 2.0), ..traced }),
-            ("sign, traced, /4".into(), 4, traced),
-            ("sign, traced, /8".into(), 8, traced),
-            ("sign, traced, /16".into(), 16, traced),
+            ("before: sign change + dilation 1 (the preview)".into(), 4, Hierarchy { lipschitz: None, ..before }),
+            ("before: logit slope + dilation 1 (refined)".into(), 4, Hierarchy { lipschitz: slope, ..before }),
+            (
+                "sign change + dilation 1, traced".into(),
+                4,
+                Hierarchy { lipschitz: None, dilation: 1, ..Default::default() },
+            ),
+            ("after: sign change, traced (the preview)".into(), 4, Hierarchy { lipschitz: None, ..Default::default() }),
+            ("after: logit slope, traced (refined)".into(), 4, Hierarchy { lipschitz: slope, ..Default::default() }),
+            (
+                "sign change, traced, from 1/8 of the cells".into(),
+                8,
+                Hierarchy { lipschitz: None, ..Default::default() },
+            ),
+            (
+                "logit slope, traced, from 1/8 of the cells".into(),
+                8,
+                Hierarchy { lipschitz: slope, ..Default::default() },
+            ),
         ];
         let mut references: HashMap<usize, usize> = HashMap::new();
         references.insert(grid.resolution, dense.faces.len());
@@ -593,7 +620,7 @@ fn extraction(steps: usize) -> Result<serde_json::Value> {
             let cells = grid.resolution.div_ceil(m) * m;
             let g = Grid::cube(c.extent(), cells);
             let reference = *references.entry(cells).or_insert_with(|| {
-                let careful = Hierarchy { lipschitz: slope, dilation: 1, trace: true, coarse_resolution: cells / 4, final_straddle_only: false };
+                let careful = Hierarchy { lipschitz: slope, dilation: 1, trace: true, coarse_resolution: cells / 4 };
                 extract_hierarchical(&field, g, 0.0, careful).0.faces.len()
             });
             let h = Hierarchy { coarse_resolution: cells / m, ..h };

@@ -25,7 +25,7 @@ pub fn labelled_surface(shape: &ProceduralShape, resolution: usize) -> TriMesh {
         &field,
         grid,
         0.0,
-        Hierarchy { coarse_resolution: coarse, dilation: 1, lipschitz: Some(1.0), ..Default::default() },
+        Hierarchy { coarse_resolution: coarse, lipschitz: Some(1.0), ..Default::default() },
     );
     mesh.face_parts = (0..mesh.faces.len())
         .into_par_iter()

@@ -4,10 +4,11 @@
 //! the drivers are ours. The hierarchical driver asks a batched field only
 //! for cells near the surface (in the manner of Occupancy Networks' MISE):
 //! it starts on a coarse grid, refines the cells whose corners straddle the
-//! level (plus a safety dilation, plus, for fields with a known Lipschitz
-//! bound such as exact SDFs, every cell the surface could pass through), and
-//! runs marching cubes on the active cells of the finest grid only. Values
-//! are shared between levels, so no point is evaluated twice.
+//! level (plus, for fields with a known Lipschitz bound such as exact SDFs,
+//! every cell the surface could pass through; optionally a dilation), then
+//! on the finest grid follows the surface out of the refined cells until it
+//! closes, and runs marching cubes on the active cells of the finest grid
+//! only. Values are shared between levels, so no point is evaluated twice.
 
 use crate::mesh::{Aabb, TriMesh};
 use glam::DVec3;
@@ -92,23 +93,18 @@ pub struct Hierarchy {
     /// refined when a corner value is within `L` times the cell diagonal of
     /// the level: then no surface can be missed, however thin.
     pub lipschitz: Option<f64>,
-    /// Refinement tests (dilation and Lipschitz) are applied to levels up
-    /// to but not including the one that gives the finest grid; the last
-    /// subdivision takes only cells whose corners straddle the level.
-    /// Meant together with tracing, which completes any surface the
-    /// finest grid has found.
-    pub final_straddle_only: bool,
     /// On the finest grid, follow the surface out of the active cells: a
-    /// cell whose face the level crosses gets its neighbour across that
-    /// face, until no face of an active cell leads out. Every surface piece
-    /// the coarse levels found is then the dense grid's whole piece, with no
-    /// hole where the active region ended.
+    /// cell with a face the level crosses gets the neighbour across that
+    /// face, until no face of an active cell leads out. Every piece of
+    /// surface the coarse levels touched is then the dense grid's whole
+    /// piece, with no hole where the active region ended, which is what the
+    /// dilation only made likely (and at several times the evaluations).
     pub trace: bool,
 }
 
 impl Default for Hierarchy {
     fn default() -> Self {
-        Self { coarse_resolution: 32, dilation: 1, lipschitz: None, final_straddle_only: false, trace: false }
+        Self { coarse_resolution: 32, dilation: 0, lipschitz: None, trace: true }
     }
 }
 
@@ -169,18 +165,16 @@ pub fn extract_hierarchical(
         }
         // Which cells may hold surface at this level?
         let diagonal = (grid.cell_size() * step as f64).length();
-        let last = res * 2 == fine && h.final_straddle_only;
         let near = |c: &[u32; 3]| {
             let vals: [f64; 8] = CORNERS.map(|o| corner(c, o));
             let below = vals.iter().filter(|v| **v < level).count();
             let straddles = below > 0 && below < 8;
-            let close =
-                !last && h.lipschitz.is_some_and(|l| vals.iter().any(|v| (v - level).abs() <= l * diagonal));
+            let close = h.lipschitz.is_some_and(|l| vals.iter().any(|v| (v - level).abs() <= l * diagonal));
             straddles || close
         };
         let mut active: HashSet<[u32; 3]> = cells.iter().filter(|c| near(c)).copied().collect();
         // Safety dilation: neighbours of active cells, within the grid.
-        for _ in 0..if last { 0 } else { h.dilation } {
+        for _ in 0..h.dilation {
             let grown: Vec<[u32; 3]> = active
                 .iter()
                 .flat_map(|c| {
@@ -208,9 +202,10 @@ pub fn extract_hierarchical(
 }
 
 /// Grows `cells` (of the finest grid, corners in `values`) across every
-/// face the level crosses, evaluating new corners in rounds; returns how
-/// many points it evaluated. Afterwards `cells` is sorted as the driver
-/// polygonises them.
+/// face the level crosses, evaluating the new corners one round of
+/// neighbours at a time (each round one batch: a network answers a batch
+/// far faster than its points one by one); returns how many points it
+/// evaluated. Afterwards `cells` is sorted as the driver polygonises them.
 fn trace_surface(
     field: &dyn BatchField,
     grid: Grid,
@@ -223,9 +218,7 @@ fn trace_surface(
     let mut active: HashSet<[u32; 3]> = cells.iter().copied().collect();
     let mut frontier: Vec<[u32; 3]> = cells.clone();
     let mut evaluations = 0;
-    let mut rounds = 0;
     while !frontier.is_empty() {
-        rounds += 1;
         let mut grown: Vec<[u32; 3]> = Vec::new();
         for c in &frontier {
             let inside: [bool; 8] = CORNERS.map(|o| values[&key(c[0] + o[0], c[1] + o[1], c[2] + o[2])] < level);
@@ -265,9 +258,6 @@ fn trace_surface(
             values.insert(key(p[0], p[1], p[2]), v);
         }
         frontier = grown;
-    }
-    if std::env::var_os("NEUFORM_TRACE_DEBUG").is_some() {
-        eprintln!("trace: {rounds} rounds, {evaluations} evaluations");
     }
     cells.clear();
     cells.extend(active);
@@ -361,7 +351,11 @@ mod tests {
         assert!(m.signed_volume() > 0.0, "outward orientation");
         let exact = 4.0 / 3.0 * std::f64::consts::PI * 0.7f64.powi(3);
         assert!((m.signed_volume() - exact).abs() / exact < 0.01);
-        // Watertight: every edge is shared by exactly two faces.
+        assert!(watertight(&m));
+    }
+
+    /// Every edge is shared by exactly two faces.
+    fn watertight(m: &TriMesh) -> bool {
         let mut edges: HashMap<(u32, u32), i32> = HashMap::new();
         for f in &m.faces {
             for e in 0..3 {
@@ -369,7 +363,37 @@ mod tests {
                 *edges.entry((a.min(b), a.max(b))).or_default() += 1;
             }
         }
-        assert!(edges.values().all(|&c| c == 2));
+        edges.values().all(|&c| c == 2)
+    }
+
+    #[test]
+    fn tracing_completes_a_surface_the_coarse_grid_only_touched() {
+        // A ball on a rod 0.04 thick running out along x, its axis on the
+        // fine grid's points and as far as can be from every coarser
+        // level's: the coarse levels see the ball's sign change, never the
+        // rod's.
+        let axis = 2.5 / 32.0;
+        let lollipop = |p: DVec3| {
+            let ball = (p - DVec3::new(-0.5, axis, axis)).length() - 0.3;
+            let rod = DVec3::new(0.0, p.y - axis, p.z - axis).length() - 0.02;
+            ball.min(rod.max(p.x - 0.8).max(-0.5 - p.x))
+        };
+        let grid = Grid::cube(1.0, 128);
+        let (dense, _) = extract_dense(&lollipop, grid, 0.0);
+        let untraced = Hierarchy { coarse_resolution: 8, dilation: 0, lipschitz: None, trace: false };
+        let (cut, _) = extract_hierarchical(&lollipop, grid, 0.0, untraced);
+        assert!(
+            cut.faces.len() + 500 < dense.faces.len(),
+            "without tracing the rod is cut: {} of {}",
+            cut.faces.len(),
+            dense.faces.len()
+        );
+        assert!(!watertight(&cut));
+        let (traced, st) = extract_hierarchical(&lollipop, grid, 0.0, Hierarchy { trace: true, ..untraced });
+        assert_eq!(traced.faces.len(), dense.faces.len());
+        assert!(watertight(&dense) && watertight(&traced));
+        assert!((traced.signed_volume() - dense.signed_volume()).abs() < 1e-9);
+        assert!(st.evaluations < st.dense_evaluations / 20, "{} of {}", st.evaluations, st.dense_evaluations);
     }
 
     #[test]
@@ -377,8 +401,10 @@ mod tests {
         let grid = Grid::cube(1.0, 64);
         let (dense, ds) = extract_dense(&sphere_torus, grid, 0.0);
         for h in [
-            Hierarchy { coarse_resolution: 16, dilation: 1, lipschitz: None, ..Default::default() },
-            Hierarchy { coarse_resolution: 8, dilation: 0, lipschitz: Some(1.0), ..Default::default() },
+            Hierarchy { coarse_resolution: 16, dilation: 1, lipschitz: None, trace: false },
+            Hierarchy { coarse_resolution: 8, dilation: 0, lipschitz: Some(1.0), trace: false },
+            Hierarchy { coarse_resolution: 16, lipschitz: None, ..Default::default() },
+            Hierarchy { coarse_resolution: 8, lipschitz: Some(1.0), ..Default::default() },
         ] {
             let (hier, hs) = extract_hierarchical(&sphere_torus, grid, 0.0, h);
             assert!(hs.evaluations < ds.evaluations / 3, "{h:?}: {} of {}", hs.evaluations, ds.evaluations);

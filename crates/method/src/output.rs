@@ -60,10 +60,12 @@ pub fn extract(field: &dyn BatchField, extent: f64, resolution: usize) -> (TriMe
 }
 
 /// [`extract`] without the logit test: only cells whose corners change
-/// sign (and their neighbours) are refined, so parts thinner than the
-/// coarse cells can be missed. For interactive previews, where it is 2-3x
-/// faster at 48^3 (the slope test refines nearly every cell near the shape
-/// when the coarse cells are large).
+/// sign are refined, and the surface is followed from them on the finest
+/// grid, so only pieces that touch no coarse cell's sign change (a thin
+/// part on its own) can be missed. For interactive previews, where it is
+/// about 1.5x faster at 48^3 (the slope test refines nearly every cell
+/// near the shape when the coarse cells are large; `neuform bench --which
+/// extraction`).
 pub fn extract_preview(field: &dyn BatchField, extent: f64, resolution: usize) -> (TriMesh, ExtractionStats) {
     extract_with(field, extent, resolution, None)
 }
@@ -76,7 +78,7 @@ fn extract_with(
 ) -> (TriMesh, ExtractionStats) {
     let grid = grid_for(extent, resolution);
     let coarse_resolution = grid.resolution / 4;
-    extract_hierarchical(field, grid, 0.0, Hierarchy { coarse_resolution, dilation: 1, lipschitz: slope, ..Default::default() })
+    extract_hierarchical(field, grid, 0.0, Hierarchy { coarse_resolution, lipschitz: slope, ..Default::default() })
 }
 
 /// The grid [`extract`] uses: `resolution` cells across the normalised

@@ -64,7 +64,7 @@ pub fn prepare_shape(shape: &PartShape, options: &PrepareOptions) -> Result<Prep
                 &field,
                 grid,
                 0.0,
-                Hierarchy { coarse_resolution: (res / 8).max(8), dilation: 1, lipschitz: Some(1.0), ..Default::default() },
+                Hierarchy { coarse_resolution: (res / 8).max(8), lipschitz: Some(1.0), ..Default::default() },
             );
             if surface.faces.is_empty() {
                 return Err(err("the winding number found no inside: the part soups enclose no volume".into()));
