@@ -513,13 +513,64 @@ impl NeuFormNet {
 
     /// `g_i = h(points_i)`: (n, m, 6) → (n, d), of points in the local
     /// frames of cuboids with half sizes `half_sizes` (n, 3).
+    ///
+    /// Where gradients are recorded (training), the max pooling decides
+    /// the work: it passes each channel's gradient to the one point that
+    /// attains the channel's maximum, so the per-point layers are run over
+    /// every point without recording, to find those points, and again with
+    /// recording over them alone (at most one per channel of the last
+    /// layer: 128 of the 4,096 points of a part in the small preset). The
+    /// pooled features and every gradient are those of the plain pass
+    /// (tested against it, [`NeuFormNet::encode_parts_plain`]).
     pub fn encode_parts(&self, points: &Tensor, half_sizes: &Tensor) -> Tensor {
-        let mut h = encoder_input(points, half_sizes, self.config.frames);
+        let input = encoder_input(points, half_sizes, self.config.frames);
+        // A view of a weight requires gradients only where they are recorded.
+        let records = self.encoder_points[0].ws.narrow(0, 0, 1).requires_grad();
+        let pooled = if records {
+            let winners = tch::no_grad(|| self.per_point_unrecorded(&input).argmax(1, false));
+            let (n, channels) = winners.size2().unwrap();
+            let width = input.size()[2];
+            let picked = input.gather(1, &winners.unsqueeze(-1).expand([n, channels, width], false), false);
+            // A point that wins several channels appears once per channel;
+            // amax shares each channel's gradient among its equal copies,
+            // which add up to the one point's.
+            self.per_point(&picked).amax([1i64].as_slice(), false)
+        } else {
+            self.per_point_unrecorded(&input).amax([1i64].as_slice(), false)
+        };
+        self.encoder_head_forward(&pooled)
+    }
+
+    /// [`NeuFormNet::encode_parts`] recording every point's layers: the
+    /// reference its gradients must equal.
+    pub fn encode_parts_plain(&self, points: &Tensor, half_sizes: &Tensor) -> Tensor {
+        let input = encoder_input(points, half_sizes, self.config.frames);
+        self.encoder_head_forward(&self.per_point(&input).amax([1i64].as_slice(), false))
+    }
+
+    /// The encoder's shared per-point layers: (n, m, 6) → (n, m, C).
+    fn per_point(&self, input: &Tensor) -> Tensor {
+        self.encoder_points.iter().fold(input.shallow_clone(), |h, l| linear(l, &h).relu())
+    }
+
+    /// [`NeuFormNet::per_point`] where nothing is recorded: rows flattened
+    /// into one product with the bias per layer and the ReLU in place
+    /// (about 1.15x the training steps per second of the small preset).
+    fn per_point_unrecorded(&self, input: &Tensor) -> Tensor {
+        let (n, m, width) = input.size3().unwrap();
+        let mut h = input.reshape([n * m, width]);
         for l in &self.encoder_points {
-            h = linear(l, &h).relu();
+            h = match &l.bs {
+                Some(b) => addmm(b, &h, &l.ws.tr()),
+                None => linear(l, &h),
+            };
+            let _ = h.relu_();
         }
-        let pooled = h.amax([1i64].as_slice(), false);
-        linear(&self.encoder_head[1], &linear(&self.encoder_head[0], &pooled).relu())
+        h.view([n, m, -1])
+    }
+
+    fn encoder_head_forward(&self, pooled: &Tensor) -> Tensor {
+        linear(&self.encoder_head[1], &linear(&self.encoder_head[0], pooled).relu())
     }
 
     /// `p_i = f^m(P_i | P)`: latents (n, d) from `g` (n, d) and cuboid codes (n, 12).

@@ -355,3 +355,55 @@ fn the_frames_are_written_only_when_scaled() {
     assert!(text.contains("frames = \"scaled\""), "{text}");
     assert_eq!(Config::from_toml(&text).unwrap(), scaled);
 }
+
+#[test]
+fn the_encoder_records_only_its_pooled_points_and_gets_the_plain_gradients() {
+    let _serial = serial();
+    for frames in [PartFrames::Unscaled, PartFrames::Scaled] {
+        let (vs, net) = net_in(5, frames);
+        let parts = random_parts(6, 300);
+        let weights = Tensor::randn([6, 32], (Kind::Float, Device::Cpu));
+        let grads = |encode: &dyn Fn() -> Tensor| {
+            for v in vs.trainable_variables() {
+                let mut g = v.grad();
+                if g.defined() {
+                    let _ = g.zero_();
+                }
+            }
+            let g = encode();
+            (&g * &weights).sum(Kind::Float).backward();
+            let grads: Vec<Tensor> = vs
+                .trainable_variables()
+                .iter()
+                .map(|v| {
+                    let g = v.grad();
+                    if g.defined() {
+                        g.copy()
+                    } else {
+                        g
+                    }
+                })
+                .collect();
+            (g.detach(), grads)
+        };
+        let (fast, fast_grads) = grads(&|| net.encode_parts(&parts.points, &parts.point_half_sizes));
+        let (plain, plain_grads) = grads(&|| net.encode_parts_plain(&parts.points, &parts.point_half_sizes));
+        let close = |a: &Tensor, b: &Tensor| {
+            let scale = b.abs().max().double_value(&[]).max(1e-6);
+            (a - b).abs().max().double_value(&[]) / scale
+        };
+        assert!(close(&fast, &plain) < 1e-5, "{frames:?}: features differ by {}", close(&fast, &plain));
+        let mut reached = 0;
+        for (f, p) in fast_grads.iter().zip(&plain_grads) {
+            if !p.defined() {
+                continue;
+            }
+            assert!(close(f, p) < 1e-5, "{frames:?}: a gradient differs by {} of its scale", close(f, p));
+            reached += 1;
+        }
+        // The point layers and both head layers.
+        assert!(reached >= 2 * (tiny().encoder_layers.len() + 2), "{reached} gradients compared");
+        let unrecorded = tch::no_grad(|| net.encode_parts(&parts.points, &parts.point_half_sizes));
+        assert!(close(&unrecorded, &plain) < 1e-6);
+    }
+}
