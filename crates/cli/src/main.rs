@@ -64,7 +64,8 @@ enum Command {
     /// NeuForm Studio, the editor in your browser: pick a shape, drag its parts, mix parts of
     /// two shapes, save edits and meshes. Prints the address to open.
     Studio(studio::StudioArgs),
-    /// Measure speed: winding numbers, hierarchical marching cubes, synthesis and preparation.
+    /// Measure speed: winding numbers, marching cubes, synthesis and preparation, the network,
+    /// the blend, where the time goes (profile) and the extraction drivers.
     Bench(bench::BenchArgs),
 }
 
