@@ -146,6 +146,16 @@ pub struct TrainConfig {
     pub learning_rate: f64,
     /// Exponential decay of the learning rate per epoch (paper: 0.994).
     pub decay_per_epoch: f64,
+    /// Linear warm-up over the run's first this many steps (0: none). A
+    /// fresh optimizer on trained weights (`neuform train --init`) otherwise
+    /// takes steps of the full learning rate from its first one, whatever
+    /// the gradients' scale.
+    pub warmup_steps: u64,
+    /// Cosine annealing (0: none): over this many steps in all the learning
+    /// rate falls along a half cosine from its scheduled value to zero, and
+    /// the run ends there. The low-rate end is where a network settles into
+    /// what the higher rate only circled; see [`crate::train::learning_rate`].
+    pub cosine_steps: u64,
     pub epochs: usize,
     /// Shapes per optimizer step (paper: 1).
     pub batch_shapes: usize,
@@ -176,6 +186,8 @@ impl Default for TrainConfig {
         Self {
             learning_rate: 1e-4,
             decay_per_epoch: 0.994,
+            warmup_steps: 0,
+            cosine_steps: 0,
             epochs: 100,
             batch_shapes: 1,
             query_points: 4096,

@@ -53,6 +53,23 @@ fn epoch_order(n: usize, seed: u64, epoch: usize) -> Vec<usize> {
 /// Mean BCE-with-logits over a batch of shapes, for one step. The draws of
 /// step `step` come from a generator seeded by the step alone, so that a
 /// resumed run draws exactly what the uninterrupted one would have.
+/// The learning rate of optimizer step `step` (counted from 0 over the
+/// whole run, resumptions included) in epoch `epoch`: the configured rate,
+/// decayed per epoch, times a linear warm-up over the first
+/// `warmup_steps` and a half cosine from 1 to 0 over `cosine_steps` (SGDR's
+/// annealing, Loshchilov and Hutter 2017, without restarts).
+pub fn learning_rate(t: &crate::config::TrainConfig, epoch: usize, step: u64) -> f64 {
+    let mut lr = t.learning_rate * t.decay_per_epoch.powi(epoch as i32);
+    if step < t.warmup_steps {
+        lr *= (step + 1) as f64 / t.warmup_steps as f64;
+    }
+    if t.cosine_steps > 0 {
+        let u = step.min(t.cosine_steps) as f64 / t.cosine_steps as f64;
+        lr *= 0.5 * (1.0 + (std::f64::consts::PI * u).cos());
+    }
+    lr
+}
+
 pub fn batch_loss(net: &NeuFormNet, shapes: &[&TrainShape], config: &Config, step: u64) -> Tensor {
     let t = &config.train;
     let mut rng = ChaCha8Rng::seed_from_u64(config.train.seed.wrapping_add(step.wrapping_mul(0x2545_f491_4f6c_dd1d)));
@@ -178,14 +195,15 @@ pub fn train(
     let start = std::time::Instant::now();
     let base_seconds = state.seconds;
     let deadline = (t.time_limit_minutes > 0.0).then_some(t.time_limit_minutes * 60.0);
+    let mut lr = learning_rate(t, state.epoch, state.step);
     while state.epoch < t.epochs {
-        let lr = t.learning_rate * t.decay_per_epoch.powi(state.epoch as i32);
         let order = epoch_order(train_set.len(), t.seed, state.epoch);
         while state.step_in_epoch < steps_per_epoch {
             let step_start = std::time::Instant::now();
             let k = state.step_in_epoch * batch;
             let shapes: Vec<&TrainShape> =
                 order[k..(k + batch).min(order.len())].iter().map(|&i| &train_set[i]).collect();
+            lr = learning_rate(t, state.epoch, state.step);
             adam.zero_grad();
             let loss = batch_loss(&net, &shapes, config, state.step);
             let value = loss.double_value(&[]);
@@ -213,8 +231,9 @@ pub fn train(
                 loss: value,
                 points_per_second: pps,
             }));
-            let out_of_time =
-                deadline.is_some_and(|d| state.seconds >= d) || (t.max_steps > 0 && state.step >= t.max_steps);
+            let out_of_time = deadline.is_some_and(|d| state.seconds >= d)
+                || (t.max_steps > 0 && state.step >= t.max_steps)
+                || (t.cosine_steps > 0 && state.step >= t.cosine_steps);
             if out_of_time || (t.checkpoint_every > 0 && state.step % t.checkpoint_every as u64 == 0) {
                 checkpoint::save(out, config, &vs, &adam, &state)?;
             }
@@ -241,4 +260,30 @@ pub fn train(
         checkpoint::save(out, config, &vs, &adam, &state)?;
     }
     Ok(state)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::learning_rate;
+    use crate::config::TrainConfig;
+
+    #[test]
+    fn the_schedule_warms_up_then_anneals_to_zero() {
+        let plain = TrainConfig { learning_rate: 1e-3, decay_per_epoch: 0.5, ..Default::default() };
+        assert_eq!(learning_rate(&plain, 0, 0), 1e-3);
+        assert_eq!(learning_rate(&plain, 2, 123), 2.5e-4, "without either, only the per-epoch decay");
+        let t = TrainConfig { decay_per_epoch: 1.0, warmup_steps: 10, cosine_steps: 1000, ..plain };
+        assert!((learning_rate(&t, 0, 0) - 1e-4).abs() < 1e-12, "the first step takes a tenth");
+        assert!(learning_rate(&t, 0, 4) < learning_rate(&t, 0, 9));
+        assert!((learning_rate(&t, 0, 500) - 5e-4).abs() < 1e-12, "half way down at half the steps");
+        assert!(learning_rate(&t, 0, 999) < 1e-8 && learning_rate(&t, 0, 999) > 0.0);
+        assert_eq!(learning_rate(&t, 0, 1000), 0.0);
+        assert_eq!(learning_rate(&t, 0, 5000), 0.0, "it stays at the end");
+        let mut last = f64::INFINITY;
+        for step in 10..=1000 {
+            let lr = learning_rate(&t, 0, step);
+            assert!(lr <= last, "the cosine only falls");
+            last = lr;
+        }
+    }
 }

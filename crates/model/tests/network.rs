@@ -253,6 +253,29 @@ fn weights_from_the_other_frames_initialise_but_do_not_resume() {
     assert!(err.to_string().contains("differs"), "{err}");
 }
 
+#[test]
+fn an_annealed_run_ends_with_its_cosine() {
+    let _serial = serial();
+    let mut config = tiny_train_config();
+    config.train.max_steps = 0;
+    config.train.time_limit_minutes = 0.0;
+    config.train.epochs = 1000;
+    config.train.warmup_steps = 2;
+    config.train.cosine_steps = 5;
+    let out = tempfile::tempdir().unwrap();
+    let mut rates = Vec::new();
+    let state = train::train(tiny_dataset(2), &config, out.path(), train::Start::Fresh, |e| {
+        if let train::Event::Step(s) = e {
+            rates.push(train::learning_rate(&config.train, s.epoch, s.step - 1));
+        }
+    })
+    .unwrap();
+    assert_eq!(state.step, 5, "the run stops where the anneal ends");
+    assert_eq!(rates.len(), 5);
+    assert!(rates[0] < rates[1], "warm-up: {rates:?}");
+    assert!(rates[4] < rates[2] && rates[4] > 0.0, "annealing: {rates:?}");
+}
+
 /// A checkpoint's weights, sorted by name.
 fn weights_by_name(dir: &std::path::Path) -> Vec<(String, Tensor)> {
     let mut w = Tensor::read_safetensors(dir.join("model.safetensors")).unwrap();
