@@ -50,9 +50,6 @@ fn epoch_order(n: usize, seed: u64, epoch: usize) -> Vec<usize> {
     order
 }
 
-/// Mean BCE-with-logits over a batch of shapes, for one step. The draws of
-/// step `step` come from a generator seeded by the step alone, so that a
-/// resumed run draws exactly what the uninterrupted one would have.
 /// The learning rate of optimizer step `step` (counted from 0 over the
 /// whole run, resumptions included) in epoch `epoch`: the configured rate,
 /// decayed per epoch, times a linear warm-up over the first
@@ -70,6 +67,9 @@ pub fn learning_rate(t: &crate::config::TrainConfig, epoch: usize, step: u64) ->
     lr
 }
 
+/// Mean BCE-with-logits over a batch of shapes, for one step. The draws of
+/// step `step` come from a generator seeded by the step alone, so that a
+/// resumed run draws exactly what the uninterrupted one would have.
 pub fn batch_loss(net: &NeuFormNet, shapes: &[&TrainShape], config: &Config, step: u64) -> Tensor {
     let t = &config.train;
     let mut rng = ChaCha8Rng::seed_from_u64(config.train.seed.wrapping_add(step.wrapping_mul(0x2545_f491_4f6c_dd1d)));
