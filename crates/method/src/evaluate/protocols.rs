@@ -121,6 +121,23 @@ pub fn score(
         let surface_nearest = nearest(&surface);
         let reach = reach((&surface, &surface_nearest), Some((&truth_surface, &truth_nearest)), &cuboids, &axes);
         if tracing::enabled!(tracing::Level::DEBUG) {
+            // The same reach from the two meshes' vertices, which every part
+            // end has however little area it holds: where it differs from the
+            // sampled reach, the surface samples miss the ends.
+            let (tv, ov) = (&truth.surface.vertices, &mesh.vertices);
+            let by_vertex = super::measures::reach((ov, &nearest(ov)), Some((tv, &nearest(tv))), &cuboids, &axes);
+            for (r, b) in reach.iter().zip(&by_vertex) {
+                tracing::debug!(
+                    "{}: part {} axis {} reach {:.4} / {:.4} from samples, {:.4} / {:.4} from vertices",
+                    v.name(),
+                    r.part,
+                    r.axis,
+                    r.short_low,
+                    r.short_high,
+                    b.short_low,
+                    b.short_high
+                );
+            }
             for r in reach.iter().filter(|r| r.worst().abs() > super::measures::REACH_TOLERANCE) {
                 tracing::debug!(
                     "{}: part {} axis {} off by {:.4}: {}",
