@@ -126,7 +126,10 @@ pub fn score(
             // sampled reach, the surface samples miss the ends.
             let (tv, ov) = (&truth.surface.vertices, &mesh.vertices);
             let by_vertex = super::measures::reach((ov, &nearest(ov)), Some((tv, &nearest(tv))), &cuboids, &axes);
-            for (r, b) in reach.iter().zip(&by_vertex) {
+            // Matched by (part, axis): a part without truth samples has no
+            // reach, so the two lists need not line up.
+            for r in &reach {
+                let Some(b) = by_vertex.iter().find(|b| (b.part, b.axis) == (r.part, r.axis)) else { continue };
                 tracing::debug!(
                     "{}: part {} axis {} reach {:.4} / {:.4} from samples, {:.4} / {:.4} from vertices",
                     v.name(),
