@@ -215,7 +215,10 @@ impl Detail {
 /// Smooth union of distances (the log-sum-exp smooth minimum, which unlike
 /// the polynomial one does not depend on the order of the parts), with blend
 /// radius `k`: where two parts meet, the surface grows a fillet about `k`
-/// wide; where one part is alone, it is left as it is.
+/// wide. It is not local: within a few `k` of any other part the surface
+/// swells by `k ln(1 + sum exp(-(d_i - m) / k))`, so moving a part away from
+/// its neighbours (an edit) changes its free ends too; only beyond them is
+/// a lone part left as it is.
 pub fn smooth_union(distances: &[f64], k: f64) -> f64 {
     let m = distances.iter().copied().fold(f64::INFINITY, f64::min);
     if !m.is_finite() || k <= 0.0 {
