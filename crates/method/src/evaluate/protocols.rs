@@ -62,6 +62,9 @@ pub fn score(
         points.iter().map(|&p| output::nearest_cuboid(&cuboids, p)).collect()
     };
     let truth_nearest = nearest(&truth_surface);
+    // For the debug log's reach from mesh vertices (below): the truth's side,
+    // the same for every variant.
+    let truth_vertex_nearest = tracing::enabled!(tracing::Level::DEBUG).then(|| nearest(&truth.surface.vertices));
     let mut out = Vec::new();
     for &v in variants {
         let start = std::time::Instant::now();
@@ -120,12 +123,12 @@ pub fn score(
         tracing::debug!("{}: sdf {:.1} s", v.name(), start.elapsed().as_secs_f64());
         let surface_nearest = nearest(&surface);
         let reach = reach((&surface, &surface_nearest), Some((&truth_surface, &truth_nearest)), &cuboids, &axes);
-        if tracing::enabled!(tracing::Level::DEBUG) {
+        if let Some(tn) = &truth_vertex_nearest {
             // The same reach from the two meshes' vertices, which every part
             // end has however little area it holds: where it differs from the
             // sampled reach, the surface samples miss the ends.
             let (tv, ov) = (&truth.surface.vertices, &mesh.vertices);
-            let by_vertex = super::measures::reach((ov, &nearest(ov)), Some((tv, &nearest(tv))), &cuboids, &axes);
+            let by_vertex = super::measures::reach((ov, &nearest(ov)), Some((tv, tn)), &cuboids, &axes);
             // Matched by (part, axis): a part without truth samples has no
             // reach, so the two lists need not line up.
             for r in &reach {
