@@ -45,6 +45,13 @@ pub(super) struct Structure {
     /// the same case are not counted here).
     pub(super) stretched_cases: usize,
     pub(super) stretched_within: usize,
+    /// The stretched cases whose truth ends within the tolerance of its
+    /// edited cuboids' faces ([`CaseScores::truth_fills_stretched`]), and
+    /// those of them this variant's stretched axes end within it: the
+    /// other cases' truth does not fill its cuboids, so that no network
+    /// that follows them can reach it.
+    pub(super) filled_stretched_cases: usize,
+    pub(super) filled_stretched_within: usize,
     /// Cases with a part covered less than half, those parts in all, and the
     /// truth parts they are counted among.
     pub(super) lost_part_cases: usize,
@@ -60,6 +67,12 @@ impl Structure {
             scores.iter().filter(|(_, v)| !v.reach.is_empty()).map(|(_, v)| v.worst_reach().abs()).collect();
         let stretched: Vec<f64> = scores.iter().filter_map(|(_, v)| v.worst_stretched_reach()).map(f64::abs).collect();
         let within = |r: &[f64]| r.iter().filter(|&&x| x <= REACH_TOLERANCE).count();
+        let filled: Vec<f64> = scores
+            .iter()
+            .filter(|(c, _)| c.truth_fills_stretched() == Some(true))
+            .filter_map(|(_, v)| v.worst_stretched_reach())
+            .map(f64::abs)
+            .collect();
         Structure {
             cases: scores.len(),
             loose_cases: scores.iter().filter(|(c, v)| v.pieces > c.truth_pieces).count(),
@@ -69,6 +82,8 @@ impl Structure {
             within_cases: within(&reach),
             stretched_cases: stretched.len(),
             stretched_within: within(&stretched),
+            filled_stretched_cases: filled.len(),
+            filled_stretched_within: within(&filled),
             lost_part_cases: scores.iter().filter(|(_, v)| v.lost_parts > 0).count(),
             lost_parts: scores.iter().map(|(_, v)| v.lost_parts).sum(),
             parts: scores.iter().map(|(_, v)| v.coverage.iter().filter(|c| c.is_finite()).count()).sum(),
@@ -147,14 +162,14 @@ pub(super) fn markdown(r: &Report, protocol: Protocol) -> String {
     }
     let _ = writeln!(
         s,
-        "\n## Do the parts hold?\n\nLoose: cases whose mesh has more connected pieces (each at least {:.1}% of the mesh's area) than the truth's surface. Reach: per edited part and axis of its edited cuboid, how far the output's extent falls short of the truth's (positive) or overshoots it (negative), at the worse end; per case the worst part and axis; within: every edited axis ends within {:.4} (1/64) of the truth's, and the same over the stretched axes alone (those whose size the edit changed; a moved or turned part has none). Coverage: per part, the fraction of the truth part's surface samples within 0.01 (or one marching-cubes cell, if coarser) of the output's surface; a part covered less than half is lost.\n\n| variant | cases | loose cases | cases with edited parts | within 1/64 | mean abs reach | max abs reach | cases with stretched parts | stretched within 1/64 | mean part coverage | cases with a lost part | lost parts (of all) |\n|---|---|---|---|---|---|---|---|---|---|---|---|",
+        "\n## Do the parts hold?\n\nLoose: cases whose mesh has more connected pieces (each at least {:.1}% of the mesh's area) than the truth's surface. Reach: per edited part and axis of its edited cuboid, how far the output's extent falls short of the truth's (positive) or overshoots it (negative), at the worse end; per case the worst part and axis; within: every edited axis ends within {:.4} (1/64) of the truth's, and the same over the stretched axes alone (those whose size the edit changed; a moved or turned part has none); where the truth fills its cuboids: the same over the stretched cases whose truth's own stretched ends lie within 1/64 of its edited cuboids' faces (elsewhere a fillet stretched with the cuboid, or an end hidden in a neighbour, puts the truth's end off its cuboid's face, where no network that follows its cuboids can reach). Coverage: per part, the fraction of the truth part's surface samples within 0.01 (or one marching-cubes cell, if coarser) of the output's surface; a part covered less than half is lost.\n\n| variant | cases | loose cases | cases with edited parts | within 1/64 | mean abs reach | max abs reach | cases with stretched parts | stretched within 1/64 | stretched within 1/64 where the truth fills its cuboids | mean part coverage | cases with a lost part | lost parts (of all) |\n|---|---|---|---|---|---|---|---|---|---|---|---|---|",
         100.0 * neuform_method::evaluate::PIECE_MIN_AREA_SHARE,
         REACH_TOLERANCE
     );
     for (v, st) in &r.structure {
         let _ = writeln!(
             s,
-            "| {v} | {} | {} | {} | {} | {:.4} | {:.4} | {} | {} | {:.3} | {} | {} ({}) |",
+            "| {v} | {} | {} | {} | {} | {:.4} | {:.4} | {} | {} | {} of {} | {:.3} | {} | {} ({}) |",
             st.cases,
             st.loose_cases,
             st.reach_cases,
@@ -163,6 +178,8 @@ pub(super) fn markdown(r: &Report, protocol: Protocol) -> String {
             st.max_abs_reach,
             st.stretched_cases,
             st.stretched_within,
+            st.filled_stretched_within,
+            st.filled_stretched_cases,
             st.mean_coverage,
             st.lost_part_cases,
             st.lost_parts,
@@ -173,12 +190,12 @@ pub(super) fn markdown(r: &Report, protocol: Protocol) -> String {
     for (name, v) in paper_rows(protocol) {
         let _ = writeln!(s, "| {name} | {} |", v.iter().map(|x| format!("{x}")).collect::<Vec<_>>().join(" | "));
     }
-    let _ = writeln!(s, "\n## Cases\n\n| shape | case | joint fraction | variant | CD joint | CD non-joint | EMD joint | EMD non-joint | SDF joint | SDF non-joint | IoU joint | IoU non-joint | pieces (truth) | worst reach | lost parts |\n|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|");
+    let _ = writeln!(s, "\n## Cases\n\n| shape | case | joint fraction | variant | CD joint | CD non-joint | EMD joint | EMD non-joint | SDF joint | SDF non-joint | IoU joint | IoU non-joint | pieces (truth) | worst reach (truth's to its cuboids) | lost parts |\n|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|");
     for c in &r.cases {
         for v in &c.variants {
             let _ = writeln!(
                 s,
-                "| {} | {} | {:.2} | {} | {:.3} | {:.3} | {:.1} | {:.1} | {:.3} | {:.3} | {:.3} | {:.3} | {} ({}) | {:.4} | {} |",
+                "| {} | {} | {:.2} | {} | {:.3} | {:.3} | {:.1} | {:.1} | {:.3} | {:.3} | {:.3} | {:.3} | {} ({}) | {:.4} ({:.4}) | {} |",
                 c.shape,
                 c.edit,
                 c.joint_fraction,
@@ -194,6 +211,7 @@ pub(super) fn markdown(r: &Report, protocol: Protocol) -> String {
                 v.pieces,
                 c.truth_pieces,
                 v.worst_reach(),
+                c.truth_worst_reach(),
                 lost_names(c, v)
             );
         }

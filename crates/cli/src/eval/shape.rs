@@ -259,6 +259,7 @@ fn ablations(
             joint_fraction: f64::NAN,
             truth_pieces: truth.surface.pieces(neuform_method::evaluate::PIECE_MIN_AREA_SHARE),
             part_names: comp.names(),
+            truth_reach: Vec::new(),
             variants: scores,
         });
     }

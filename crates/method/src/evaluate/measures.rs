@@ -236,6 +236,29 @@ mod tests {
         assert!((r[0].short_low - 1.0).abs() < 1e-9 && (r[0].short_high - 1.0).abs() < 1e-9, "{r:?}");
     }
 
+    /// A truth whose stretched leg stops 0.05 inside its cuboid (a fillet
+    /// stretched with the cuboid) does not fill it; one within 1/64 does;
+    /// an edit that only moved a part says nothing.
+    #[test]
+    fn a_case_knows_whether_its_truth_fills_its_stretched_cuboids() {
+        let r = |short_high: f64, stretched: bool| Reach { part: 0, axis: 1, short_low: 0.001, short_high, stretched };
+        let case = |truth_reach: Vec<Reach>| CaseScores {
+            shape: "a".into(),
+            edit: "legs".into(),
+            changed_parts: vec![],
+            joint_fraction: 0.0,
+            truth_pieces: 1,
+            part_names: vec![],
+            truth_reach,
+            variants: vec![],
+        };
+        assert_eq!(case(vec![r(0.05, true)]).truth_fills_stretched(), Some(false));
+        assert!((case(vec![r(0.05, true)]).truth_worst_reach() - 0.05).abs() < 1e-12);
+        assert_eq!(case(vec![r(0.01, true), r(0.2, false)]).truth_fills_stretched(), Some(true));
+        assert_eq!(case(vec![r(0.2, false)]).truth_fills_stretched(), None);
+        assert_eq!(case(vec![]).truth_fills_stretched(), None);
+    }
+
     /// A speck beyond a leg's foot decides its extent alone; the trimmed
     /// extent the debug log gives beside it stays with the leg.
     #[test]
@@ -301,6 +324,7 @@ mod tests {
             joint_fraction: 0.0,
             truth_pieces: 1,
             part_names: vec![],
+            truth_reach: vec![],
             variants: vec![scores(iou)],
         };
         let cases = [case("a", defined), case("b", Regions::new(f64::NAN, 0.9))];

@@ -188,7 +188,18 @@ pub fn case_rng(options: &EvalOptions, id: &str) -> ChaCha8Rng {
 }
 
 fn case(comp: &Composition, truth: &Truth, id: &str, label: &str, variants: Vec<VariantScores>) -> CaseScores {
+    // From the truth mesh's vertices, not surface samples: no random draw,
+    // so every other figure stays what it was.
+    let axes = edited_axes(comp);
+    let cuboids = comp.cuboids();
+    let vertices = &truth.surface.vertices;
+    let nearest: Vec<u32> = if axes.is_empty() {
+        Vec::new()
+    } else {
+        vertices.iter().map(|&p| output::nearest_cuboid(&cuboids, p)).collect()
+    };
     CaseScores {
+        truth_reach: reach((vertices, &nearest), None, &cuboids, &axes),
         shape: id.into(),
         edit: label.into(),
         changed_parts: comp.changed_labels(),

@@ -103,7 +103,31 @@ pub struct CaseScores {
     /// The composition's part names, by index (what coverage is indexed by).
     #[serde(default)]
     pub part_names: Vec<String>,
+    /// The truth's own [`Reach`] against its edited cuboids' faces (from its
+    /// mesh's vertices): where the exact edited part does not fill its
+    /// cuboid (a fillet stretched with it, an end hidden inside a
+    /// neighbour), a network that follows its cuboids cannot reach the
+    /// truth's extent. Empty when nothing was edited.
+    #[serde(default)]
+    pub truth_reach: Vec<Reach>,
     pub variants: Vec<VariantScores>,
+}
+
+impl CaseScores {
+    /// The truth's largest shortfall or overshoot of its edited cuboids'
+    /// faces (0 when nothing was edited).
+    pub fn truth_worst_reach(&self) -> f64 {
+        worst_of(self.truth_reach.iter())
+    }
+
+    /// Whether every stretched axis of the truth ends within
+    /// [`REACH_TOLERANCE`](super::REACH_TOLERANCE) of its edited cuboid's
+    /// faces (`None` when the edit stretched nothing, or a report from
+    /// before the figure was kept).
+    pub fn truth_fills_stretched(&self) -> Option<bool> {
+        let stretched = self.truth_reach.iter().filter(|r| r.stretched);
+        stretched.clone().next().is_some().then(|| worst_of(stretched).abs() <= super::REACH_TOLERANCE)
+    }
 }
 
 /// The case rows with an undefined figure (a region without points gives
