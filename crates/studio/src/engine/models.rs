@@ -15,8 +15,9 @@ pub enum Models {
     /// `folder/<category>` for a shape of that category where it holds a
     /// model, else `folder/<fallback>` (the shipped models: a lamp gets
     /// the lamp model, a category without one the chair model). A chair
-    /// model scores IoU 0.34 on held-out lamps where the lamp model scores
-    /// 0.77 (`models/lamp/TRAINING.md`): one model for all would not do.
+    /// model scores IoU 0.34 on held-out lamps where the lamp model scored
+    /// 0.77 after its first stage, 0.83 now (`models/lamp/TRAINING.md`):
+    /// one model for all would not do.
     PerCategory { folder: PathBuf, fallback: String },
 }
 
