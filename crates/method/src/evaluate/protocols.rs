@@ -1,7 +1,7 @@
 //! Scoring a composition by region, and the three protocols:
 //! reconstruction, generator edits (exact truth), the inverse protocol.
 
-use super::measures::{edited_axes, part_coverage, reach, COVERAGE_POINTS, PIECE_MIN_AREA_SHARE};
+use super::measures::{edited_axes, part_coverage, reach, EditedAxis, COVERAGE_POINTS, PIECE_MIN_AREA_SHARE};
 use super::report::{CaseScores, EvalOptions, Regions, VariantScores};
 use super::truth::{edited_truth, Truth};
 use crate::compose::{Composition, Variant};
@@ -16,7 +16,7 @@ use neuform_data::procedural::ProceduralShape;
 use neuform_geometry::distance::SurfaceDistance;
 use neuform_geometry::metrics::{chamfer, earth_movers, iou};
 use neuform_geometry::sampling::sample_surface;
-use neuform_geometry::TriMesh;
+use neuform_geometry::{Cuboid, TriMesh};
 use neuform_model::checkpoint::LoadedModel;
 use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
@@ -55,12 +55,7 @@ pub fn score(
     let truth_joint: Vec<bool> = truth_surface.iter().map(|&p| mask.is_joint(p)).collect();
     let axes = edited_axes(comp);
     let cuboids = comp.cuboids();
-    let nearest = |points: &[DVec3]| -> Vec<u32> {
-        if axes.is_empty() {
-            return Vec::new();
-        }
-        points.iter().map(|&p| output::nearest_cuboid(&cuboids, p)).collect()
-    };
+    let nearest = |points: &[DVec3]| reach_labels(&cuboids, &axes, points);
     let truth_nearest = nearest(&truth_surface);
     // For the debug log's reach from mesh vertices (below): the truth's side,
     // the same for every variant.
@@ -187,17 +182,22 @@ pub fn case_rng(options: &EvalOptions, id: &str) -> ChaCha8Rng {
     ChaCha8Rng::seed_from_u64(options.seed ^ neuform_geometry::fnv1a(id.as_bytes()))
 }
 
+/// Each point's nearest cuboid, which [`reach`] assigns points to parts
+/// by; none where the edit changed no axis (there is no reach to measure).
+fn reach_labels(cuboids: &[Cuboid], axes: &[EditedAxis], points: &[DVec3]) -> Vec<u32> {
+    if axes.is_empty() {
+        return Vec::new();
+    }
+    points.iter().map(|&p| output::nearest_cuboid(cuboids, p)).collect()
+}
+
 fn case(comp: &Composition, truth: &Truth, id: &str, label: &str, variants: Vec<VariantScores>) -> CaseScores {
     // From the truth mesh's vertices, not surface samples: no random draw,
     // so every other figure stays what it was.
     let axes = edited_axes(comp);
     let cuboids = comp.cuboids();
     let vertices = &truth.surface.vertices;
-    let nearest: Vec<u32> = if axes.is_empty() {
-        Vec::new()
-    } else {
-        vertices.iter().map(|&p| output::nearest_cuboid(&cuboids, p)).collect()
-    };
+    let nearest = reach_labels(&cuboids, &axes, vertices);
     CaseScores {
         truth_reach: reach((vertices, &nearest), None, &cuboids, &axes),
         shape: id.into(),

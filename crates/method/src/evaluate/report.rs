@@ -85,8 +85,7 @@ impl VariantScores {
     /// [`worst_reach`](Self::worst_reach) over the stretched axes alone
     /// (`None` when the edit stretched nothing: it only moved or turned).
     pub fn worst_stretched_reach(&self) -> Option<f64> {
-        let stretched = self.reach.iter().filter(|r| r.stretched);
-        stretched.clone().next().is_some().then(|| worst_of(stretched))
+        worst_stretched_of(&self.reach)
     }
 }
 
@@ -125,8 +124,7 @@ impl CaseScores {
     /// faces (`None` when the edit stretched nothing, or a report from
     /// before the figure was kept).
     pub fn truth_fills_stretched(&self) -> Option<bool> {
-        let stretched = self.truth_reach.iter().filter(|r| r.stretched);
-        stretched.clone().next().is_some().then(|| worst_of(stretched).abs() <= super::REACH_TOLERANCE)
+        worst_stretched_of(&self.truth_reach).map(|w| w.abs() <= super::REACH_TOLERANCE)
     }
 }
 
@@ -221,4 +219,10 @@ impl Default for EvalOptions {
 /// The signed value of largest magnitude of the reaches' worse ends (0 for none).
 fn worst_of<'a>(reach: impl Iterator<Item = &'a Reach>) -> f64 {
     reach.map(Reach::worst).fold(0.0, |a, b| if b.abs() > a.abs() { b } else { a })
+}
+
+/// [`worst_of`] over the stretched axes alone, `None` when none was stretched.
+fn worst_stretched_of(reach: &[Reach]) -> Option<f64> {
+    let stretched = reach.iter().filter(|r| r.stretched);
+    stretched.clone().next().is_some().then(|| worst_of(stretched))
 }
