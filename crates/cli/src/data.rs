@@ -148,13 +148,24 @@ pub struct SamplingArgs {
     /// area (0 is the paper's).
     #[arg(long, default_value_t = PrepareOptions::default().near_part_share)]
     pub near_part_share: f64,
+    /// The share of the near-surface set drawn instead uniformly inside the
+    /// parts' cuboids (grown 10% each side), equally over the parts, so that
+    /// training sees where a part leaves its box empty (a rail over a
+    /// splat, spindles, a curved sheet in a deep box); 0 is the paper's.
+    /// With --near-part-share, at most 1 in all.
+    #[arg(long, default_value_t = PrepareOptions::default().near_cuboid_share)]
+    pub near_cuboid_share: f64,
 }
 
 impl SamplingArgs {
     /// `options` with these sampling choices, checked.
     pub fn apply(&self, options: PrepareOptions) -> Result<PrepareOptions> {
-        let options =
-            PrepareOptions { near_sigmas: self.near_sigmas.clone(), near_part_share: self.near_part_share, ..options };
+        let options = PrepareOptions {
+            near_sigmas: self.near_sigmas.clone(),
+            near_part_share: self.near_part_share,
+            near_cuboid_share: self.near_cuboid_share,
+            ..options
+        };
         options.check().map_err(anyhow::Error::msg)?;
         Ok(options)
     }

@@ -113,7 +113,7 @@ pub fn prepare_edited(
     let b = truth.bounds().union(cube);
     let (lo, hi) = (b.min - DVec3::splat(0.05), b.max + DVec3::splat(0.05));
     let uniform: Vec<DVec3> = (0..options.uniform_points).map(|_| uniform_in_box(lo, hi, &mut rng)).collect();
-    let near = near_surface_points(&surface, options, &mut rng);
+    let near = near_surface_points(&surface, edited, options, &mut rng);
     Ok(PreparedShape {
         id: variant_id(&original.id, k),
         cuboids: edited.to_vec(),

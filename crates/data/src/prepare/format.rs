@@ -14,6 +14,11 @@ pub const FORMAT_VERSION: u32 = 1;
 /// could divide by.
 pub const MIN_CUBOID_SIDE: f64 = 0.01;
 
+/// How much a cuboid is grown (each side, as a share of its size) for the
+/// near-surface set's in-cuboid points: a little beyond the faces, where a
+/// part's end meets its neighbour.
+pub const CUBOID_SHARE_GROWTH: f64 = 0.1;
+
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct PrepareOptions {
     pub seed: u64,
@@ -33,6 +38,15 @@ pub struct PrepareOptions {
     /// pieces of the surface; the rest are spread by area (the paper: all by
     /// area), which leaves a foot or a thin rail a few dozen points.
     pub near_part_share: f64,
+    /// The share of the near-surface set drawn instead uniformly inside the
+    /// parts' cuboids (grown by [`CUBOID_SHARE_GROWTH`]), equally over the
+    /// parts (the paper: none). Where a part does not fill its box (a rail
+    /// over a splat, spindles, a curved sheet in a deep box) the empty
+    /// inside of the box is where the generalizable network must learn
+    /// that the part is not its box, and the surface-bound sets put few
+    /// points there.
+    #[serde(default)]
+    pub near_cuboid_share: f64,
     /// Marching-cubes resolution of the watertight surface of mesh shapes.
     pub surface_resolution: usize,
 }
@@ -47,6 +61,7 @@ impl Default for PrepareOptions {
             near_points: 50_000,
             near_sigmas: vec![0.05],
             near_part_share: 0.0,
+            near_cuboid_share: 0.0,
             surface_resolution: 128,
         }
     }
@@ -57,7 +72,7 @@ impl PrepareOptions {
     /// (0.05), spread by area. The evaluation measures on these samples
     /// whatever the overfitting was given, so that figures stay comparable.
     pub fn paper() -> Self {
-        Self { near_sigmas: vec![0.05], near_part_share: 0.0, ..Self::default() }
+        Self { near_sigmas: vec![0.05], near_part_share: 0.0, near_cuboid_share: 0.0, ..Self::default() }
     }
 
     /// Why these options cannot make samples, if they cannot.
@@ -67,6 +82,12 @@ impl PrepareOptions {
         }
         if !(0.0..=1.0).contains(&self.near_part_share) {
             return Err(format!("near-surface part share {}: give a number in [0, 1]", self.near_part_share));
+        }
+        if !(0.0..=1.0).contains(&self.near_cuboid_share) || self.near_part_share + self.near_cuboid_share > 1.0 {
+            return Err(format!(
+                "near-surface cuboid share {}: give a number in [0, 1] that with the part share {} makes at most 1",
+                self.near_cuboid_share, self.near_part_share
+            ));
         }
         Ok(())
     }

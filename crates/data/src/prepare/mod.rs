@@ -32,7 +32,10 @@ mod tests;
 
 pub use cache::source_hash;
 pub use driver::{prepare_all, EditedVariants, Skipped, Summary};
-pub use format::{normalisation, normaliser, PrepareOptions, PreparedShape, Queries, FORMAT_VERSION, MIN_CUBOID_SIDE};
+pub use format::{
+    normalisation, normaliser, PrepareOptions, PreparedShape, Queries, CUBOID_SHARE_GROWTH, FORMAT_VERSION,
+    MIN_CUBOID_SIDE,
+};
 pub use shape::prepare_shape;
 pub(crate) use shape::{label_queries, near_surface_points};
 pub use store::{load, load_samples, save};

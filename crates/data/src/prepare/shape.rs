@@ -1,7 +1,9 @@
 //! One shape's samples: its normalisation, oracle, watertight surface,
 //! cuboids, part points and labelled query points.
 
-use super::format::{normalisation, normaliser, PrepareOptions, PreparedShape, Queries, MIN_CUBOID_SIDE};
+use super::format::{
+    normalisation, normaliser, PrepareOptions, PreparedShape, Queries, CUBOID_SHARE_GROWTH, MIN_CUBOID_SIDE,
+};
 use super::oracle::{MeshOracle, Oracle, ProceduralOracle};
 use crate::partnet::PartShape;
 use crate::procedural::ProceduralShape;
@@ -148,7 +150,7 @@ pub fn prepare_shape(shape: &PartShape, options: &PrepareOptions) -> Result<Prep
     // Query points.
     let uniform_pts: Vec<DVec3> =
         (0..options.uniform_points).map(|_| uniform_in_box(DVec3::splat(-1.0), DVec3::splat(1.0), &mut rng)).collect();
-    let near_pts = near_surface_points(&surface, options, &mut rng);
+    let near_pts = near_surface_points(&surface, &cuboids, options, &mut rng);
     let sdf = |p: DVec3| oracle.sdf(p);
     Ok(PreparedShape {
         id: shape.id.clone(),
@@ -166,33 +168,51 @@ pub fn prepare_shape(shape: &PartShape, options: &PrepareOptions) -> Result<Prep
     })
 }
 
-/// `options.near_points` points near `surface`: surface samples moved by
-/// Gaussian offsets, the k-th of standard deviation `near_sigmas[k % len]`;
-/// a share `near_part_share` of the samples split equally over the parts'
-/// pieces of the surface (`face_parts`), the rest spread by area.
-pub(crate) fn near_surface_points(surface: &TriMesh, options: &PrepareOptions, rng: &mut ChaCha8Rng) -> Vec<DVec3> {
+/// `options.near_points` points near `surface`: a share `near_cuboid_share`
+/// uniform inside the `cuboids` (each grown by [`CUBOID_SHARE_GROWTH`] of
+/// its size on every side), equally over them; the others surface samples
+/// moved by Gaussian offsets, the k-th of standard deviation
+/// `near_sigmas[k % len]`, of which a share `near_part_share` (of all) is
+/// split equally over the parts' pieces of the surface (`face_parts`) and
+/// the rest spread by area. With no cuboid share the draws are those of
+/// the options before it, so earlier samples stay up to date.
+pub(crate) fn near_surface_points(
+    surface: &TriMesh,
+    cuboids: &[Cuboid],
+    options: &PrepareOptions,
+    rng: &mut ChaCha8Rng,
+) -> Vec<DVec3> {
     let count = options.near_points;
-    let per_parts = ((count as f64 * options.near_part_share).round() as usize).min(count);
+    let per_cuboids =
+        if cuboids.is_empty() { 0 } else { ((count as f64 * options.near_cuboid_share).round() as usize).min(count) };
+    let per_parts = ((count as f64 * options.near_part_share).round() as usize).min(count - per_cuboids);
     let parts = surface.face_parts.iter().max().map_or(0, |&m| m as usize + 1);
     let pieces: Vec<TriMesh> = if per_parts > 0 {
         (0..parts as u32).map(|i| surface.part_submesh(i)).filter(|m| m.area() > 0.0).collect()
     } else {
         Vec::new()
     };
+    let on_surface = count - per_cuboids;
     let mut points = Vec::with_capacity(count);
     for (j, piece) in pieces.iter().enumerate() {
         let k = per_parts / pieces.len() + usize::from(j < per_parts % pieces.len());
         points.extend(sample_surface(piece, k, rng).into_iter().map(|s| s.point));
     }
-    points.extend(sample_surface(surface, count - points.len(), rng).into_iter().map(|s| s.point));
+    points.extend(sample_surface(surface, on_surface - points.len(), rng).into_iter().map(|s| s.point));
     let sigmas = &options.near_sigmas;
-    points
+    let mut near: Vec<DVec3> = points
         .into_iter()
         .enumerate()
         .map(|(k, p)| {
             p + DVec3::new(standard_normal(rng), standard_normal(rng), standard_normal(rng)) * sigmas[k % sigmas.len()]
         })
-        .collect()
+        .collect();
+    for (j, cuboid) in cuboids.iter().enumerate() {
+        let k = per_cuboids / cuboids.len() + usize::from(j < per_cuboids % cuboids.len());
+        let grown = cuboid.size * (0.5 + CUBOID_SHARE_GROWTH);
+        near.extend((0..k).map(|_| cuboid.local_to_world(uniform_in_box(-grown, grown, rng))));
+    }
+    near
 }
 
 /// Query points with their signed distance and occupancy from `sdf`.

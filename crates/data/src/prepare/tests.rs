@@ -213,3 +213,62 @@ fn near_surface_sigmas_and_part_share_reach_thin_and_small_parts() {
         assert!(e.contains("near-surface"), "{e}");
     }
 }
+
+/// How far outside `c` grown by `CUBOID_SHARE_GROWTH` of its size a point
+/// is along its worst axis (at most 0 inside).
+fn outside_grown(c: &neuform_geometry::cuboid::Cuboid, p: DVec3) -> f64 {
+    let l = c.world_to_local(p).abs();
+    let half = c.size * (0.5 + CUBOID_SHARE_GROWTH);
+    (l - half).max_element()
+}
+
+#[test]
+fn a_cuboid_share_puts_near_points_inside_every_cuboid_labelled_exactly() {
+    let tmp = tempfile::tempdir().unwrap();
+    let dir = synth_shape("chair", 1, tmp.path(), 48).unwrap();
+    let shape = read_shape(&dir).unwrap();
+    let options = PrepareOptions { near_cuboid_share: 0.5, ..small() };
+    let p = prepare_shape(&shape, &options).unwrap();
+    assert_eq!(p.near.points.len(), 3000);
+    let pts: Vec<DVec3> = p.near.points.iter().map(|x| DVec3::new(x[0] as f64, x[1] as f64, x[2] as f64)).collect();
+    // The last half: each cuboid its equal share, every point inside its grown box.
+    let share = 1500 / p.cuboids.len();
+    let mut from = 1500;
+    for (i, c) in p.cuboids.iter().enumerate() {
+        let k = share + usize::from(i < 1500 % p.cuboids.len());
+        for x in &pts[from..from + k] {
+            assert!(outside_grown(c, *x) <= 1e-5, "point {x} of cuboid {i} lies outside it");
+        }
+        from += k;
+    }
+    // Labelled by the exact SDF, like every query.
+    let evaluator = shape.procedural.as_ref().unwrap().mapped(normaliser(DVec3::from_array(p.center), p.scale));
+    let e = evaluator.evaluator();
+    for (x, d) in pts.iter().zip(&p.near.sdf) {
+        assert!((e.sdf(*x) - *d as f64).abs() < 1e-5);
+    }
+    // Parts that do not fill their boxes: the in-box points find empty space.
+    let empty = p.near.occupancy[1500..].iter().filter(|&&o| o == 0).count();
+    assert!(empty > 100, "{empty} of the in-cuboid points are outside the shape");
+    // None of it changes the draws without a share: the paper's samples stay.
+    let paper = prepare_shape(&shape, &small()).unwrap();
+    let again = prepare_shape(&shape, &PrepareOptions { near_cuboid_share: 0.0, ..small() }).unwrap();
+    assert_eq!(paper.near, again.near);
+    assert_ne!(paper.near, p.near);
+
+    // An edited configuration draws them in its edited cuboids.
+    let mut edited = p.cuboids.clone();
+    edited[0] = edited[0].translated(DVec3::new(0.0, 0.3, 0.0));
+    let v = crate::edited::prepare_edited(&shape, &p, &edited, 0, &options).unwrap();
+    let k0 = share + usize::from(1500 % p.cuboids.len() > 0);
+    for x in &v.near.points[1500..1500 + k0] {
+        let x = DVec3::new(x[0] as f64, x[1] as f64, x[2] as f64);
+        assert!(outside_grown(&edited[0], x) <= 1e-5, "point {x} outside the moved cuboid");
+    }
+
+    // With the part share, more than all the points is refused.
+    let e = prepare_shape(&shape, &PrepareOptions { near_part_share: 0.6, near_cuboid_share: 0.6, ..small() })
+        .unwrap_err()
+        .to_string();
+    assert!(e.contains("cuboid share"), "{e}");
+}
