@@ -44,11 +44,16 @@ pub struct PrepareOptions {
     /// over a splat, spindles, a curved sheet in a deep box) the empty
     /// inside of the box is where the generalizable network must learn
     /// that the part is not its box, and the surface-bound sets put few
-    /// points there.
-    #[serde(default)]
+    /// points there. Left out of the serialised options when 0, so that
+    /// samples prepared before it keep their source hash.
+    #[serde(default, skip_serializing_if = "is_zero")]
     pub near_cuboid_share: f64,
     /// Marching-cubes resolution of the watertight surface of mesh shapes.
     pub surface_resolution: usize,
+}
+
+fn is_zero(x: &f64) -> bool {
+    *x == 0.0
 }
 
 impl Default for PrepareOptions {

@@ -255,6 +255,9 @@ fn a_cuboid_share_puts_near_points_inside_every_cuboid_labelled_exactly() {
     let again = prepare_shape(&shape, &PrepareOptions { near_cuboid_share: 0.0, ..small() }).unwrap();
     assert_eq!(paper.near, again.near);
     assert_ne!(paper.near, p.near);
+    // Nor the source hash of samples prepared before the option existed.
+    assert!(!serde_json::to_string(&small()).unwrap().contains("cuboid"));
+    assert!(serde_json::to_string(&options).unwrap().contains("near_cuboid_share"));
 
     // An edited configuration draws them in its edited cuboids.
     let mut edited = p.cuboids.clone();
