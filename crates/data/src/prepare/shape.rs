@@ -195,7 +195,7 @@ pub(crate) fn near_surface_points(
     let on_surface = count - per_cuboids;
     let mut points = Vec::with_capacity(count);
     for (j, piece) in pieces.iter().enumerate() {
-        let k = per_parts / pieces.len() + usize::from(j < per_parts % pieces.len());
+        let k = equal_share(per_parts, pieces.len(), j);
         points.extend(sample_surface(piece, k, rng).into_iter().map(|s| s.point));
     }
     points.extend(sample_surface(surface, on_surface - points.len(), rng).into_iter().map(|s| s.point));
@@ -208,11 +208,17 @@ pub(crate) fn near_surface_points(
         })
         .collect();
     for (j, cuboid) in cuboids.iter().enumerate() {
-        let k = per_cuboids / cuboids.len() + usize::from(j < per_cuboids % cuboids.len());
+        let k = equal_share(per_cuboids, cuboids.len(), j);
         let grown = cuboid.size * (0.5 + CUBOID_SHARE_GROWTH);
         near.extend((0..k).map(|_| cuboid.local_to_world(uniform_in_box(-grown, grown, rng))));
     }
     near
+}
+
+/// The `j`-th of `n` near-equal shares of `total` (the first `total % n`
+/// one more), which sum to `total`.
+pub(super) fn equal_share(total: usize, n: usize, j: usize) -> usize {
+    total / n + usize::from(j < total % n)
 }
 
 /// Query points with their signed distance and occupancy from `sdf`.

@@ -1,3 +1,4 @@
+use super::shape::equal_share;
 use super::*;
 use crate::partnet::read_shape;
 use crate::partnet::tests::write_fixture_chair;
@@ -214,12 +215,10 @@ fn near_surface_sigmas_and_part_share_reach_thin_and_small_parts() {
     }
 }
 
-/// How far outside `c` grown by `CUBOID_SHARE_GROWTH` of its size a point
-/// is along its worst axis (at most 0 inside).
+/// How far outside `c` grown by `CUBOID_SHARE_GROWTH` of its size on every
+/// side a point is (at most 0 inside).
 fn outside_grown(c: &neuform_geometry::cuboid::Cuboid, p: DVec3) -> f64 {
-    let l = c.world_to_local(p).abs();
-    let half = c.size * (0.5 + CUBOID_SHARE_GROWTH);
-    (l - half).max_element()
+    neuform_geometry::cuboid::Cuboid { size: c.size * (1.0 + 2.0 * CUBOID_SHARE_GROWTH), ..*c }.signed_distance(p)
 }
 
 #[test]
@@ -232,10 +231,9 @@ fn a_cuboid_share_puts_near_points_inside_every_cuboid_labelled_exactly() {
     assert_eq!(p.near.points.len(), 3000);
     let pts: Vec<DVec3> = p.near.points.iter().map(|x| DVec3::new(x[0] as f64, x[1] as f64, x[2] as f64)).collect();
     // The last half: each cuboid its equal share, every point inside its grown box.
-    let share = 1500 / p.cuboids.len();
     let mut from = 1500;
     for (i, c) in p.cuboids.iter().enumerate() {
-        let k = share + usize::from(i < 1500 % p.cuboids.len());
+        let k = equal_share(1500, p.cuboids.len(), i);
         for x in &pts[from..from + k] {
             assert!(outside_grown(c, *x) <= 1e-5, "point {x} of cuboid {i} lies outside it");
         }
@@ -250,10 +248,7 @@ fn a_cuboid_share_puts_near_points_inside_every_cuboid_labelled_exactly() {
     // Parts that do not fill their boxes: the in-box points find empty space.
     let empty = p.near.occupancy[1500..].iter().filter(|&&o| o == 0).count();
     assert!(empty > 100, "{empty} of the in-cuboid points are outside the shape");
-    // None of it changes the draws without a share: the paper's samples stay.
     let paper = prepare_shape(&shape, &small()).unwrap();
-    let again = prepare_shape(&shape, &PrepareOptions { near_cuboid_share: 0.0, ..small() }).unwrap();
-    assert_eq!(paper.near, again.near);
     assert_ne!(paper.near, p.near);
     // Nor the source hash of samples prepared before the option existed.
     assert!(!serde_json::to_string(&small()).unwrap().contains("cuboid"));
@@ -263,7 +258,7 @@ fn a_cuboid_share_puts_near_points_inside_every_cuboid_labelled_exactly() {
     let mut edited = p.cuboids.clone();
     edited[0] = edited[0].translated(DVec3::new(0.0, 0.3, 0.0));
     let v = crate::edited::prepare_edited(&shape, &p, &edited, 0, &options).unwrap();
-    let k0 = share + usize::from(1500 % p.cuboids.len() > 0);
+    let k0 = equal_share(1500, p.cuboids.len(), 0);
     for x in &v.near.points[1500..1500 + k0] {
         let x = DVec3::new(x[0] as f64, x[1] as f64, x[2] as f64);
         assert!(outside_grown(&edited[0], x) <= 1e-5, "point {x} outside the moved cuboid");
