@@ -108,6 +108,13 @@ pub struct SynthArgs {
     /// evaluation; repeat or separate with commas.
     #[arg(long, value_delimiter = ',', requires = "structures")]
     exclude: Vec<String>,
+    /// Bend some backs' top rails in plan, as real rails curve (with
+    /// --structures): a rail's box is then filled by a band of its height
+    /// curving across its width and depth, its ends forward, instead of a
+    /// plate arched upwards. Off by default, so that earlier synthesis
+    /// commands make the shapes they made.
+    #[arg(long, requires = "structures")]
+    curved_rails: bool,
 }
 
 #[derive(Args)]
@@ -264,8 +271,9 @@ fn synth(a: SynthArgs) -> Result<()> {
             if programs.is_empty() {
                 bail!("no {} programs in {} (split {})", a.category, dir.display(), a.split);
             }
+            let style = neuform_data::procedural::structure::StructureStyle { curved_rails: a.curved_rails };
             run_all(&programs, |p| {
-                let r = neuform_data::synth::synth_structure(p, &a.category, a.seed, &a.out, a.resolution);
+                let r = neuform_data::synth::synth_structure(p, &a.category, a.seed, style, &a.out, a.resolution);
                 (p.display().to_string(), r)
             })
         }

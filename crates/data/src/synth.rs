@@ -91,6 +91,7 @@ pub fn synth_structure(
     program: &Path,
     category: &str,
     seed: u64,
+    style: crate::procedural::structure::StructureStyle,
     out: &Path,
     resolution: usize,
 ) -> Result<PathBuf, DataError> {
@@ -110,7 +111,7 @@ pub fn synth_structure(
     let roles = name_leaves(category, &leaves).map_err(fail)?;
     let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(seed ^ neuform_geometry::fnv1a(id.as_bytes()));
     let height = if category == "table" { rng.random_range(0.65..0.8) } else { rng.random_range(0.8..1.0) };
-    let mut shape = from_structure(category, &leaves, &roles, height, rng.random()).map_err(fail)?;
+    let mut shape = from_structure(category, &leaves, &roles, height, rng.random(), style).map_err(fail)?;
     shape.seed = id.parse().unwrap_or(seed);
     if shape.parts.len() < crate::partnet::MIN_PARTS {
         return Err(fail(crate::partnet::too_few_parts(shape.parts.len())));

@@ -18,7 +18,9 @@
 //! Geometry: each box is filled by a rounded box, or, for long parts, a
 //! rounded bar or a cylinder along its longest side, or, for some backs and
 //! arms, a sheet or bar bent across it; with the generator's fine detail;
-//! parts meet through the generator's smooth union.
+//! parts meet through the generator's smooth union. [`StructureStyle`] holds
+//! the choices added after shapes were first trained on, off by default, so
+//! that a synthesis command makes the shapes it made before.
 
 use super::furniture::Gen;
 use super::sdf::{Element, Primitive};
@@ -157,6 +159,24 @@ pub fn name_leaves(category: &str, leaves: &[LeafCuboid]) -> Result<Vec<Role>, S
     Ok(roles)
 }
 
+/// Geometry choices of [`from_structure`] beyond the first generator's.
+/// The default is the first generator's, draw for draw.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct StructureStyle {
+    /// A back's top rail (its topmost box, lower than it is deep: real top
+    /// rails curve in plan, so their boxes are deep) is bent in plan when it
+    /// is bent: a band of the rail's height whose arc spans the box's width
+    /// and depth, its ends towards the seat. Without it such a box bends
+    /// upwards, a plate as deep as the box, which no real chair has; the
+    /// generalizable network then fills a real curved rail's box or leaves
+    /// it empty (README, "The generalizable backs of real chairs").
+    pub curved_rails: bool,
+}
+
+/// How much deeper than high a back's box must be to be bent as a curved
+/// rail ([`StructureStyle::curved_rails`]).
+const RAIL_DEPTH_RATIO: f64 = 1.5;
+
 /// The procedural shape of a named structure: `leaves` (any unit; scaled so
 /// that the structure's height becomes `height` metres, floor at y = 0),
 /// each filled with part geometry drawn from `seed`.
@@ -166,6 +186,7 @@ pub fn from_structure(
     roles: &[Role],
     height: f64,
     seed: u64,
+    style: StructureStyle,
 ) -> Result<ProceduralShape, String> {
     if leaves.len() != roles.len() || leaves.is_empty() {
         return Err(format!("{} boxes and {} names", leaves.len(), roles.len()));
@@ -206,6 +227,8 @@ pub fn from_structure(
         let frame = boxes[members[0]];
         let to_local = DAffine3::from_mat3_translation(frame.rotation, frame.center).inverse();
         let mut elements = Vec::with_capacity(members.len());
+        // A curved rail is the part's topmost box.
+        let top = members.iter().map(|&i| bounds(&boxes[i]).1.y).fold(f64::NEG_INFINITY, f64::max);
         for &i in members {
             let b = boxes[i];
             let h = b.size * 0.5;
@@ -219,7 +242,9 @@ pub fn from_structure(
             };
             let rotation = frame.rotation.transpose() * b.rotation;
             let offset = to_local.transform_point3(b.center);
-            let element = if let Some(e) = bent_element(&mut g, *role, &b, offset, rotation) {
+            let element = if let Some(e) =
+                bent_element(&mut g, style.curved_rails && bounds(&b).1.y >= top, *role, &b, offset, rotation)
+            {
                 e
             } else if role.elongated() && round && *role != Role::Apron {
                 // A cylinder along local y, turned onto the box's longest side.
@@ -266,8 +291,17 @@ pub fn from_structure(
 /// bar arching from the back to the front; a generator that fills every box
 /// teaches the generalizable network that a part is its box, and on real
 /// chairs it then fills the box (issue 13). Backs bend across their width or
-/// along their height, either way round; arms arch upwards.
-fn bent_element(g: &mut Gen, role: Role, b: &Cuboid, offset: DVec3, rotation: DMat3) -> Option<Element> {
+/// along their height, either way round (the back's top rail in plan, ends
+/// forward, with `curved_rail`: [`StructureStyle::curved_rails`] and the
+/// box the part's topmost); arms arch upwards.
+fn bent_element(
+    g: &mut Gen,
+    curved_rail: bool,
+    role: Role,
+    b: &Cuboid,
+    offset: DVec3,
+    rotation: DMat3,
+) -> Option<Element> {
     let (chance, thickness) = match role {
         Role::Back => (0.55, g.u(0.012, 0.035)),
         Role::Arm => (0.4, g.u(0.02, 0.045)),
@@ -284,8 +318,18 @@ fn bent_element(g: &mut Gen, role: Role, b: &Cuboid, offset: DVec3, rotation: DM
     let (bulge, chord, apex_sign) = match role {
         Role::Back => {
             let across = (0..3).filter(|&k| k != thin).max_by(|&i, &j| h[i].total_cmp(&h[j]))?;
-            let chord = if up != thin && flip { up } else { across };
-            (thin, chord, if g.chance(0.5) { 1.0 } else { -1.0 })
+            let drawn_sign = if g.chance(0.5) { 1.0 } else { -1.0 };
+            let depth = 3 - thin - across;
+            if curved_rail && up == thin && h[depth] > RAIL_DEPTH_RATIO * h[up] {
+                // The arc's apex (its -z) away from the seat, so its ends
+                // (+z) point forward, to the shape's vertical axis.
+                let forward = DVec3::new(-b.center.x, 0.0, -b.center.z);
+                let toward = b.rotation.col(depth).dot(forward);
+                (depth, across, if toward.abs() > 1e-9 { toward.signum() } else { drawn_sign })
+            } else {
+                let chord = if up != thin && flip { up } else { across };
+                (thin, chord, drawn_sign)
+            }
         }
         _ if up == thin => return None,
         // The apex (the arc's -z) upwards in the world.
@@ -358,7 +402,7 @@ mod tests {
     fn a_structure_becomes_a_shape_that_fills_its_boxes() {
         let leaves = chair();
         let roles = name_leaves("chair", &leaves).unwrap();
-        let shape = from_structure("chair", &leaves, &roles, 0.9, 7).unwrap();
+        let shape = from_structure("chair", &leaves, &roles, 0.9, 7, StructureStyle::default()).unwrap();
         // Seat, back and each arm are one part; legs and the stretcher one each.
         assert_eq!(shape.parts.len(), 1 + 4 + 1 + 1 + 2);
         assert_eq!(shape.parts.iter().filter(|p| p.hierarchy[0] == "chair_back").count(), 1);
@@ -378,7 +422,7 @@ mod tests {
             }
         }
         // Deterministic.
-        assert_eq!(from_structure("chair", &leaves, &roles, 0.9, 7).unwrap(), shape);
+        assert_eq!(from_structure("chair", &leaves, &roles, 0.9, 7, StructureStyle::default()).unwrap(), shape);
     }
 
     /// Some backs and arms are bent sheets and bars, the rest fill their
@@ -404,7 +448,7 @@ mod tests {
             .collect();
         let (mut backs, mut arms) = (0, 0);
         for seed in 0..40 {
-            let shape = from_structure("chair", &leaves, &roles, 0.9, seed).unwrap();
+            let shape = from_structure("chair", &leaves, &roles, 0.9, seed, StructureStyle::default()).unwrap();
             for part in &shape.parts {
                 for el in &part.elements {
                     let Primitive::BentSheet { .. } = el.primitive else { continue };
@@ -431,6 +475,77 @@ mod tests {
         // The back has two boxes, so about 40 x 2 x 0.55 bent boxes; the arms 40 x 2 x 0.4.
         assert!((20..70).contains(&backs), "{backs} bent back boxes");
         assert!((12..55).contains(&arms), "{arms} bent arm boxes");
+    }
+
+    /// With curved rails a back's rail box (lower than deep) bends in plan:
+    /// a band of the rail's height, its arc's ends forward, inside its box
+    /// and spanning it; everything else, and every draw, is as without.
+    #[test]
+    fn curved_rails_bend_in_plan_with_their_ends_forward_and_change_nothing_else() {
+        let mut leaves = chair();
+        // A top rail 8 cm high and 14 cm deep over a splat (8 cm: every
+        // thickness drawn also fits an upward arch, so both bend alike).
+        leaves[6] = leaf([0.0, 0.9, -0.2], [0.5, 0.08, 0.14]);
+        leaves[7] = leaf([0.0, 0.68, -0.23], [0.12, 0.38, 0.03]);
+        let roles = name_leaves("chair", &leaves).unwrap();
+        let curved = StructureStyle { curved_rails: true };
+        let rail_bend = |shape: &ProceduralShape| {
+            let back = shape.parts.iter().find(|p| p.hierarchy[0] == "chair_back").unwrap();
+            let el = &back.elements[0];
+            matches!(el.primitive, Primitive::BentSheet { .. }).then(|| {
+                let world = back.transform.matrix3 * el.rotation;
+                (
+                    world.col(1),
+                    world.col(2),
+                    back.transform.transform_point3(el.offset),
+                    el.bound_corners().map(|c| back.transform.transform_point3(c)),
+                )
+            })
+        };
+        let (mut in_plan, mut upwards) = (0, 0);
+        for seed in 0..40 {
+            let plain = from_structure("chair", &leaves, &roles, 0.9, seed, StructureStyle::default()).unwrap();
+            let bent = from_structure("chair", &leaves, &roles, 0.9, seed, curved).unwrap();
+            // The same draws: every part but the back's first element is the same.
+            assert_eq!(plain.parts.len(), bent.parts.len());
+            assert_eq!(plain.blend, bent.blend);
+            for (a, b) in plain.parts.iter().zip(&bent.parts) {
+                assert_eq!(a.detail, b.detail, "seed {seed}");
+                assert_eq!(a.transform, b.transform, "seed {seed}");
+                let skip = usize::from(a.hierarchy[0] == "chair_back");
+                assert_eq!(a.elements[skip..], b.elements[skip..], "seed {seed}");
+            }
+            assert_eq!(rail_bend(&plain).is_some(), rail_bend(&bent).is_some(), "seed {seed}: bent or not alike");
+            if let Some((along, _, _, _)) = rail_bend(&plain) {
+                // Without: arched upwards, the sheet's length along the depth.
+                assert!(along.y.abs() < 1e-9, "seed {seed}: {along}");
+                upwards += 1;
+            }
+            let Some((along, ends, centre, corners)) = rail_bend(&bent) else { continue };
+            in_plan += 1;
+            // A band standing up, its arc across the width and the depth, its ends forward (+z here).
+            assert!((along.y.abs() - 1.0).abs() < 1e-9, "seed {seed}: {along}");
+            assert!(ends.z > 0.999 && centre.z < 0.0, "seed {seed}: ends towards {ends} from {centre}");
+            let spread = corners.iter().map(|c| (*c - centre).abs()).fold(DVec3::ZERO, DVec3::max) * 2.0;
+            // 0.9 / 0.94 of the leaf's size (the rail's top at 0.94): its whole box.
+            let size = DVec3::new(0.5, 0.08, 0.14) * (0.9 / 0.94);
+            assert!((spread - size).abs().max_element() < 1e-9, "seed {seed}: {spread} against {size}");
+        }
+        // The back's first box bends with chance 0.55.
+        assert!((10..35).contains(&in_plan), "{in_plan} rails bent in plan");
+        assert_eq!(in_plan, upwards);
+        // Below the back's top (a splat reaching above it) the same box is no rail: it arches upwards.
+        leaves[7] = leaf([0.0, 0.72, -0.23], [0.12, 0.5, 0.03]);
+        let roles = name_leaves("chair", &leaves).unwrap();
+        let mut arched = 0;
+        for seed in 0..40 {
+            let shape = from_structure("chair", &leaves, &roles, 0.9, seed, curved).unwrap();
+            if let Some((along, _, _, _)) = rail_bend(&shape) {
+                assert!(along.y.abs() < 1e-9, "seed {seed}: {along}");
+                arched += 1;
+            }
+        }
+        assert_eq!(arched, in_plan, "the same draws bend it");
     }
 
     #[test]
@@ -465,7 +580,9 @@ mod tests {
         assert_eq!(names.len(), 2);
         assert!(names.contains(&"101.txt".to_string()) && !names.contains(&"102.txt".to_string()));
         let out = tmp.path().join("shapes");
-        let dir = crate::synth::synth_structure(&data.join("chair/101.txt"), "chair", 0, &out, 64).unwrap();
+        let dir =
+            crate::synth::synth_structure(&data.join("chair/101.txt"), "chair", 0, StructureStyle::default(), &out, 64)
+                .unwrap();
         assert_eq!(dir.file_name().unwrap(), "chair-sa101");
         let shape = crate::partnet::read_shape(&dir).unwrap();
         let parts: Vec<&str> = shape.parts.iter().map(|p| p.name.as_str()).collect();
@@ -479,7 +596,9 @@ mod tests {
         // posts (as the reference executor does): the filled shape falls apart
         // and is refused.
         std::fs::write(data.join("chair/104.txt"), crate::shapeassembly::tests::hand_written::NESTED).unwrap();
-        let e = crate::synth::synth_structure(&data.join("chair/104.txt"), "chair", 0, &out, 64).unwrap_err();
+        let e =
+            crate::synth::synth_structure(&data.join("chair/104.txt"), "chair", 0, StructureStyle::default(), &out, 64)
+                .unwrap_err();
         assert!(e.to_string().contains("falls apart"), "{e}");
         // More parts than the models take (a chair on 17 legs) is refused.
         let centipede = "Assembly Program_0 {
@@ -493,7 +612,9 @@ mod tests {
             attach(cube2, cube0, 0.5, 0.0, 0.5, 0.5, 1.0, 0.05)
         }";
         std::fs::write(data.join("chair/105.txt"), centipede).unwrap();
-        let e = crate::synth::synth_structure(&data.join("chair/105.txt"), "chair", 0, &out, 64).unwrap_err();
+        let e =
+            crate::synth::synth_structure(&data.join("chair/105.txt"), "chair", 0, StructureStyle::default(), &out, 64)
+                .unwrap_err();
         assert!(e.to_string().contains("19 parts, more than the models' 16"), "{e}");
         // A table that is only its top has no joints: refused here, as
         // preparing it would be.
@@ -504,10 +625,14 @@ mod tests {
             attach(cube0, bbox, 0.5, 0.0, 0.5, 0.5, 0.0, 0.5)
         }";
         std::fs::write(data.join("table/106.txt"), slab).unwrap();
-        let e = crate::synth::synth_structure(&data.join("table/106.txt"), "table", 0, &out, 64).unwrap_err();
+        let e =
+            crate::synth::synth_structure(&data.join("table/106.txt"), "table", 0, StructureStyle::default(), &out, 64)
+                .unwrap_err();
         assert!(e.to_string().contains("1 part(s)"), "{e}");
         // A missing program is an error naming it.
-        let e = crate::synth::synth_structure(&data.join("chair/103.txt"), "chair", 0, &out, 64).unwrap_err();
+        let e =
+            crate::synth::synth_structure(&data.join("chair/103.txt"), "chair", 0, StructureStyle::default(), &out, 64)
+                .unwrap_err();
         assert!(e.to_string().contains("103.txt"), "{e}");
     }
 }
