@@ -167,9 +167,10 @@ pub struct StructureStyle {
     /// rails curve in plan, so their boxes are deep) is bent in plan when it
     /// is bent: a band of the rail's height whose arc spans the box's width
     /// and depth, its ends towards the seat. Without it such a box bends
-    /// upwards, a plate as deep as the box, which no real chair has; the
-    /// generalizable network then fills a real curved rail's box or leaves
-    /// it empty (README, "The generalizable backs of real chairs").
+    /// upwards, a plate as deep as the box, unlike a real curved rail, whose
+    /// box the generalizable network fills or leaves empty (README, "The
+    /// generalizable backs of real chairs", which counts the chairs it
+    /// changes).
     pub curved_rails: bool,
 }
 
