@@ -319,6 +319,8 @@ fn bent_element(
     let (bulge, chord, apex_sign) = match role {
         Role::Back => {
             let across = (0..3).filter(|&k| k != thin).max_by(|&i, &j| h[i].total_cmp(&h[j]))?;
+            // Drawn even where a curved rail ignores it, so that every later
+            // draw, and so every other box, is the plain style's.
             let drawn_sign = if g.chance(0.5) { 1.0 } else { -1.0 };
             let depth = 3 - thin - across;
             if curved_rail && up == thin && h[depth] > RAIL_DEPTH_RATIO * h[up] {
