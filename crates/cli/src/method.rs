@@ -40,6 +40,14 @@ pub struct OverfitArgs {
     /// "Real chairs at 128^3").
     #[arg(long, default_value_t = OverfitOptions::default().joint_threshold)]
     joint_threshold: f64,
+    /// Steps of fitting each part's feature vector to the shape first (every weight frozen),
+    /// from the encoder's: the paper's auto-decoder alternative. The generalizable network,
+    /// NeuForm's joints and every edit then see the fitted features; 0: the encoder's alone.
+    #[arg(long, default_value_t = OverfitOptions::default().latent_steps)]
+    latent_steps: usize,
+    /// Adam's step size for `--latent-steps`.
+    #[arg(long, default_value_t = OverfitOptions::default().latent_learning_rate)]
+    latent_learning_rate: f64,
     #[arg(long)]
     cuda: bool,
 }
@@ -67,11 +75,12 @@ pub fn overfit_with_progress(
     bar.finish_and_clear();
     let r = &result.record;
     crate::data::bars().suspend(|| tracing::info!(
-        "{}: {} steps in {:.1} s, IoU on non-joint training points {:.3} -> {:.3} ({} points, {} joint points left out)",
+        "{}: {} steps in {:.1} s, IoU on non-joint training points {:.3}{} -> {:.3} ({} points, {} joint points left out)",
         r.shape_id,
         r.options.steps,
         r.seconds,
         r.iou_before,
+        r.iou_latents_fitted.map(|f| format!(" (part features fitted {} steps: {f:.3})", r.options.latent_steps)).unwrap_or_default(),
         r.iou_after,
         r.training_points,
         r.joint_points_left_out
@@ -86,6 +95,8 @@ pub fn run_overfit(a: OverfitArgs) -> Result<()> {
         steps: a.steps,
         learning_rate: a.learning_rate,
         joint_threshold: a.joint_threshold,
+        latent_steps: a.latent_steps,
+        latent_learning_rate: a.latent_learning_rate,
         ..Default::default()
     };
     let result = overfit_with_progress(&generalizable, &shape, &options)?;

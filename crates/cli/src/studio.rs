@@ -51,6 +51,11 @@ pub struct StudioArgs {
     /// where an edited part takes its old joints to, which overfitting left out).
     #[arg(long, value_enum, default_value_t = neuform_method::Policy::All)]
     policy: neuform_method::Policy,
+    /// Steps of fitting each part's feature vector to the shape before overfitting (every weight
+    /// frozen), from the encoder's: the paper's auto-decoder alternative, which gives the
+    /// generalizable network, and so NeuForm's joints, the shape's own parts. 0: the encoder's alone.
+    #[arg(long, default_value_t = neuform_method::OverfitOptions::default().latent_steps)]
+    latent_steps: usize,
 }
 
 pub fn run(a: StudioArgs) -> Result<()> {
@@ -74,5 +79,6 @@ pub fn run(a: StudioArgs) -> Result<()> {
         import_limit_mib: a.import_limit_mib,
         joint_threshold: a.joint_threshold,
         policy: a.policy,
+        latent_steps: a.latent_steps,
     })
 }

@@ -143,6 +143,46 @@ fn overfitting_fits_the_shape_and_its_file_round_trips_and_refuses_mismatches() 
 }
 
 #[test]
+fn fitted_part_features_fit_the_shape_better_and_by_default_the_encoders_are_kept() {
+    let tmp = tempfile::tempdir().unwrap();
+    let generalizable = tiny_model(&tmp.path().join("model"), 1);
+    let shape = chair(tmp.path(), 3);
+    let target = OverfitTarget::from_prepared(&shape, Device::Cpu);
+    // The generalizable variant's loss on the shape's own samples (every one, joints included).
+    let points: Vec<DVec3> =
+        shape.uniform.points.iter().chain(&shape.near.points).map(|p| DVec3::from(p.map(f64::from))).collect();
+    let labels: Vec<f64> = shape.uniform.occupancy.iter().chain(&shape.near.occupancy).map(|&o| f64::from(o)).collect();
+    let loss = |o: &Overfitted| {
+        let comp = Composition::unedited(&generalizable, o, Policy::All).unwrap();
+        let logits = comp.logits(&points, Variant::Generalizable);
+        let bce = |z: f64, y: f64| z.max(0.0) - z * y + (-z.abs()).exp().ln_1p();
+        logits.iter().zip(&labels).map(|(&z, &y)| bce(z, y)).sum::<f64>() / labels.len() as f64
+    };
+    let plain = overfit(&generalizable, &target, &quick(1), |_, _| {}).unwrap();
+    assert_eq!(plain.record.iou_latents_fitted, None);
+    let encoded =
+        tch::no_grad(|| generalizable.net.encode_parts(&target.shape.part_points, &target.shape.point_half_sizes));
+    assert!(plain.features.equal(&encoded), "no fitting asked for: the encoder's features, the paper's");
+    let before = loss(&plain);
+
+    let options = OverfitOptions { latent_steps: 60, latent_learning_rate: 2e-2, ..quick(1) };
+    let mut steps = 0;
+    let fitted = overfit(&generalizable, &target, &options, |_, _| steps += 1).unwrap();
+    assert_eq!(steps, 1, "the callback counts overfitting steps");
+    let after = loss(&fitted);
+    assert!(after < 0.9 * before, "the generalizable loss on the shape {before} -> {after}");
+    assert!(fitted.record.iou_latents_fitted.is_some_and(|f| f.is_finite()));
+    assert!(!fitted.features.equal(&encoded));
+    // The shared generalizable network was left as it was, and the file keeps the fitted features.
+    assert_eq!(loss(&plain), before);
+    let path = tmp.path().join("fitted.safetensors");
+    fitted.save(&path).unwrap();
+    let back = Overfitted::load(&path, &generalizable).unwrap();
+    assert_eq!(back.record, fitted.record);
+    assert_eq!(loss(&back), after);
+}
+
+#[test]
 fn the_overfitted_occupancy_moves_and_stretches_with_its_cuboids() {
     for frames in [PartFrames::Unscaled, PartFrames::Scaled] {
         moves_and_stretches(frames);

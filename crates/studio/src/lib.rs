@@ -39,6 +39,9 @@ pub struct StudioOptions {
     pub joint_threshold: f64,
     /// Which joints the blending field hands to the generalizable network.
     pub policy: neuform_method::Policy,
+    /// Steps of fitting the part features before overfitting
+    /// (`OverfitOptions::latent_steps`; 0: the encoder's).
+    pub latent_steps: usize,
 }
 
 /// The application (model loaded, overfitter started) for `options`.
@@ -60,6 +63,7 @@ pub fn app(options: &StudioOptions) -> Result<axum::Router> {
     let overfit = neuform_method::OverfitOptions {
         steps: options.overfit_steps,
         joint_threshold: options.joint_threshold,
+        latent_steps: options.latent_steps,
         ..Default::default()
     };
     let engine = engine::Engine::start(

@@ -29,6 +29,7 @@ fn options(data: &Path) -> StudioOptions {
         import_limit_mib: 1,
         joint_threshold: neuform_method::OverfitOptions::default().joint_threshold,
         policy: neuform_method::Policy::All,
+        latent_steps: 0,
     }
 }
 

@@ -57,6 +57,16 @@ pub struct EvalArgs {
     /// paper's uniform stretch. Overfitted files are reused whatever it is.
     #[arg(long, default_value_t = OverfitOptions::default().kept_ends)]
     pub(super) kept_ends: f64,
+    /// Steps of fitting each part's feature vector g_i to the shape before
+    /// overfitting (every weight frozen, every sample, joints included),
+    /// from the encoder's: the paper's auto-decoder alternative to the
+    /// encoder alone. What the generalizable network, NeuForm's joints and
+    /// every edit then see of the shape; 0 is the encoder alone (the paper's).
+    #[arg(long, default_value_t = OverfitOptions::default().latent_steps)]
+    pub(super) latent_steps: usize,
+    /// Adam's step size for `--latent-steps`.
+    #[arg(long, default_value_t = OverfitOptions::default().latent_learning_rate)]
+    pub(super) latent_learning_rate: f64,
     /// The blending field NeuForm is evaluated with: `all` (every joint
     /// takes the generalizable network), `changed` (only the joints of
     /// changed parts) or `carried` (`all`, and where an edited part takes

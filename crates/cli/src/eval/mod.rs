@@ -69,8 +69,13 @@ fn run_protocol(a: &EvalArgs, protocol: Protocol) -> Result<()> {
         uniform_fraction: a.uniform_fraction,
         empty_points: a.empty_points,
         kept_ends: a.kept_ends,
+        latent_steps: a.latent_steps,
+        latent_learning_rate: a.latent_learning_rate,
         ..Default::default()
     };
+    if !(a.latent_learning_rate.is_finite() && a.latent_learning_rate > 0.0) {
+        bail!("--latent-learning-rate {}: give a step size above 0", a.latent_learning_rate);
+    }
     if !(a.kept_ends.is_finite() && a.kept_ends >= 0.0) {
         bail!("--kept-ends {}: give a length of 0 or more (0: the uniform stretch)", a.kept_ends);
     }

@@ -45,6 +45,18 @@ pub struct OverfitOptions {
     /// it had none.
     #[serde(default)]
     pub kept_ends: f64,
+    /// Steps of fitting the part features `g_i` to the shape before
+    /// overfitting, every weight frozen, from the encoder's: the paper's
+    /// other way to obtain `g_i` ("an auto-decoder setup with inference
+    /// time optimization", Section 3, Shape parameters). The fitted
+    /// features are what the generalizable network (and so NeuForm's
+    /// joints, and every edit) sees of the shape; 0 keeps the encoder's
+    /// alone, the paper's way. Records written before it had none.
+    #[serde(default)]
+    pub latent_steps: usize,
+    /// Adam's step size for the part features, falling like
+    /// `learning_rate` to `final_learning_rate_fraction` of itself.
+    pub latent_learning_rate: f64,
     pub seed: u64,
 }
 
@@ -60,6 +72,8 @@ impl Default for OverfitOptions {
             joint_threshold: 0.5,
             nearest_weights: NearestWeights::Kernel,
             kept_ends: 0.0,
+            latent_steps: 0,
+            latent_learning_rate: 0.1,
             seed: 0,
         }
     }
@@ -88,6 +102,10 @@ pub struct OverfitRecord {
     /// IoU on the training points (non-joint), before and after.
     pub iou_before: f64,
     pub iou_after: f64,
+    /// IoU on the same points of the generalizable network with the fitted
+    /// part features (`OverfitOptions::latent_steps`); none where none were fitted.
+    #[serde(default)]
+    pub iou_latents_fitted: Option<f64>,
     pub training_points: usize,
     pub joint_points_left_out: usize,
     /// [`neuform_data::prepare::PreparedShape::samples_hash`] of the points it was trained on (0:

@@ -146,6 +146,7 @@ pub fn untrained(
         final_loss: f64::NAN,
         iou_before: f64::NAN,
         iou_after: f64::NAN,
+        iou_latents_fitted: None,
         training_points: 0,
         joint_points_left_out: 0,
         samples: target.samples,
@@ -180,9 +181,15 @@ pub fn overfit(
             "overfitting needs steps > 0, query points > 0 and a positive learning rate".into(),
         ));
     }
+    if options.latent_steps > 0 && !(options.latent_learning_rate.is_finite() && options.latent_learning_rate > 0.0) {
+        return Err(MethodError::Overfit(format!(
+            "fitting part features needs a positive step size, not {}",
+            options.latent_learning_rate
+        )));
+    }
     let start = std::time::Instant::now();
     let s = &target.shape;
-    let Overfitted { vs, net, features, latents, mut record } = untrained(generalizable, target, options)?;
+    let Overfitted { mut vs, net, features, latents, mut record } = untrained(generalizable, target, options)?;
     let field = BlendingField::unedited(target.cuboids, Policy::All, generalizable.config.model.rho);
     let (uniform, uniform_occ, du) = non_joint(&s.uniform, &s.uniform_occupancy, &field, options.joint_threshold);
     let (near, near_occ, dn) = non_joint(&s.near, &s.near_occupancy, &field, options.joint_threshold);
@@ -201,15 +208,12 @@ pub fn overfit(
             target.id
         )));
     }
-    let mut adam = Adam::new(&vs, &["query.", "occupancy."]);
     let mut rng = ChaCha8Rng::seed_from_u64(options.seed);
-    let nu = ((options.query_points as f64) * options.uniform_fraction).round() as usize;
-    let nn_ = options.query_points - nu;
     let rho = generalizable.config.model.rho;
     let empty_extent = EMPTY_SAMPLING_GROWTH * crate::output::extraction_extent(target.cuboids);
     let all_points = Tensor::cat(&[&uniform, &near], 0);
     let all_occ = Tensor::cat(&[&uniform_occ, &near_occ], 0);
-    let evaluate_iou = |net: &NeuFormNet, t: f64| {
+    let evaluate_iou = |net: &NeuFormNet, latents: &Tensor, t: f64| {
         tch::no_grad(|| {
             let ctx = net.context_from_latents(latents.shallow_clone(), &s.cuboids);
             let mut logits = Vec::new();
@@ -222,27 +226,22 @@ pub fn overfit(
         })
     };
     // Before: the generalizable network as it is (kernel weights).
-    let iou_before = evaluate_iou(&net, 0.0);
+    let iou_before = evaluate_iou(&net, &latents, 0.0);
+    let (features, latents, iou_latents_fitted) = if options.latent_steps > 0 {
+        let batches = Batches::new(&s.uniform, &s.uniform_occupancy, &s.near, &s.near_occupancy, options, empty_extent);
+        let (g, p) = fit_latents(&mut vs, &net, &features, &batches, target, options, &mut rng)?;
+        let fitted = evaluate_iou(&net, &p, 0.0);
+        (g, p, Some(fitted))
+    } else {
+        (features, latents, None)
+    };
+    let mut adam = Adam::new(&vs, &["query.", "occupancy."]);
+    let batches = Batches::new(&uniform, &uniform_occ, &near, &near_occ, options, empty_extent);
     let mut tail = Vec::new();
     for step in 0..options.steps {
         let t = if options.steps > 1 { step as f64 / (options.steps - 1) as f64 } else { 1.0 };
         let lr = options.learning_rate * options.final_learning_rate_fraction.powf(t);
-        let pick = |n: i64, k: usize, rng: &mut ChaCha8Rng| {
-            Tensor::from_slice(&(0..k).map(|_| rng.random_range(0..n)).collect::<Vec<i64>>()).to(uniform.device())
-        };
-        let iu = pick(uniform.size()[0], nu, &mut rng);
-        let inn = pick(near.size()[0], nn_, &mut rng);
-        let empty = empty_points(options.empty_points, empty_extent, target.cuboids, &target.occupied, &mut rng);
-        let empty = Tensor::from_slice(&empty).view([-1, 3]).to(uniform.device());
-        let x = Tensor::cat(&[uniform.index_select(0, &iu), near.index_select(0, &inn), empty.shallow_clone()], 0);
-        let y = Tensor::cat(
-            &[
-                uniform_occ.index_select(0, &iu),
-                near_occ.index_select(0, &inn),
-                Tensor::zeros([empty.size()[0]], (uniform_occ.kind(), uniform_occ.device())),
-            ],
-            0,
-        );
+        let (x, y) = batches.draw(target, &mut rng);
         adam.zero_grad();
         let ctx = net.context_from_latents(latents.shallow_clone(), &s.cuboids);
         let local = ctx.frames.local(&x);
@@ -267,15 +266,124 @@ pub fn overfit(
         }
         on_step(step, value);
     }
-    let iou_after = evaluate_iou(&net, 1.0);
+    let iou_after = evaluate_iou(&net, &latents, 1.0);
     record.options = options.clone();
     record.seconds = start.elapsed().as_secs_f64();
     record.final_loss = tail.iter().sum::<f64>() / tail.len().max(1) as f64;
     record.iou_before = iou_before;
     record.iou_after = iou_after;
+    record.iou_latents_fitted = iou_latents_fitted;
     record.training_points = all_points.size()[0] as usize;
     record.joint_points_left_out = du + dn;
     Ok(Overfitted { vs, net, features, latents, record })
+}
+
+/// Each step's query points: uniform and near-surface samples drawn with
+/// replacement in the options' shares, and the known-empty points
+/// ([`empty_points`]), with their occupancy.
+struct Batches<'t> {
+    uniform: &'t Tensor,
+    uniform_occupancy: &'t Tensor,
+    near: &'t Tensor,
+    near_occupancy: &'t Tensor,
+    uniform_count: usize,
+    near_count: usize,
+    empty_count: usize,
+    empty_extent: f64,
+}
+
+impl<'t> Batches<'t> {
+    fn new(
+        uniform: &'t Tensor,
+        uniform_occupancy: &'t Tensor,
+        near: &'t Tensor,
+        near_occupancy: &'t Tensor,
+        options: &OverfitOptions,
+        empty_extent: f64,
+    ) -> Self {
+        let uniform_count = ((options.query_points as f64) * options.uniform_fraction).round() as usize;
+        Self {
+            uniform,
+            uniform_occupancy,
+            near,
+            near_occupancy,
+            uniform_count,
+            near_count: options.query_points - uniform_count,
+            empty_count: options.empty_points,
+            empty_extent,
+        }
+    }
+
+    fn draw(&self, target: &OverfitTarget, rng: &mut ChaCha8Rng) -> (Tensor, Tensor) {
+        let device = self.uniform.device();
+        let pick = |n: i64, k: usize, rng: &mut ChaCha8Rng| {
+            Tensor::from_slice(&(0..k).map(|_| rng.random_range(0..n)).collect::<Vec<i64>>()).to(device)
+        };
+        let iu = pick(self.uniform.size()[0], self.uniform_count, rng);
+        let inn = pick(self.near.size()[0], self.near_count, rng);
+        let empty = empty_points(self.empty_count, self.empty_extent, target.cuboids, &target.occupied, rng);
+        let empty = Tensor::from_slice(&empty).view([-1, 3]).to(device);
+        let x = Tensor::cat(
+            &[self.uniform.index_select(0, &iu), self.near.index_select(0, &inn), empty.shallow_clone()],
+            0,
+        );
+        let y = Tensor::cat(
+            &[
+                self.uniform_occupancy.index_select(0, &iu),
+                self.near_occupancy.index_select(0, &inn),
+                Tensor::zeros([empty.size()[0]], (self.uniform_occupancy.kind(), device)),
+            ],
+            0,
+        );
+        (x, y)
+    }
+}
+
+/// Fits the part features `g_i` (n, d) of `target` by Adam on the
+/// generalizable network's own loss (kernel weights, every sample, joints
+/// included: the generalizable network is the one that makes joints),
+/// every weight of `net` frozen meanwhile; returns the fitted features and
+/// the part latents mixed from them. `net` is the unchanged copy of the
+/// generalizable network overfitting starts from.
+fn fit_latents(
+    vs: &mut tch::nn::VarStore,
+    net: &NeuFormNet,
+    encoded: &Tensor,
+    batches: &Batches,
+    target: &OverfitTarget,
+    options: &OverfitOptions,
+    rng: &mut ChaCha8Rng,
+) -> Result<(Tensor, Tensor), MethodError> {
+    let s = &target.shape;
+    vs.freeze();
+    let features = tch::nn::VarStore::new(encoded.device());
+    let g = features.root().var_copy("g", encoded);
+    let mut adam = Adam::new(&features, &[]);
+    let mut result = Ok(());
+    for step in 0..options.latent_steps {
+        let t = if options.latent_steps > 1 { step as f64 / (options.latent_steps - 1) as f64 } else { 1.0 };
+        let lr = options.latent_learning_rate * options.final_learning_rate_fraction.powf(t);
+        let (x, y) = batches.draw(target, rng);
+        adam.zero_grad();
+        let ctx = net.context_from_latents(net.mix_parts(&g, &s.cuboids), &s.cuboids);
+        let loss =
+            net.logits(&ctx, &x).binary_cross_entropy_with_logits::<Tensor>(&y, None, None, tch::Reduction::Mean);
+        let value = loss.double_value(&[]);
+        if !value.is_finite() {
+            result = Err(MethodError::Overfit(format!(
+                "shape {}: the part-feature fitting loss became {value} at step {step}",
+                target.id
+            )));
+            break;
+        }
+        loss.backward();
+        adam.step(lr);
+    }
+    vs.unfreeze();
+    result?;
+    let g = g.detach().copy();
+    let p = tch::no_grad(|| net.mix_parts(&g, &s.cuboids));
+    Ok((g, p))
 }
 
 #[cfg(test)]
