@@ -239,8 +239,7 @@ pub fn overfit(
     let batches = Batches::new(&uniform, &uniform_occ, &near, &near_occ, options, empty_extent);
     let mut tail = Vec::new();
     for step in 0..options.steps {
-        let t = if options.steps > 1 { step as f64 / (options.steps - 1) as f64 } else { 1.0 };
-        let lr = options.learning_rate * options.final_learning_rate_fraction.powf(t);
+        let (t, lr) = schedule(step, options.steps, options.learning_rate, options.final_learning_rate_fraction);
         let (x, y) = batches.draw(target, &mut rng);
         adam.zero_grad();
         let ctx = net.context_from_latents(latents.shallow_clone(), &s.cuboids);
@@ -276,6 +275,13 @@ pub fn overfit(
     record.training_points = all_points.size()[0] as usize;
     record.joint_points_left_out = du + dn;
     Ok(Overfitted { vs, net, features, latents, record })
+}
+
+/// Progress `t` in [0, 1] at `step` of `steps`, and the step size there:
+/// `rate` falling exponentially to `final_fraction` of itself by the last step.
+fn schedule(step: usize, steps: usize, rate: f64, final_fraction: f64) -> (f64, f64) {
+    let t = if steps > 1 { step as f64 / (steps - 1) as f64 } else { 1.0 };
+    (t, rate * final_fraction.powf(t))
 }
 
 /// Each step's query points: uniform and near-surface samples drawn with
@@ -361,8 +367,8 @@ fn fit_latents(
     let mut adam = Adam::new(&features, &[]);
     let mut result = Ok(());
     for step in 0..options.latent_steps {
-        let t = if options.latent_steps > 1 { step as f64 / (options.latent_steps - 1) as f64 } else { 1.0 };
-        let lr = options.latent_learning_rate * options.final_learning_rate_fraction.powf(t);
+        let (_, lr) =
+            schedule(step, options.latent_steps, options.latent_learning_rate, options.final_learning_rate_fraction);
         let (x, y) = batches.draw(target, rng);
         adam.zero_grad();
         let ctx = net.context_from_latents(net.mix_parts(&g, &s.cuboids), &s.cuboids);
