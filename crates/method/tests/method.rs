@@ -339,3 +339,34 @@ fn blends_stay_between_and_mixes_use_each_parts_own_shape() {
     let err = Composition::mix(&generalizable, &oa, &bad, Policy::All).err().unwrap();
     assert!(matches!(&err, MethodError::Composition(m) if m.contains("wing")), "{err}");
 }
+
+#[test]
+fn a_prepared_shape_is_scored_on_fresh_points_signed_like_its_exact_shape() {
+    use rand::SeedableRng;
+    let dir = tempfile::tempdir().unwrap();
+    let prepared = chair(dir.path(), 5);
+    let shape_dir = neuform_data::synth::synth_shape("chair", 5, &dir.path().join("again"), 40).unwrap();
+    let exact = neuform_data::partnet::read_shape(&shape_dir)
+        .unwrap()
+        .procedural
+        .unwrap()
+        .mapped(neuform_data::prepare::normaliser(prepared.center.into(), prepared.scale));
+    let eval = exact.evaluator();
+    let truth =
+        neuform_method::evaluate::Truth::prepared(&prepared, 3000, &mut rand_chacha::ChaCha8Rng::seed_from_u64(1));
+    assert_eq!(truth.volume.len(), 3000);
+    // None of them is a point overfitting trains on.
+    let trained: std::collections::HashSet<[u32; 3]> =
+        prepared.uniform.points.iter().chain(&prepared.near.points).map(|p| p.map(f32::to_bits)).collect();
+    assert!(truth
+        .volume
+        .iter()
+        .all(|(p, _)| !trained.contains(&[p.x as f32, p.y as f32, p.z as f32].map(f32::to_bits))));
+    // Both sides of the surface are drawn, and away from the surface (more
+    // than the watertight surface's cell, 0.042 here) the sign is the exact shape's.
+    let inside = truth.volume.iter().filter(|(_, d)| *d < 0.0).count();
+    assert!(inside > 300 && inside < 2700, "{inside} of 3000 inside");
+    let clear: Vec<_> = truth.volume.iter().filter(|(p, _)| eval.sdf(*p).abs() > 0.05).collect();
+    let agree = clear.iter().filter(|(p, d)| (*d < 0.0) == (eval.sdf(*p) < 0.0)).count();
+    assert!(clear.len() > 400 && agree as f64 >= 0.99 * clear.len() as f64, "{agree} of {} agree", clear.len());
+}
