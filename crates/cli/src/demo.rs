@@ -27,6 +27,10 @@ pub struct DemoArgs {
     /// Overfitting steps per shape.
     #[arg(long, default_value_t = OverfitOptions::default().steps)]
     steps: usize,
+    /// Steps of fitting each part's feature vector to the chair first (every weight frozen);
+    /// 0: the encoder's alone, the paper's way.
+    #[arg(long, default_value_t = OverfitOptions::default().latent_steps)]
+    latent_steps: usize,
     /// Marching-cubes resolution.
     #[arg(long, default_value_t = 128)]
     resolution: usize,
@@ -92,14 +96,20 @@ pub fn run_demo(a: DemoArgs) -> Result<()> {
 
     // 2. The model (the shipped one unless --model), and each chair overfitted.
     let generalizable = model_for(&a.model, "chair", a.cuda)?;
-    let options = OverfitOptions { steps: a.steps, ..Default::default() };
+    let options = OverfitOptions { steps: a.steps, latent_steps: a.latent_steps, ..Default::default() };
     let start = Instant::now();
     let overfitted = overfit_with_progress(&generalizable, shape, &options)?;
-    time(&format!("overfit {} ({} steps)", shape.id, a.steps), start);
+    time(
+        &format!("overfit {} ({} steps, part features fitted {} steps first)", shape.id, a.steps, a.latent_steps),
+        start,
+    );
     overfitted.save(&out.join(format!("{}.overfit.safetensors", shape.id)))?;
     let start = Instant::now();
     let d = overfit_with_progress(&generalizable, donor_shape, &options)?;
-    time(&format!("overfit {} ({} steps)", donor_shape.id, a.steps), start);
+    time(
+        &format!("overfit {} ({} steps, part features fitted {} steps first)", donor_shape.id, a.steps, a.latent_steps),
+        start,
+    );
     d.save(&out.join(format!("{}.overfit.safetensors", donor_shape.id)))?;
 
     // 3. Reconstruction, the edit and the part swap.

@@ -535,7 +535,17 @@ fn overfit_edit_and_mix_with_a_tiny_model_and_refuse_bad_input() {
 fn the_demo_runs_on_a_fresh_clone_with_the_shipped_model() {
     let tmp = tempfile::tempdir().unwrap();
     let out = tmp.path().join("demo");
-    let (ok, log) = neuform(&["demo", "--out", out.to_str().unwrap(), "--steps", "10", "--resolution", "32"]);
+    let (ok, log) = neuform(&[
+        "demo",
+        "--out",
+        out.to_str().unwrap(),
+        "--steps",
+        "10",
+        "--latent-steps",
+        "5",
+        "--resolution",
+        "32",
+    ]);
     assert!(ok, "{log}");
     let report = std::fs::read_to_string(out.join("report.md")).unwrap();
     assert!(report.contains("## Overfitting") && report.contains("| total |"), "{report}");

@@ -59,8 +59,9 @@ fn chair(dir: &Path, seed: u64) -> PreparedShape {
     prepare_shape(&shape, &options).unwrap()
 }
 
+/// Overfitting alone, from the encoder's features: fitting them has its own test.
 fn quick(steps: usize) -> OverfitOptions {
-    OverfitOptions { steps, query_points: 512, learning_rate: 2e-3, ..Default::default() }
+    OverfitOptions { steps, query_points: 512, learning_rate: 2e-3, latent_steps: 0, ..Default::default() }
 }
 
 fn grid_points() -> Vec<DVec3> {
@@ -143,7 +144,7 @@ fn overfitting_fits_the_shape_and_its_file_round_trips_and_refuses_mismatches() 
 }
 
 #[test]
-fn fitted_part_features_fit_the_shape_better_and_by_default_the_encoders_are_kept() {
+fn fitted_part_features_fit_the_shape_better_and_without_fitting_the_encoders_are_kept() {
     let tmp = tempfile::tempdir().unwrap();
     let generalizable = tiny_model(&tmp.path().join("model"), 1);
     let shape = chair(tmp.path(), 3);

@@ -28,7 +28,7 @@ const chromiumPath = process.env.CHROMIUM || '/usr/bin/chromium';
 assert.ok(existsSync(bin), `no neuform binary at ${bin}: build it first (cargo build -p neuform-cli)`);
 assert.ok(existsSync(chromiumPath), `no Chromium at ${chromiumPath}: apt-get install chromium (or set CHROMIUM)`);
 
-const server = spawn(bin, ['studio', '--data', data, '--port', '0', '--steps', process.env.STEPS || '30',
+const server = spawn(bin, ['studio', '--data', data, '--port', '0', '--steps', process.env.STEPS || '30', '--latent-steps', process.env.LATENT_STEPS || '20',
   '--preview-resolution', process.env.PREVIEW || '48', '--refined-resolution', process.env.REFINED || '96'],
 { stdio: ['ignore', 'pipe', 'pipe'], env: { ...process.env, OMP_NUM_THREADS: '1' } });
 let log = '';

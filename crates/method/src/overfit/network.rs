@@ -51,7 +51,11 @@ pub struct OverfitOptions {
     /// time optimization", Section 3, Shape parameters). The fitted
     /// features are what the generalizable network (and so NeuForm's
     /// joints, and every edit) sees of the shape; 0 keeps the encoder's
-    /// alone, the paper's way. Records written before it had none.
+    /// alone, the paper's way. 200 by default: on every set measured
+    /// (real and structure chairs, harder chair, table and lamp edits)
+    /// NeuForm's CD and SDF fell with it (README, "Part features fitted to
+    /// the shape"), for 1.6-2x the overfitting time. Records written before
+    /// it had none.
     #[serde(default)]
     pub latent_steps: usize,
     /// Adam's step size for the part features, falling like
@@ -72,7 +76,7 @@ impl Default for OverfitOptions {
             joint_threshold: 0.5,
             nearest_weights: NearestWeights::Kernel,
             kept_ends: 0.0,
-            latent_steps: 0,
+            latent_steps: 200,
             latent_learning_rate: 0.1,
             seed: 0,
         }

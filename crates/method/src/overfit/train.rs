@@ -141,7 +141,7 @@ pub fn untrained(
         category: target.category.to_string(),
         part_names: target.names.to_vec(),
         frozen_cuboids: target.cuboids.iter().map(Cuboid::code).collect(),
-        options: OverfitOptions { steps: 0, ..options.clone() },
+        options: OverfitOptions { steps: 0, latent_steps: 0, ..options.clone() },
         seconds: 0.0,
         final_loss: f64::NAN,
         iou_before: f64::NAN,
