@@ -349,8 +349,8 @@ fn a_prepared_shape_is_scored_on_fresh_points_signed_like_its_exact_shape() {
     use rand::SeedableRng;
     let dir = tempfile::tempdir().unwrap();
     let prepared = chair(dir.path(), 5);
-    let shape_dir = neuform_data::synth::synth_shape("chair", 5, &dir.path().join("again"), 40).unwrap();
-    let exact = neuform_data::partnet::read_shape(&shape_dir)
+    // The generator's shape `chair` wrote, read back for its exact SDF.
+    let exact = neuform_data::partnet::read_shape(&dir.path().join(&prepared.id))
         .unwrap()
         .procedural
         .unwrap()
