@@ -40,6 +40,15 @@ pub struct OverfitArgs {
     /// "Real chairs at 128^3").
     #[arg(long, default_value_t = OverfitOptions::default().joint_threshold)]
     joint_threshold: f64,
+    /// The share of each step's query points drawn from the joint regions, with the
+    /// generalizable network's occupancy as their target instead of the ground truth left
+    /// out; 0 leaves the joint regions free, as the paper does.
+    #[arg(long, default_value_t = OverfitOptions::default().joint_distillation)]
+    joint_distillation: f64,
+    /// Only joint points whose blending factor is at least this are distilled
+    /// (`--joint-distillation`); the blended band below stays free.
+    #[arg(long, default_value_t = OverfitOptions::default().distilled_from)]
+    distilled_from: f64,
     /// Steps of fitting each part's feature vector to the shape first (every weight frozen),
     /// from the encoder's: the paper's auto-decoder alternative. The generalizable network,
     /// NeuForm's joints and every edit then see the fitted features; 0: the encoder's alone.
@@ -95,6 +104,8 @@ pub fn run_overfit(a: OverfitArgs) -> Result<()> {
         steps: a.steps,
         learning_rate: a.learning_rate,
         joint_threshold: a.joint_threshold,
+        joint_distillation: a.joint_distillation,
+        distilled_from: a.distilled_from,
         latent_steps: a.latent_steps,
         latent_learning_rate: a.latent_learning_rate,
         ..Default::default()

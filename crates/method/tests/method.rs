@@ -187,6 +187,42 @@ fn fitted_part_features_fit_the_shape_better_and_without_fitting_the_encoders_ar
 }
 
 #[test]
+fn distilled_joint_regions_keep_the_generalizable_occupancy_there() {
+    let tmp = tempfile::tempdir().unwrap();
+    let generalizable = tiny_model(&tmp.path().join("model"), 1);
+    let shape = chair(tmp.path(), 3);
+    let target = OverfitTarget::from_prepared(&shape, Device::Cpu);
+    // Points of the joint regions (the shape's own samples there, whose
+    // ground truth overfitting leaves out).
+    let start = neuform_method::overfit::untrained(&generalizable, &target, &quick(1)).unwrap();
+    let probe = Composition::unedited(&generalizable, &start, Policy::All).unwrap();
+    let joints: Vec<DVec3> = shape
+        .uniform
+        .points
+        .iter()
+        .chain(&shape.near.points)
+        .map(|p| DVec3::from(p.map(f64::from)))
+        .filter(|&x| probe.lambda(x) >= 0.5)
+        .collect();
+    assert!(joints.len() > 500, "{} joint points", joints.len());
+    let reference = probe.logits(&joints, Variant::Generalizable);
+    let apart = |options: &OverfitOptions| {
+        let o = overfit(&generalizable, &target, options, |_, _| {}).unwrap();
+        let comp = Composition::unedited(&generalizable, &o, Policy::All).unwrap();
+        let ours = comp.logits(&joints, Variant::Overfitted);
+        let sigmoid = |z: f64| 1.0 / (1.0 + (-z).exp());
+        ours.iter().zip(&reference).map(|(&a, &b)| (sigmoid(a) - sigmoid(b)).abs()).sum::<f64>() / joints.len() as f64
+    };
+    let free = apart(&quick(60));
+    let distilled = apart(&OverfitOptions { joint_distillation: 0.5, ..quick(60) });
+    // Measured 0.64x (0.130 -> 0.084); without distillation the two runs
+    // differ only by the draws.
+    assert!(distilled < 0.8 * free, "mean occupancy apart from the generalizable network's: {free} -> {distilled}");
+    let bad = overfit(&generalizable, &target, &OverfitOptions { joint_distillation: 1.0, ..quick(1) }, |_, _| {});
+    assert!(matches!(bad, Err(MethodError::Overfit(m)) if m.contains("share")));
+}
+
+#[test]
 fn the_overfitted_occupancy_moves_and_stretches_with_its_cuboids() {
     for frames in [PartFrames::Unscaled, PartFrames::Scaled] {
         moves_and_stretches(frames);

@@ -42,6 +42,16 @@ pub struct EvalArgs {
     #[arg(long, default_value_t = OverfitOptions::default().joint_threshold)]
     pub(super) joint_threshold: f64,
     /// The share of each overfitting step's query points drawn from the
+    /// joint regions, with the generalizable network's occupancy as their
+    /// target instead of the ground truth left out; 0 leaves them free
+    /// (the paper's).
+    #[arg(long, default_value_t = OverfitOptions::default().joint_distillation)]
+    pub(super) joint_distillation: f64,
+    /// Only joint points whose blending factor is at least this are distilled
+    /// (`--joint-distillation`); the blended band below stays free.
+    #[arg(long, default_value_t = OverfitOptions::default().distilled_from)]
+    pub(super) distilled_from: f64,
+    /// The share of each overfitting step's query points drawn from the
     /// uniform samples (the rest lie near the surface).
     #[arg(long, default_value_t = OverfitOptions::default().uniform_fraction)]
     pub(super) uniform_fraction: f64,

@@ -60,12 +60,17 @@ fn run_protocol(a: &EvalArgs, protocol: Protocol) -> Result<()> {
     if !(a.joint_threshold.is_finite() && a.joint_threshold > 0.0) {
         bail!("--joint-threshold {}: give a blending factor above 0 (1 or more: every point)", a.joint_threshold);
     }
+    if !(0.0..1.0).contains(&a.joint_distillation) {
+        bail!("--joint-distillation {} must lie in [0, 1)", a.joint_distillation);
+    }
     if !(0.0..=1.0).contains(&a.uniform_fraction) {
         bail!("--uniform-fraction {} must lie in [0, 1]", a.uniform_fraction);
     }
     let overfit_options = OverfitOptions {
         steps: a.steps,
         joint_threshold: a.joint_threshold,
+        joint_distillation: a.joint_distillation,
+        distilled_from: a.distilled_from,
         uniform_fraction: a.uniform_fraction,
         empty_points: a.empty_points,
         kept_ends: a.kept_ends,

@@ -30,8 +30,28 @@ pub struct OverfitOptions {
     #[serde(default)]
     pub empty_points: usize,
     /// Training points whose unedited blending factor (policy `all`) is at
-    /// least this are joint regions, and are left out.
+    /// least this are joint regions, whose ground truth is left out.
     pub joint_threshold: f64,
+    /// The share of each step's query points drawn from the joint regions
+    /// with the generalizable network's own occupancy there (kernel weights,
+    /// the part features overfitting starts from) as their target, in place
+    /// of the ground truth the paper leaves out ("trained without ground
+    /// truth for any of the joint areas"): 0 is the paper's, nothing is
+    /// asked of the overfitted network there. Left free, overfitting
+    /// elsewhere reshapes the joint regions too, and a small part that lies
+    /// wholly in one (a real armchair's feet, under its seat) vanishes
+    /// from the overfitted network although the generalizable network
+    /// makes it. Records written before it had none.
+    #[serde(default)]
+    pub joint_distillation: f64,
+    /// Only joint points whose blending factor is at least this are
+    /// distilled (and drawn for it); the others stay free. Where lambda is
+    /// near 1 NeuForm takes nearly all from the generalizable network, so
+    /// what the overfitted side does there barely reaches NeuForm, while in
+    /// the blended band below its own extrapolation may serve it better.
+    /// At or below `joint_threshold`: every joint point.
+    #[serde(default)]
+    pub distilled_from: f64,
     /// The nearest-part weights trained towards (and used when blending).
     pub nearest_weights: NearestWeights,
     /// When blending a scaled part, how far in from each face of its cuboid
@@ -74,6 +94,8 @@ impl Default for OverfitOptions {
             uniform_fraction: 0.125,
             empty_points: 256,
             joint_threshold: 0.5,
+            joint_distillation: 0.0,
+            distilled_from: 0.5,
             nearest_weights: NearestWeights::Kernel,
             kept_ends: 0.0,
             latent_steps: 200,

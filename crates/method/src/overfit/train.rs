@@ -94,18 +94,23 @@ fn empty_points(count: usize, extent: f64, cuboids: &[Cuboid], occupied: &Aabb, 
     out
 }
 
-/// Keeps the points (and labels) outside joint regions.
-fn non_joint(points: &Tensor, occupancy: &Tensor, field: &BlendingField, threshold: f64) -> (Tensor, Tensor, usize) {
+/// Splits the points (and labels) into those outside the joint regions,
+/// with their labels, and those inside, whose labels are left out; also
+/// gives how many lie inside.
+fn non_joint(
+    points: &Tensor,
+    occupancy: &Tensor,
+    field: &BlendingField,
+    threshold: f64,
+) -> (Tensor, Tensor, Tensor, usize) {
     let flat: Vec<f32> = Vec::try_from(points.to(tch::Device::Cpu).flatten(0, -1)).expect("float points");
-    let keep: Vec<i64> = flat
-        .chunks_exact(3)
-        .enumerate()
-        .filter(|(_, p)| field.lambda(DVec3::new(p[0] as f64, p[1] as f64, p[2] as f64)) < threshold)
-        .map(|(i, _)| i as i64)
-        .collect();
-    let dropped = flat.len() / 3 - keep.len();
+    let (keep, joint): (Vec<i64>, Vec<i64>) = (0..flat.len() as i64 / 3).partition(|&i| {
+        let p = &flat[3 * i as usize..3 * i as usize + 3];
+        field.lambda(DVec3::new(p[0] as f64, p[1] as f64, p[2] as f64)) < threshold
+    });
     let idx = Tensor::from_slice(&keep).to(points.device());
-    (points.index_select(0, &idx), occupancy.index_select(0, &idx), dropped)
+    let joint_points = points.index_select(0, &Tensor::from_slice(&joint).to(points.device()));
+    (points.index_select(0, &idx), occupancy.index_select(0, &idx), joint_points, joint.len())
 }
 
 /// Aggregation weights at training progress `t` in [0, 1]: kernel weights
@@ -191,8 +196,15 @@ pub fn overfit(
     let s = &target.shape;
     let Overfitted { mut vs, net, features, latents, mut record } = untrained(generalizable, target, options)?;
     let field = BlendingField::unedited(target.cuboids, Policy::All, generalizable.config.model.rho);
-    let (uniform, uniform_occ, du) = non_joint(&s.uniform, &s.uniform_occupancy, &field, options.joint_threshold);
-    let (near, near_occ, dn) = non_joint(&s.near, &s.near_occupancy, &field, options.joint_threshold);
+    if !(0.0..1.0).contains(&options.joint_distillation) {
+        return Err(MethodError::Overfit(format!(
+            "the joint regions' share of the query points must be in [0, 1), not {}",
+            options.joint_distillation
+        )));
+    }
+    let (uniform, uniform_occ, uniform_joint, du) =
+        non_joint(&s.uniform, &s.uniform_occupancy, &field, options.joint_threshold);
+    let (near, near_occ, near_joint, dn) = non_joint(&s.near, &s.near_occupancy, &field, options.joint_threshold);
     if uniform.size()[0] == 0 || near.size()[0] == 0 {
         return Err(MethodError::Overfit(format!("shape {}: every training point lies in a joint region", target.id)));
     }
@@ -235,8 +247,29 @@ pub fn overfit(
     } else {
         (features, latents, None)
     };
+    // The joint regions' targets: the generalizable network's occupancy
+    // there (`net` is still its unchanged copy), with the features the
+    // overfitted network is given.
+    let joint_points = Tensor::cat(&[&uniform_joint, &near_joint], 0);
+    let joint_points = if options.distilled_from > options.joint_threshold {
+        let none = Tensor::zeros([joint_points.size()[0]], (Kind::Float, joint_points.device()));
+        non_joint(&joint_points, &none, &field, options.distilled_from).2
+    } else {
+        joint_points
+    };
+    let joint = (options.joint_distillation > 0.0 && joint_points.size()[0] > 0).then(|| {
+        let targets = tch::no_grad(|| {
+            let ctx = net.context_from_latents(latents.shallow_clone(), &s.cuboids);
+            let logits: Vec<Tensor> = joint_points.split(16384, 0).iter().map(|c| net.logits(&ctx, c)).collect();
+            Tensor::cat(&logits, 0).sigmoid()
+        });
+        (joint_points.shallow_clone(), targets)
+    });
     let mut adam = Adam::new(&vs, &["query.", "occupancy."]);
-    let batches = Batches::new(&uniform, &uniform_occ, &near, &near_occ, options, empty_extent);
+    let mut batches = Batches::new(&uniform, &uniform_occ, &near, &near_occ, options, empty_extent);
+    if let Some((points, targets)) = &joint {
+        batches = batches.with_joints(points, targets, options.joint_distillation);
+    }
     let mut tail = Vec::new();
     for step in 0..options.steps {
         let (t, lr) = schedule(step, options.steps, options.learning_rate, options.final_learning_rate_fraction);
@@ -286,14 +319,18 @@ fn schedule(step: usize, steps: usize, rate: f64, final_fraction: f64) -> (f64, 
 
 /// Each step's query points: uniform and near-surface samples drawn with
 /// replacement in the options' shares, and the known-empty points
-/// ([`empty_points`]), with their occupancy.
+/// ([`empty_points`]), with their occupancy; and, where the joint regions
+/// are distilled ([`OverfitOptions::joint_distillation`]), joint points
+/// with their soft targets.
 struct Batches<'t> {
     uniform: &'t Tensor,
     uniform_occupancy: &'t Tensor,
     near: &'t Tensor,
     near_occupancy: &'t Tensor,
+    joint: Option<(&'t Tensor, &'t Tensor)>,
     uniform_count: usize,
     near_count: usize,
+    joint_count: usize,
     empty_count: usize,
     empty_extent: f64,
 }
@@ -315,9 +352,23 @@ impl<'t> Batches<'t> {
             near_occupancy,
             uniform_count,
             near_count: options.query_points - uniform_count,
+            joint: None,
+            joint_count: 0,
             empty_count: options.empty_points,
             empty_extent,
         }
+    }
+
+    /// `share` of the query points drawn from `points` (targets `targets`)
+    /// instead of near-surface samples (at most all of them). The uniform
+    /// samples keep their count: they are most of what holds the empty
+    /// space inside the shape's box empty, and with fewer of them (or with
+    /// the joints' among them, `joint_threshold` 2) the overfitted network
+    /// grew specks behind a real armchair's tilted back.
+    fn with_joints(self, points: &'t Tensor, targets: &'t Tensor, share: f64) -> Self {
+        let joint_count = (((self.uniform_count + self.near_count) as f64) * share).round() as usize;
+        let joint_count = joint_count.min(self.near_count);
+        Self { joint: Some((points, targets)), joint_count, near_count: self.near_count - joint_count, ..self }
     }
 
     fn draw(&self, target: &OverfitTarget, rng: &mut ChaCha8Rng) -> (Tensor, Tensor) {
@@ -329,19 +380,18 @@ impl<'t> Batches<'t> {
         let inn = pick(self.near.size()[0], self.near_count, rng);
         let empty = empty_points(self.empty_count, self.empty_extent, target.cuboids, &target.occupied, rng);
         let empty = Tensor::from_slice(&empty).view([-1, 3]).to(device);
-        let x = Tensor::cat(
-            &[self.uniform.index_select(0, &iu), self.near.index_select(0, &inn), empty.shallow_clone()],
-            0,
-        );
-        let y = Tensor::cat(
-            &[
-                self.uniform_occupancy.index_select(0, &iu),
-                self.near_occupancy.index_select(0, &inn),
-                Tensor::zeros([empty.size()[0]], (self.uniform_occupancy.kind(), device)),
-            ],
-            0,
-        );
-        (x, y)
+        let mut x = vec![self.uniform.index_select(0, &iu), self.near.index_select(0, &inn), empty.shallow_clone()];
+        let mut y = vec![
+            self.uniform_occupancy.index_select(0, &iu),
+            self.near_occupancy.index_select(0, &inn),
+            Tensor::zeros([empty.size()[0]], (self.uniform_occupancy.kind(), device)),
+        ];
+        if let Some((points, targets)) = self.joint {
+            let ij = pick(points.size()[0], self.joint_count, rng);
+            x.push(points.index_select(0, &ij));
+            y.push(targets.index_select(0, &ij).to_kind(self.uniform_occupancy.kind()));
+        }
+        (Tensor::cat(&x, 0), Tensor::cat(&y, 0))
     }
 }
 
@@ -434,8 +484,9 @@ mod tests {
         let xs: Vec<f32> = (0..41).flat_map(|k| [-1.0 + 0.05 * k as f32, 0.0, 0.0]).collect();
         let points = Tensor::from_slice(&xs).view([41, 3]);
         let occupancy = Tensor::ones([41], (Kind::Float, tch::Device::Cpu));
-        let (kept, kept_occupancy, dropped) = non_joint(&points, &occupancy, &field, 0.5);
+        let (kept, kept_occupancy, joint, dropped) = non_joint(&points, &occupancy, &field, 0.5);
         assert_eq!(kept.size()[0] as usize + dropped, 41);
+        assert_eq!(joint.size(), [dropped as i64, 3], "the joint points are the others");
         assert_eq!(kept_occupancy.size(), [kept.size()[0]]);
         let kept_x: Vec<f32> = Vec::try_from(kept.select(1, 0)).unwrap();
         for k in 0..41 {
