@@ -49,6 +49,10 @@ pub struct OverfitArgs {
     /// (`--joint-distillation`); the blended band below stays free.
     #[arg(long, default_value_t = OverfitOptions::default().distilled_from)]
     distilled_from: f64,
+    /// Query points per step, beyond the prepared samples, where the shape is known to be empty
+    /// (outside the box around it, in its parts' cuboids and the extraction cube).
+    #[arg(long, default_value_t = OverfitOptions::default().empty_points)]
+    empty_points: usize,
     /// Steps of fitting each part's feature vector to the shape first (every weight frozen),
     /// from the encoder's: the paper's auto-decoder alternative. The generalizable network,
     /// NeuForm's joints and every edit then see the fitted features; 0: the encoder's alone.
@@ -106,6 +110,7 @@ pub fn run_overfit(a: OverfitArgs) -> Result<()> {
         joint_threshold: a.joint_threshold,
         joint_distillation: a.joint_distillation,
         distilled_from: a.distilled_from,
+        empty_points: a.empty_points,
         latent_steps: a.latent_steps,
         latent_learning_rate: a.latent_learning_rate,
         ..Default::default()
