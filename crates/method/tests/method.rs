@@ -218,6 +218,10 @@ fn distilled_joint_regions_keep_the_generalizable_occupancy_there() {
     // Measured 0.64x (0.130 -> 0.084); without distillation the two runs
     // differ only by the draws.
     assert!(distilled < 0.8 * free, "mean occupancy apart from the generalizable network's: {free} -> {distilled}");
+    // Distilled only above every blending factor there is: nothing is, and
+    // the run is the free one exactly.
+    let none = apart(&OverfitOptions { joint_distillation: 0.5, distilled_from: 1.5, ..quick(60) });
+    assert_eq!(none, free);
     let bad = overfit(&generalizable, &target, &OverfitOptions { joint_distillation: 1.0, ..quick(1) }, |_, _| {});
     assert!(matches!(bad, Err(MethodError::Overfit(m)) if m.contains("share")));
 }
