@@ -105,6 +105,14 @@ impl Default for OverfitOptions {
     }
 }
 
+impl OverfitOptions {
+    /// The blending factor joint points are distilled from: `distilled_from`,
+    /// and never below `joint_threshold`, under which no point is a joint point.
+    pub fn distilled_lambda(&self) -> f64 {
+        self.distilled_from.max(self.joint_threshold)
+    }
+}
+
 /// How much larger than the extraction cube of the frozen cuboids the
 /// known-empty points are drawn from, so that moderate edits, which grow
 /// the cube, still meet a supervised field.

@@ -94,23 +94,28 @@ fn empty_points(count: usize, extent: f64, cuboids: &[Cuboid], occupied: &Aabb, 
     out
 }
 
-/// Splits the points (and labels) into those outside the joint regions,
-/// with their labels, and those inside, whose labels are left out; also
-/// gives how many lie inside.
+/// Splits the points (and labels): those outside the joint regions
+/// (blending factor below `threshold`) with their labels, the joint points
+/// from `distilled_from` on (no labels: [`OverfitOptions::joint_distillation`]
+/// gives them targets), and how many lie in joint regions.
 fn non_joint(
     points: &Tensor,
     occupancy: &Tensor,
     field: &BlendingField,
     threshold: f64,
+    distilled_from: f64,
 ) -> (Tensor, Tensor, Tensor, usize) {
     let flat: Vec<f32> = Vec::try_from(points.to(tch::Device::Cpu).flatten(0, -1)).expect("float points");
-    let (keep, joint): (Vec<i64>, Vec<i64>) = (0..flat.len() as i64 / 3).partition(|&i| {
-        let p = &flat[3 * i as usize..3 * i as usize + 3];
-        field.lambda(DVec3::new(p[0] as f64, p[1] as f64, p[2] as f64)) < threshold
-    });
-    let idx = Tensor::from_slice(&keep).to(points.device());
-    let joint_points = points.index_select(0, &Tensor::from_slice(&joint).to(points.device()));
-    (points.index_select(0, &idx), occupancy.index_select(0, &idx), joint_points, joint.len())
+    let lambda: Vec<f64> =
+        flat.chunks_exact(3).map(|p| field.lambda(DVec3::new(p[0] as f64, p[1] as f64, p[2] as f64))).collect();
+    let indices = |keep: &dyn Fn(f64) -> bool| {
+        let idx: Vec<i64> = (0..lambda.len() as i64).filter(|&i| keep(lambda[i as usize])).collect();
+        Tensor::from_slice(&idx).to(points.device())
+    };
+    let kept = indices(&|l| l < threshold);
+    let distilled = indices(&|l| l >= threshold && l >= distilled_from);
+    let dropped = lambda.len() - kept.size()[0] as usize;
+    (points.index_select(0, &kept), occupancy.index_select(0, &kept), points.index_select(0, &distilled), dropped)
 }
 
 /// Aggregation weights at training progress `t` in [0, 1]: kernel weights
@@ -202,9 +207,10 @@ pub fn overfit(
             options.joint_distillation
         )));
     }
+    let (threshold, distilled_from) = (options.joint_threshold, options.distilled_lambda());
     let (uniform, uniform_occ, uniform_joint, du) =
-        non_joint(&s.uniform, &s.uniform_occupancy, &field, options.joint_threshold);
-    let (near, near_occ, near_joint, dn) = non_joint(&s.near, &s.near_occupancy, &field, options.joint_threshold);
+        non_joint(&s.uniform, &s.uniform_occupancy, &field, threshold, distilled_from);
+    let (near, near_occ, near_joint, dn) = non_joint(&s.near, &s.near_occupancy, &field, threshold, distilled_from);
     if uniform.size()[0] == 0 || near.size()[0] == 0 {
         return Err(MethodError::Overfit(format!("shape {}: every training point lies in a joint region", target.id)));
     }
@@ -251,12 +257,6 @@ pub fn overfit(
     // there (`net` is still its unchanged copy), with the features the
     // overfitted network is given.
     let joint_points = Tensor::cat(&[&uniform_joint, &near_joint], 0);
-    let joint_points = if options.distilled_from > options.joint_threshold {
-        let none = Tensor::zeros([joint_points.size()[0]], (Kind::Float, joint_points.device()));
-        non_joint(&joint_points, &none, &field, options.distilled_from).2
-    } else {
-        joint_points
-    };
     let joint = (options.joint_distillation > 0.0 && joint_points.size()[0] > 0).then(|| {
         let targets = tch::no_grad(|| {
             let ctx = net.context_from_latents(latents.shallow_clone(), &s.cuboids);
@@ -484,7 +484,7 @@ mod tests {
         let xs: Vec<f32> = (0..41).flat_map(|k| [-1.0 + 0.05 * k as f32, 0.0, 0.0]).collect();
         let points = Tensor::from_slice(&xs).view([41, 3]);
         let occupancy = Tensor::ones([41], (Kind::Float, tch::Device::Cpu));
-        let (kept, kept_occupancy, joint, dropped) = non_joint(&points, &occupancy, &field, 0.5);
+        let (kept, kept_occupancy, joint, dropped) = non_joint(&points, &occupancy, &field, 0.5, 0.5);
         assert_eq!(kept.size()[0] as usize + dropped, 41);
         assert_eq!(joint.size(), [dropped as i64, 3], "the joint points are the others");
         assert_eq!(kept_occupancy.size(), [kept.size()[0]]);
