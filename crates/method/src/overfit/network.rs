@@ -81,6 +81,15 @@ pub struct OverfitOptions {
     /// Adam's step size for the part features, falling like
     /// `learning_rate` to `final_learning_rate_fraction` of itself.
     pub latent_learning_rate: f64,
+    /// Known-empty points per step of the part-feature fitting; none:
+    /// `empty_points`, as every record written before it had. Apart
+    /// because more of them hold the overfitted network's far corners
+    /// empty (a real armchair's tilted back, `joint_distillation`) but,
+    /// given to the fitting too, pulled the generalizable network's
+    /// fitted features off two real chairs (README, "Joint regions
+    /// distilled").
+    #[serde(default)]
+    pub latent_empty_points: Option<usize>,
     pub seed: u64,
 }
 
@@ -100,6 +109,7 @@ impl Default for OverfitOptions {
             kept_ends: 0.0,
             latent_steps: 200,
             latent_learning_rate: 0.1,
+            latent_empty_points: None,
             seed: 0,
         }
     }
