@@ -49,8 +49,9 @@ pub struct OverfitOptions {
     /// near 1 NeuForm takes nearly all from the generalizable network, so
     /// what the overfitted side does there barely reaches NeuForm, while in
     /// the blended band below its own extrapolation may serve it better.
-    /// At or below `joint_threshold`: every joint point.
-    #[serde(default)]
+    /// At or below `joint_threshold`: every joint point. Records written
+    /// before it read as today's default (the container's `serde(default)`),
+    /// which with no distillation changes nothing, so that they are reused.
     pub distilled_from: f64,
     /// The nearest-part weights trained towards (and used when blending).
     pub nearest_weights: NearestWeights,
@@ -195,5 +196,15 @@ mod tests {
         let read: OverfitOptions = serde_json::from_value(old).unwrap();
         assert_eq!(read.empty_points, 0);
         assert_ne!(read, OverfitOptions::default(), "a cache check must not take it for today's options");
+    }
+
+    #[test]
+    fn a_record_from_before_distillation_and_its_fitting_counts_reads_as_todays_default() {
+        let mut old = serde_json::to_value(OverfitOptions::default()).unwrap();
+        for field in ["joint_distillation", "distilled_from", "latent_empty_points"] {
+            old.as_object_mut().unwrap().remove(field);
+        }
+        let read: OverfitOptions = serde_json::from_value(old).unwrap();
+        assert_eq!(read, OverfitOptions::default(), "overfitted alike, so a cache check must reuse it");
     }
 }
