@@ -61,11 +61,6 @@ pub struct OverfitArgs {
     /// Adam's step size for `--latent-steps`.
     #[arg(long, default_value_t = OverfitOptions::default().latent_learning_rate)]
     latent_learning_rate: f64,
-    /// Known-empty points per step of the `--latent-steps` fitting; default: `--empty-points`.
-    /// Many empty points hold the overfitted network's far corners empty, but in the fitting
-    /// they pull the part features off some real shapes (README, "Joint regions distilled").
-    #[arg(long)]
-    latent_empty_points: Option<usize>,
     #[arg(long)]
     cuda: bool,
 }
@@ -118,7 +113,6 @@ pub fn run_overfit(a: OverfitArgs) -> Result<()> {
         empty_points: a.empty_points,
         latent_steps: a.latent_steps,
         latent_learning_rate: a.latent_learning_rate,
-        latent_empty_points: a.latent_empty_points,
         ..Default::default()
     };
     let result = overfit_with_progress(&generalizable, &shape, &options)?;

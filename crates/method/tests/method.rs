@@ -184,19 +184,6 @@ fn fitted_part_features_fit_the_shape_better_and_without_fitting_the_encoders_ar
     let back = Overfitted::load(&path, &generalizable).unwrap();
     assert_eq!(back.record, fitted.record);
     assert_eq!(loss(&back), after);
-
-    // The fitting's own count of known-empty points: by default the
-    // overfitting's, and a count of its own changes only the fitting.
-    let short = OverfitOptions { latent_steps: 20, ..options };
-    let features = |o: &OverfitOptions| overfit(&generalizable, &target, o, |_, _| {}).unwrap().features;
-    let shared = features(&short);
-    let same = OverfitOptions { latent_empty_points: Some(short.empty_points), ..short.clone() };
-    assert!(features(&same).equal(&shared), "None fits with --empty-points");
-    let none = OverfitOptions { latent_empty_points: Some(0), ..short.clone() };
-    assert!(!features(&none).equal(&shared), "a count of its own reaches the fitting");
-    let more =
-        OverfitOptions { empty_points: 4 * short.empty_points, latent_empty_points: Some(short.empty_points), ..short };
-    assert!(features(&more).equal(&shared), "the overfitting's count alone leaves the fitting as it was");
 }
 
 #[test]

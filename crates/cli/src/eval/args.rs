@@ -77,12 +77,6 @@ pub struct EvalArgs {
     /// Adam's step size for `--latent-steps`.
     #[arg(long, default_value_t = OverfitOptions::default().latent_learning_rate)]
     pub(super) latent_learning_rate: f64,
-    /// Known-empty points per step of the `--latent-steps` fitting;
-    /// default: `--empty-points`. Many empty points hold the overfitted
-    /// network's far corners empty, but in the fitting they pull the part
-    /// features off some real shapes (README, "Joint regions distilled").
-    #[arg(long)]
-    pub(super) latent_empty_points: Option<usize>,
     /// The blending field NeuForm is evaluated with: `all` (every joint
     /// takes the generalizable network), `changed` (only the joints of
     /// changed parts) or `carried` (`all`, and where an edited part takes

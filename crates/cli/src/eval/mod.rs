@@ -76,7 +76,6 @@ fn run_protocol(a: &EvalArgs, protocol: Protocol) -> Result<()> {
         kept_ends: a.kept_ends,
         latent_steps: a.latent_steps,
         latent_learning_rate: a.latent_learning_rate,
-        latent_empty_points: a.latent_empty_points,
         ..Default::default()
     };
     if !(a.latent_learning_rate.is_finite() && a.latent_learning_rate > 0.0) {

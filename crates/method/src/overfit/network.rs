@@ -82,15 +82,6 @@ pub struct OverfitOptions {
     /// Adam's step size for the part features, falling like
     /// `learning_rate` to `final_learning_rate_fraction` of itself.
     pub latent_learning_rate: f64,
-    /// Known-empty points per step of the part-feature fitting; none:
-    /// `empty_points`, as every record written before it had. Apart
-    /// because more of them hold the overfitted network's far corners
-    /// empty (a real armchair's tilted back, `joint_distillation`) but,
-    /// given to the fitting too, pulled the generalizable network's
-    /// fitted features off two real chairs (README, "Joint regions
-    /// distilled").
-    #[serde(default)]
-    pub latent_empty_points: Option<usize>,
     pub seed: u64,
 }
 
@@ -110,7 +101,6 @@ impl Default for OverfitOptions {
             kept_ends: 0.0,
             latent_steps: 200,
             latent_learning_rate: 0.1,
-            latent_empty_points: None,
             seed: 0,
         }
     }
@@ -199,9 +189,9 @@ mod tests {
     }
 
     #[test]
-    fn a_record_from_before_distillation_and_its_fitting_counts_reads_as_todays_default() {
+    fn a_record_from_before_distillation_reads_as_todays_default() {
         let mut old = serde_json::to_value(OverfitOptions::default()).unwrap();
-        for field in ["joint_distillation", "distilled_from", "latent_empty_points"] {
+        for field in ["joint_distillation", "distilled_from"] {
             old.as_object_mut().unwrap().remove(field);
         }
         let read: OverfitOptions = serde_json::from_value(old).unwrap();

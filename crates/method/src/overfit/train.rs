@@ -246,12 +246,7 @@ pub fn overfit(
     // Before: the generalizable network as it is (kernel weights).
     let iou_before = evaluate_iou(&net, &latents, 0.0);
     let (features, latents, iou_latents_fitted) = if options.latent_steps > 0 {
-        let fitting = OverfitOptions {
-            empty_points: options.latent_empty_points.unwrap_or(options.empty_points),
-            ..options.clone()
-        };
-        let batches =
-            Batches::new(&s.uniform, &s.uniform_occupancy, &s.near, &s.near_occupancy, &fitting, empty_extent);
+        let batches = Batches::new(&s.uniform, &s.uniform_occupancy, &s.near, &s.near_occupancy, options, empty_extent);
         let (g, p) = fit_latents(&mut vs, &net, &features, &batches, target, options, &mut rng)?;
         let fitted = evaluate_iou(&net, &p, 0.0);
         (g, p, Some(fitted))
