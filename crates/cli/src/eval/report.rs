@@ -59,6 +59,12 @@ pub(super) struct Structure {
     pub(super) parts: usize,
     /// The mean of every part's coverage.
     pub(super) mean_coverage: f64,
+    /// The mean of every part's joint coverage (where defined), the parts
+    /// whose joint surface is covered less than half, and the parts whose
+    /// joint coverage is defined.
+    pub(super) mean_joint_coverage: f64,
+    pub(super) cut_joints: usize,
+    pub(super) joint_parts: usize,
 }
 
 impl Structure {
@@ -90,18 +96,24 @@ impl Structure {
             mean_coverage: neuform_method::evaluate::finite_mean(
                 scores.iter().flat_map(|(_, v)| v.coverage.iter().copied()),
             ),
+            mean_joint_coverage: neuform_method::evaluate::finite_mean(
+                scores.iter().flat_map(|(_, v)| v.joint_coverage.iter().copied()),
+            ),
+            cut_joints: scores.iter().map(|(_, v)| v.cut_joints().count()).sum(),
+            joint_parts: scores.iter().map(|(_, v)| v.joint_coverage.iter().filter(|c| c.is_finite()).count()).sum(),
         }
     }
 }
 
-/// The parts a variant lost (coverage below half), as `index name (coverage)`, or `-`.
-pub(super) fn lost_names(c: &CaseScores, v: &VariantScores) -> String {
-    let lost: Vec<String> =
-        v.lost().map(|(i, x)| format!("{i} {} ({x:.2})", c.part_names.get(i).map_or("?", String::as_str))).collect();
-    if lost.is_empty() {
+/// `index name (figure)` of each part (the parts a variant lost, or those
+/// cut at a joint, with their coverage), or `-`.
+fn part_list(c: &CaseScores, parts: impl Iterator<Item = (usize, f64)>) -> String {
+    let named: Vec<String> =
+        parts.map(|(i, x)| format!("{i} {} ({x:.2})", c.part_names.get(i).map_or("?", String::as_str))).collect();
+    if named.is_empty() {
         "-".into()
     } else {
-        lost.join(", ")
+        named.join(", ")
     }
 }
 
@@ -162,14 +174,15 @@ pub(super) fn markdown(r: &Report, protocol: Protocol) -> String {
     }
     let _ = writeln!(
         s,
-        "\n## Do the parts hold?\n\nLoose: cases whose mesh has more connected pieces (each at least {:.1}% of the mesh's area) than the truth's surface. Reach: per edited part and axis of its edited cuboid, how far the output's extent falls short of the truth's (positive) or overshoots it (negative), at the worse end; per case the worst part and axis; within: every edited axis ends within {:.4} (1/64) of the truth's, and the same over the stretched axes alone (those whose size the edit changed; a moved or turned part has none); where the truth fills its cuboids: the same over the stretched cases whose truth's own stretched ends lie within 1/64 of its edited cuboids' faces (elsewhere a fillet stretched with the cuboid, or an end hidden in a neighbour, puts the truth's end off its cuboid's face, where no network that follows its cuboids can reach). Coverage: per part, the fraction of the truth part's surface samples within 0.01 (or one marching-cubes cell, if coarser) of the output's surface; a part covered less than half is lost.\n\n| variant | cases | loose cases | cases with edited parts | within 1/64 | mean abs reach | max abs reach | cases with stretched parts | stretched within 1/64 | stretched within 1/64 where the truth fills its cuboids | mean part coverage | cases with a lost part | lost parts (of all) |\n|---|---|---|---|---|---|---|---|---|---|---|---|---|",
+        "\n## Do the parts hold?\n\nLoose: cases whose mesh has more connected pieces (each at least {:.1}% of the mesh's area) than the truth's surface. Reach: per edited part and axis of its edited cuboid, how far the output's extent falls short of the truth's (positive) or overshoots it (negative), at the worse end; per case the worst part and axis; within: every edited axis ends within {:.4} (1/64) of the truth's, and the same over the stretched axes alone (those whose size the edit changed; a moved or turned part has none); where the truth fills its cuboids: the same over the stretched cases whose truth's own stretched ends lie within 1/64 of its edited cuboids' faces (elsewhere a fillet stretched with the cuboid, or an end hidden in a neighbour, puts the truth's end off its cuboid's face, where no network that follows its cuboids can reach). Coverage: per part, the fraction of the truth part's surface samples within 0.01 (or one marching-cubes cell, if coarser) of the output's surface; a part covered less than half is lost. Joint coverage: the same over the truth part's samples in the joint regions alone (parts with at least {} there); a part whose joint surface is covered less than half is cut at a joint (a thin upright that stops short of the seat), though it may be kept.\n\n| variant | cases | loose cases | cases with edited parts | within 1/64 | mean abs reach | max abs reach | cases with stretched parts | stretched within 1/64 | stretched within 1/64 where the truth fills its cuboids | mean part coverage | cases with a lost part | lost parts (of all) | mean joint coverage | parts cut at a joint (of all) |\n|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|",
         100.0 * neuform_method::evaluate::PIECE_MIN_AREA_SHARE,
-        REACH_TOLERANCE
+        REACH_TOLERANCE,
+        neuform_method::evaluate::JOINT_COVERAGE_MIN_POINTS
     );
     for (v, st) in &r.structure {
         let _ = writeln!(
             s,
-            "| {v} | {} | {} | {} | {} | {:.4} | {:.4} | {} | {} | {} of {} | {:.3} | {} | {} ({}) |",
+            "| {v} | {} | {} | {} | {} | {:.4} | {:.4} | {} | {} | {} of {} | {:.3} | {} | {} ({}) | {:.3} | {} ({}) |",
             st.cases,
             st.loose_cases,
             st.reach_cases,
@@ -183,19 +196,22 @@ pub(super) fn markdown(r: &Report, protocol: Protocol) -> String {
             st.mean_coverage,
             st.lost_part_cases,
             st.lost_parts,
-            st.parts
+            st.parts,
+            st.mean_joint_coverage,
+            st.cut_joints,
+            st.joint_parts
         );
     }
     let _ = writeln!(s, "\nReference, not ours: the paper's figures on PartNet chairs ({}), trained at width 512 for 33 hours:\n\n| paper's row | joint CD | joint EMD | joint SDF | non-joint CD | non-joint EMD | non-joint SDF | all CD | all EMD | all SDF |\n|---|---|---|---|---|---|---|---|---|---|", if protocol == Protocol::Reconstruct { "Table 1" } else { "Table S1, edits by the inverse protocol" });
     for (name, v) in paper_rows(protocol) {
         let _ = writeln!(s, "| {name} | {} |", v.iter().map(|x| format!("{x}")).collect::<Vec<_>>().join(" | "));
     }
-    let _ = writeln!(s, "\n## Cases\n\n| shape | case | joint fraction | variant | CD joint | CD non-joint | EMD joint | EMD non-joint | SDF joint | SDF non-joint | IoU joint | IoU non-joint | pieces (truth) | worst reach (truth's to its cuboids) | lost parts |\n|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|");
+    let _ = writeln!(s, "\n## Cases\n\n| shape | case | joint fraction | variant | CD joint | CD non-joint | EMD joint | EMD non-joint | SDF joint | SDF non-joint | IoU joint | IoU non-joint | pieces (truth) | worst reach (truth's to its cuboids) | lost parts | cut at a joint |\n|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|");
     for c in &r.cases {
         for v in &c.variants {
             let _ = writeln!(
                 s,
-                "| {} | {} | {:.2} | {} | {:.3} | {:.3} | {:.1} | {:.1} | {:.3} | {:.3} | {:.3} | {:.3} | {} ({}) | {:.4} ({:.4}) | {} |",
+                "| {} | {} | {:.2} | {} | {:.3} | {:.3} | {:.1} | {:.1} | {:.3} | {:.3} | {:.3} | {:.3} | {} ({}) | {:.4} ({:.4}) | {} | {} |",
                 c.shape,
                 c.edit,
                 c.joint_fraction,
@@ -212,7 +228,8 @@ pub(super) fn markdown(r: &Report, protocol: Protocol) -> String {
                 c.truth_pieces,
                 v.worst_reach(),
                 c.truth_worst_reach(),
-                lost_names(c, v)
+                part_list(c, v.lost()),
+                part_list(c, v.cut_joints())
             );
         }
     }

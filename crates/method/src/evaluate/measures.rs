@@ -38,6 +38,40 @@ pub fn part_coverage(
     hits.iter().zip(&all).map(|(&h, &n)| if n == 0 { f64::NAN } else { h as f64 / n as f64 }).collect()
 }
 
+/// A part needs at least this many of the truth's coverage samples inside
+/// the joint regions for its joint coverage to be defined: with fewer
+/// (a part that barely touches a neighbour) one sample is several percent.
+pub const JOINT_COVERAGE_MIN_POINTS: usize = 20;
+
+/// [`part_coverage`] over the truth's samples inside the joint regions
+/// (`joint`, one flag per sample) alone, NaN for a part with fewer than
+/// [`JOINT_COVERAGE_MIN_POINTS`] there. A thin upright that ends short of
+/// the seat it should stand on leaves its part's coverage high (most of
+/// the part is there) but not the coverage of the part where it meets the
+/// seat, which is what this measures.
+pub fn joint_coverage(
+    truth: &[DVec3],
+    truth_parts: &[u32],
+    joint: &[bool],
+    output: Option<&SurfaceDistance>,
+    parts: usize,
+    within: f64,
+) -> Vec<f64> {
+    let (points, labels): (Vec<DVec3>, Vec<u32>) =
+        truth.iter().zip(truth_parts).zip(joint).filter(|(_, &j)| j).map(|((&p, &l), _)| (p, l)).unzip();
+    let mut counts = vec![0usize; parts];
+    for &l in &labels {
+        if let Some(n) = counts.get_mut(l as usize) {
+            *n += 1;
+        }
+    }
+    part_coverage(&points, &labels, output, parts, within)
+        .into_iter()
+        .zip(counts)
+        .map(|(c, n)| if n < JOINT_COVERAGE_MIN_POINTS { f64::NAN } else { c })
+        .collect()
+}
+
 /// How far the output of an edited part reaches along one local axis of its
 /// edited cuboid, against the truth: at each end, the truth's extremity
 /// minus the output's, measured outwards (positive: the output stops short,
@@ -301,6 +335,50 @@ mod tests {
         assert_eq!(part_coverage(&points, &parts, None, 2, 0.01), [0.0, 0.0], "an empty output covers nothing");
     }
 
+    /// A back (two posts and a wide splat between them, one part) standing
+    /// on a seat; in the output the splat ends 0.15 above the seat, the
+    /// posts reach it. The back keeps most of its surface (coverage well
+    /// above a half), but where it meets the seat (the joint region, here
+    /// the band 0.1 above the seat) most of it is gone.
+    #[test]
+    fn joint_coverage_finds_an_upright_that_stops_short_of_the_seat() {
+        let seat = TriMesh::axis_aligned_box(DVec3::new(-0.5, -0.1, -0.5), DVec3::new(0.5, 0.0, 0.5), 0);
+        let back = |splat_bottom: f64| {
+            let mut b = TriMesh::axis_aligned_box(DVec3::new(-0.35, splat_bottom, 0.4), DVec3::new(0.35, 1.0, 0.43), 1);
+            for x in [-0.42, 0.42] {
+                b.append(&TriMesh::axis_aligned_box(
+                    DVec3::new(x - 0.03, 0.0, 0.4),
+                    DVec3::new(x + 0.03, 1.0, 0.46),
+                    1,
+                ));
+            }
+            b
+        };
+        let mut truth = seat.clone();
+        truth.append(&back(0.0));
+        let mut rng = ChaCha8Rng::seed_from_u64(2);
+        let samples = sample_surface(&truth, 20_000, &mut rng);
+        let points: Vec<DVec3> = samples.iter().map(|s| s.point).collect();
+        let parts: Vec<u32> = samples.iter().map(|s| truth.face_parts[s.face as usize]).collect();
+        let joint: Vec<bool> = points.iter().map(|p| p.y > -0.15 && p.y < 0.1).collect();
+        let mut output = seat.clone();
+        output.append(&back(0.15));
+        let distance = SurfaceDistance::new(&output).unwrap();
+        let whole = part_coverage(&points, &parts, Some(&distance), 2, 0.01);
+        assert!(whole[1] > 0.8, "the back is kept: {whole:?}");
+        let at_joint = joint_coverage(&points, &parts, &joint, Some(&distance), 3, 0.01);
+        assert!(at_joint[0] > 0.98, "the seat's joint band is whole: {at_joint:?}");
+        // The posts' feet, the splat's bottom face (on the seat's top) and
+        // its lowest 0.01: about two fifths of the back's joint band.
+        assert!((0.3..0.5).contains(&at_joint[1]), "the splat's foot is gone: {at_joint:?}");
+        assert!(at_joint[2].is_nan(), "a part without joint samples is undefined");
+        // Too few joint samples: undefined, not a figure.
+        let few: Vec<bool> = joint.iter().enumerate().map(|(i, &j)| j && (parts[i] == 0 || i % 200 == 0)).collect();
+        let n = few.iter().zip(&parts).filter(|(&j, &l)| j && l == 1).count();
+        assert!(n < JOINT_COVERAGE_MIN_POINTS, "{n}");
+        assert!(joint_coverage(&points, &parts, &few, Some(&distance), 2, 0.01)[1].is_nan());
+    }
+
     #[test]
     fn undefined_figures_are_named_not_averaged_silently() {
         let defined = Regions::new(0.5, 0.7);
@@ -313,6 +391,7 @@ mod tests {
             pieces: 1,
             reach: vec![],
             coverage: vec![],
+            joint_coverage: vec![],
             lost_parts: 0,
             triangles: 0,
             seconds: 0.0,

@@ -1,7 +1,9 @@
 //! Scoring a composition by region, and the three protocols:
 //! reconstruction, generator edits (exact truth), the inverse protocol.
 
-use super::measures::{edited_axes, part_coverage, reach, EditedAxis, COVERAGE_POINTS, PIECE_MIN_AREA_SHARE};
+use super::measures::{
+    edited_axes, joint_coverage, part_coverage, reach, EditedAxis, COVERAGE_POINTS, PIECE_MIN_AREA_SHARE,
+};
 use super::report::{CaseScores, EvalOptions, Regions, VariantScores};
 use super::truth::{edited_truth, Truth};
 use crate::compose::{Composition, Variant};
@@ -157,6 +159,14 @@ pub fn score(
         }
         let coverage =
             part_coverage(&truth_surface[..covered], &truth_parts[..covered], distance.as_ref(), cuboids.len(), within);
+        let joint_coverage = joint_coverage(
+            &truth_surface[..covered],
+            &truth_parts[..covered],
+            &truth_joint[..covered],
+            distance.as_ref(),
+            cuboids.len(),
+            within,
+        );
         let mut scores = VariantScores {
             variant: v.name().into(),
             iou,
@@ -166,6 +176,7 @@ pub fn score(
             pieces: mesh.pieces(PIECE_MIN_AREA_SHARE),
             reach,
             coverage,
+            joint_coverage,
             lost_parts: 0,
             triangles: mesh.faces.len(),
             seconds: start.elapsed().as_secs_f64(),

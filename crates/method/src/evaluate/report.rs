@@ -62,6 +62,12 @@ pub struct VariantScores {
     /// surface does not show.
     #[serde(default)]
     pub coverage: Vec<f64>,
+    /// Per part: its coverage over the truth part's surface samples inside
+    /// the joint regions alone (see [`joint_coverage`](super::joint_coverage)); NaN where the
+    /// part has too few samples there. A back whose thin uprights stop
+    /// short of the seat keeps its coverage but not this.
+    #[serde(default)]
+    pub joint_coverage: Vec<f64>,
     /// Parts covered less than [`LOST_PART_COVERAGE`]: a vanished caster
     /// base, a leg that stops half way.
     #[serde(default)]
@@ -74,6 +80,13 @@ impl VariantScores {
     /// The parts covered less than [`LOST_PART_COVERAGE`], with their coverage.
     pub fn lost(&self) -> impl Iterator<Item = (usize, f64)> + '_ {
         self.coverage.iter().copied().enumerate().filter(|&(_, c)| c < LOST_PART_COVERAGE)
+    }
+
+    /// The parts whose joint surface is covered less than
+    /// [`LOST_PART_COVERAGE`], with that coverage: a part come apart where
+    /// it meets a neighbour, though it may be there elsewhere.
+    pub fn cut_joints(&self) -> impl Iterator<Item = (usize, f64)> + '_ {
+        self.joint_coverage.iter().copied().enumerate().filter(|&(_, c)| c < LOST_PART_COVERAGE)
     }
 
     /// The largest shortfall or overshoot over every edited part and axis
