@@ -148,11 +148,11 @@ fn marching(resolution: usize) -> serde_json::Value {
     for (name, h) in [
         (
             "hierarchical, sign change + dilation 1, coarse 32",
-            Hierarchy { coarse_resolution: 32, dilation: 1, lipschitz: None, trace: false },
+            Hierarchy { coarse_resolution: 32, dilation: 1, lipschitz: None, trace: false, refine: 0 },
         ),
         (
             "hierarchical, Lipschitz bound + dilation 1, coarse 32",
-            Hierarchy { coarse_resolution: 32, dilation: 1, lipschitz: Some(1.0), trace: false },
+            Hierarchy { coarse_resolution: 32, dilation: 1, lipschitz: Some(1.0), trace: false, refine: 0 },
         ),
         (
             "hierarchical, sign change, traced, coarse 32",
@@ -576,7 +576,7 @@ fn profile(steps: usize, precisions: &[Precision]) -> Result<serde_json::Value> 
 /// driver on it (logit slope, dilation 1, traced) instead of dense.
 fn extraction(steps: usize) -> Result<serde_json::Value> {
     use neuform_method::compose::Variant;
-    use neuform_method::output::{self, LOGIT_SLOPE};
+    use neuform_method::output::{self, EDGE_REFINEMENT_ROUNDS, LOGIT_SLOPE};
     use neuform_method::BlendMode;
     let case = BlendCase::new(steps)?;
     let c = case.edited()?;
@@ -604,6 +604,11 @@ fn extraction(steps: usize) -> Result<serde_json::Value> {
             ("after: sign change, traced (the preview)".into(), 4, Hierarchy { lipschitz: None, ..Default::default() }),
             ("after: logit slope, traced (refined)".into(), 4, Hierarchy { lipschitz: slope, ..Default::default() }),
             (
+                format!("logit slope, traced, {EDGE_REFINEMENT_ROUNDS} rounds along the edges (`extract`)"),
+                4,
+                Hierarchy { lipschitz: slope, refine: EDGE_REFINEMENT_ROUNDS, ..Default::default() },
+            ),
+            (
                 "sign change, traced, from 1/8 of the cells".into(),
                 8,
                 Hierarchy { lipschitz: None, ..Default::default() },
@@ -620,7 +625,8 @@ fn extraction(steps: usize) -> Result<serde_json::Value> {
             let cells = grid.resolution.div_ceil(m) * m;
             let g = Grid::cube(c.extent(), cells);
             let reference = *references.entry(cells).or_insert_with(|| {
-                let careful = Hierarchy { lipschitz: slope, dilation: 1, trace: true, coarse_resolution: cells / 4 };
+                let careful =
+                    Hierarchy { lipschitz: slope, dilation: 1, trace: true, coarse_resolution: cells / 4, refine: 0 };
                 extract_hierarchical(&field, g, 0.0, careful).0.faces.len()
             });
             let h = Hierarchy { coarse_resolution: cells / m, ..h };

@@ -76,7 +76,7 @@ pub fn extract_dense(field: &dyn BatchField, grid: Grid, level: f64) -> (TriMesh
     let cells = (0..grid.resolution as u32).flat_map(|k| {
         (0..grid.resolution as u32).flat_map(move |j| (0..grid.resolution as u32).map(move |i| [i, j, k]))
     });
-    let mesh = polygonise_cells(grid, level, cells, value);
+    let (mesh, _) = polygonise_cells(grid, level, cells, value);
     let stats = ExtractionStats { evaluations: points.len(), dense_evaluations: points.len() };
     (mesh, stats)
 }
@@ -100,11 +100,17 @@ pub struct Hierarchy {
     /// piece, with no hole where the active region ended, which is what the
     /// dilation only made likely (and at several times the evaluations).
     pub trace: bool,
+    /// Rounds of false position along each vertex's grid edge after
+    /// polygonising: each evaluates every vertex and moves it, still on
+    /// its edge, towards where the field crosses the level. 0 keeps
+    /// marching cubes' linear interpolation, exact for a field linear
+    /// along the edge (a signed distance), not for a network's logits.
+    pub refine: u32,
 }
 
 impl Default for Hierarchy {
     fn default() -> Self {
-        Self { coarse_resolution: 32, dilation: 0, lipschitz: None, trace: true }
+        Self { coarse_resolution: 32, dilation: 0, lipschitz: None, trace: true, refine: 0 }
     }
 }
 
@@ -159,7 +165,8 @@ pub fn extract_hierarchical(
                 evaluations += trace_surface(field, grid, level, &mut cells, &mut values, &key);
             }
             let value = |i: u32, j: u32, k: u32| values[&key(i, j, k)];
-            let mesh = polygonise_cells(grid, level, cells.into_iter(), value);
+            let (mut mesh, mut brackets) = polygonise_cells(grid, level, cells.into_iter(), value);
+            evaluations += refine_on_edges(field, level, &mut mesh, &mut brackets, h.refine);
             let dense = (fine + 1).pow(3);
             return (mesh, ExtractionStats { evaluations, dense_evaluations: dense });
         }
@@ -272,19 +279,90 @@ fn evaluate_chunked(field: &dyn BatchField, points: &[DVec3], out: &mut [f64]) {
     }
 }
 
+/// The part of a grid edge that holds a vertex: its ends and the field's
+/// values there, one below the level and one not.
+#[derive(Clone, Copy, Debug)]
+struct Bracket {
+    a: DVec3,
+    b: DVec3,
+    value_a: f64,
+    value_b: f64,
+    /// Which end the last round moved (`Some(true)`: `a`).
+    moved_a: Option<bool>,
+}
+
+impl Bracket {
+    /// Where the line through the two ends' values crosses the level.
+    fn crossing(&self, level: f64) -> DVec3 {
+        let (va, vb) = (self.value_a, self.value_b);
+        let t = if (vb - va).abs() > 1e-300 { ((level - va) / (vb - va)).clamp(0.0, 1.0) } else { 0.5 };
+        self.a + (self.b - self.a) * t
+    }
+}
+
+/// Moves each vertex along its grid edge towards where the field really
+/// crosses the level: `rounds` of false position (evaluate at the vertex,
+/// keep the half of the bracket whose ends still straddle the level,
+/// interpolate again; the Illinois rule halves the value of an end kept
+/// twice, so that a saturated end does not hold the estimate back), one
+/// batch of every vertex a round; returns how many points it evaluated. Marching cubes' linear interpolation is exact for a
+/// field linear along the edge, but a network's logit is steep at the
+/// surface and flattens away from it, which pulls an interpolated vertex
+/// towards the middle of its edge, by up to half a cell: an offset the
+/// Chamfer distance barely sees (it squares distances) and the mean
+/// signed-distance error sees in full. The vertices stay on their edges,
+/// so the mesh's connectivity, and its watertightness, are unchanged.
+fn refine_on_edges(
+    field: &dyn BatchField,
+    level: f64,
+    mesh: &mut TriMesh,
+    brackets: &mut [Bracket],
+    rounds: u32,
+) -> usize {
+    let mut evaluations = 0;
+    for _ in 0..rounds {
+        let mut values = vec![0.0; mesh.vertices.len()];
+        evaluate_chunked(field, &mesh.vertices, &mut values);
+        evaluations += values.len();
+        for ((x, v), bracket) in mesh.vertices.iter_mut().zip(values).zip(brackets.iter_mut()) {
+            // A NaN keeps the vertex where it is.
+            if v.is_nan() {
+                continue;
+            }
+            let move_a = (v < level) == (bracket.value_a < level);
+            if move_a {
+                (bracket.a, bracket.value_a) = (*x, v);
+                if bracket.moved_a == Some(true) {
+                    bracket.value_b = level + 0.5 * (bracket.value_b - level);
+                }
+            } else {
+                (bracket.b, bracket.value_b) = (*x, v);
+                if bracket.moved_a == Some(false) {
+                    bracket.value_a = level + 0.5 * (bracket.value_a - level);
+                }
+            }
+            bracket.moved_a = Some(move_a);
+            *x = bracket.crossing(level);
+        }
+    }
+    evaluations
+}
+
 /// Marching cubes over the given cells of the finest grid, with vertices
 /// welded along shared edges so that the mesh is indexed and, for a closed
 /// level set inside the grid, watertight. Inside is `value < level`.
+/// Returns the mesh and, per vertex, its edge's [`Bracket`].
 fn polygonise_cells(
     grid: Grid,
     level: f64,
     cells: impl Iterator<Item = [u32; 3]>,
     value: impl Fn(u32, u32, u32) -> f64,
-) -> TriMesh {
+) -> (TriMesh, Vec<Bracket>) {
     let res = grid.resolution;
     let n = res as u64 + 1;
     let mut vertex_of_edge: HashMap<(u64, u8), u32> = HashMap::new();
     let mut mesh = TriMesh::default();
+    let mut brackets: Vec<Bracket> = Vec::new();
     for c in cells {
         let pos: [[u32; 3]; 8] = CORNERS.map(|o| [c[0] + o[0], c[1] + o[1], c[2] + o[2]]);
         let val: [f64; 8] = pos.map(|p| value(p[0], p[1], p[2]));
@@ -308,11 +386,15 @@ fn polygonise_cells(
             let axis = (0..3).find(|&d| pa[d] != pb[d]).unwrap() as u8;
             let id = (lo[0] as u64 + n * (lo[1] as u64 + n * lo[2] as u64), axis);
             edge_vertex[e] = *vertex_of_edge.entry(id).or_insert_with(|| {
-                let (va, vb) = (val[a], val[b]);
-                let t = if (vb - va).abs() > 1e-300 { ((level - va) / (vb - va)).clamp(0.0, 1.0) } else { 0.5 };
-                let xa = grid.point(pa[0], pa[1], pa[2], res);
-                let xb = grid.point(pb[0], pb[1], pb[2], res);
-                mesh.vertices.push(xa + (xb - xa) * t);
+                let bracket = Bracket {
+                    a: grid.point(pa[0], pa[1], pa[2], res),
+                    b: grid.point(pb[0], pb[1], pb[2], res),
+                    value_a: val[a],
+                    value_b: val[b],
+                    moved_a: None,
+                };
+                mesh.vertices.push(bracket.crossing(level));
+                brackets.push(bracket);
                 mesh.vertices.len() as u32 - 1
             });
         }
@@ -329,7 +411,7 @@ fn polygonise_cells(
             }
         }
     }
-    mesh
+    (mesh, brackets)
 }
 
 #[cfg(test)]
@@ -380,7 +462,7 @@ mod tests {
         };
         let grid = Grid::cube(1.0, 128);
         let (dense, _) = extract_dense(&lollipop, grid, 0.0);
-        let untraced = Hierarchy { coarse_resolution: 8, dilation: 0, lipschitz: None, trace: false };
+        let untraced = Hierarchy { coarse_resolution: 8, dilation: 0, lipschitz: None, trace: false, refine: 0 };
         let (cut, _) = extract_hierarchical(&lollipop, grid, 0.0, untraced);
         assert!(
             cut.faces.len() + 500 < dense.faces.len(),
@@ -401,8 +483,8 @@ mod tests {
         let grid = Grid::cube(1.0, 64);
         let (dense, ds) = extract_dense(&sphere_torus, grid, 0.0);
         for h in [
-            Hierarchy { coarse_resolution: 16, dilation: 1, lipschitz: None, trace: false },
-            Hierarchy { coarse_resolution: 8, dilation: 0, lipschitz: Some(1.0), trace: false },
+            Hierarchy { coarse_resolution: 16, dilation: 1, lipschitz: None, trace: false, refine: 0 },
+            Hierarchy { coarse_resolution: 8, dilation: 0, lipschitz: Some(1.0), trace: false, refine: 0 },
             Hierarchy { coarse_resolution: 16, lipschitz: None, ..Default::default() },
             Hierarchy { coarse_resolution: 8, lipschitz: Some(1.0), ..Default::default() },
         ] {
@@ -432,5 +514,30 @@ mod tests {
         );
         assert!(!dense.faces.is_empty());
         assert_eq!(hier.faces.len(), dense.faces.len());
+    }
+
+    /// A sphere of radius 0.5 seen through a saturating "logit"
+    /// (tanh(50 d), steep at the surface and flat a cell away, as a
+    /// network's is): linear interpolation puts vertices off the sphere by
+    /// a good part of a cell (1/16); false position along the edges brings
+    /// them onto it, with the same triangles.
+    #[test]
+    fn refinement_along_edges_puts_vertices_on_a_saturating_fields_surface() {
+        let logit = |p: DVec3| (50.0 * (p.length() - 0.5)).tanh();
+        let grid = Grid::cube(1.0, 32);
+        let off =
+            |m: &TriMesh| m.vertices.iter().map(|v| (v.length() - 0.5).abs()).sum::<f64>() / m.vertices.len() as f64;
+        let plain = Hierarchy { coarse_resolution: 8, ..Default::default() };
+        let (linear, ls) = extract_hierarchical(&logit, grid, 0.0, plain);
+        let (refined, rs) = extract_hierarchical(&logit, grid, 0.0, Hierarchy { refine: 3, ..plain });
+        assert!(off(&linear) > 0.003, "linear interpolation is off: {}", off(&linear));
+        assert!(off(&refined) < 0.1 * off(&linear), "refined {} against linear {}", off(&refined), off(&linear));
+        assert_eq!(refined.faces, linear.faces, "the same connectivity");
+        assert!(watertight(&refined));
+        assert_eq!(rs.evaluations, ls.evaluations + 3 * refined.vertices.len());
+        // On an exact distance the interpolation is already right: refining moves nothing far.
+        let distance = |p: DVec3| p.length() - 0.5;
+        let (d, _) = extract_hierarchical(&distance, grid, 0.0, Hierarchy { refine: 2, ..plain });
+        assert!(off(&d) < 1e-3, "{}", off(&d));
     }
 }

@@ -70,6 +70,15 @@ pub fn extract_preview(field: &dyn BatchField, extent: f64, resolution: usize) -
     extract_with(field, extent, resolution, None)
 }
 
+/// Rounds of false position that move each vertex of an extracted mesh
+/// along its grid edge onto the network's surface
+/// ([`Hierarchy::refine`]): a logit is steep at the surface and flat a cell
+/// away, so marching cubes' linear interpolation alone leaves vertices off
+/// the surface by up to half a cell. Each round evaluates every vertex
+/// once, about an eighth more evaluations; one round gives most of what a
+/// second would (README, "Vertices on the network's surface").
+pub const EDGE_REFINEMENT_ROUNDS: u32 = 1;
+
 fn extract_with(
     field: &dyn BatchField,
     extent: f64,
@@ -78,7 +87,12 @@ fn extract_with(
 ) -> (TriMesh, ExtractionStats) {
     let grid = grid_for(extent, resolution);
     let coarse_resolution = grid.resolution / 4;
-    extract_hierarchical(field, grid, 0.0, Hierarchy { coarse_resolution, lipschitz: slope, ..Default::default() })
+    extract_hierarchical(
+        field,
+        grid,
+        0.0,
+        Hierarchy { coarse_resolution, lipschitz: slope, refine: EDGE_REFINEMENT_ROUNDS, ..Default::default() },
+    )
 }
 
 /// The grid [`extract`] uses: `resolution` cells across the normalised
