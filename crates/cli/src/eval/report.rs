@@ -233,7 +233,11 @@ pub(super) fn markdown(r: &Report, protocol: Protocol) -> String {
             );
         }
     }
-    let _ = writeln!(s, "\nPictures: `<shape>.png`, columns truth, generalizable, NeuForm, overfitted (meshes at 96^3); rows three-quarter and side view.\n\nOverfitting seconds per shape:");
+    let _ = writeln!(
+        s,
+        "\nPictures: `<shape>.png`, columns truth, generalizable, NeuForm, overfitted (meshes at {}^3); rows three-quarter and side view.\n\nOverfitting seconds per shape:",
+        r.options.resolution.min(super::shape::PICTURE_RESOLUTION)
+    );
     for (id, secs) in &r.overfit_seconds {
         let _ = writeln!(s, "- {id}: {secs:.1} s");
     }

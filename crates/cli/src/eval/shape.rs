@@ -266,8 +266,13 @@ fn ablations(
     Ok(out)
 }
 
+/// The finest meshes of a case's picture: a finer grid costs seconds per
+/// case and shows nothing more at the picture's size.
+pub(super) const PICTURE_RESOLUTION: usize = 96;
+
 /// A case's picture: truth, generalizable, NeuForm (blending with the
-/// run's `policy`, as it is scored), overfitted (meshes at 96^3).
+/// run's `policy`, as it is scored), overfitted (meshes at the run's
+/// resolution, at most [`PICTURE_RESOLUTION`]).
 fn picture(
     generalizable: &LoadedModel,
     overfitted: &Overfitted,
@@ -291,7 +296,7 @@ fn sheet_of(comp: &Composition, truth: Option<TriMesh>, resolution: usize, path:
         meshes.push(t);
     }
     for v in [Variant::Generalizable, Variant::NeuForm(BlendMode::Parameters), Variant::Overfitted] {
-        let (mut m, _) = output::extract(&comp.field(v), comp.extent(), resolution.min(96));
+        let (mut m, _) = output::extract(&comp.field(v), comp.extent(), resolution.min(PICTURE_RESOLUTION));
         output::label_by_nearest(&mut m, &comp.cuboids());
         meshes.push(m);
     }
