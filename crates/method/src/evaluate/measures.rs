@@ -16,26 +16,32 @@ pub const LOST_PART_COVERAGE: f64 = 0.5;
 /// shuffled ones: a part with 0.5% of the area still gets about 100).
 pub(super) const COVERAGE_POINTS: usize = 20_000;
 
-/// Per part label of the truth's surface samples: the fraction lying
-/// within `within` of the output surface (`None`: the output is empty).
-/// Labels with no sample get NaN.
-pub fn part_coverage(
-    truth: &[DVec3],
-    truth_parts: &[u32],
-    output: Option<&SurfaceDistance>,
-    parts: usize,
-    within: f64,
-) -> Vec<f64> {
+/// Per truth surface sample: whether it lies within `within` of the output
+/// surface (`None`: the output is empty, so none does). Measured once and
+/// shared by [`part_coverage`] and [`joint_coverage`]: each is a distance
+/// query against the output's mesh.
+pub fn near_output(truth: &[DVec3], output: Option<&SurfaceDistance>, within: f64) -> Vec<bool> {
+    truth.iter().map(|p| output.is_some_and(|s| s.unsigned_distance(*p) <= within)).collect()
+}
+
+/// Per part label of `(label, near)` samples: the share that is near; NaN
+/// for a label with fewer than `min_points` samples (and at least one).
+fn share_near(samples: impl Iterator<Item = (u32, bool)>, parts: usize, min_points: usize) -> Vec<f64> {
     let mut hits = vec![0usize; parts];
     let mut all = vec![0usize; parts];
-    for (p, &label) in truth.iter().zip(truth_parts) {
+    for (label, near) in samples {
         let Some(k) = all.get_mut(label as usize) else { continue };
         *k += 1;
-        if output.is_some_and(|s| s.unsigned_distance(*p) <= within) {
-            hits[label as usize] += 1;
-        }
+        hits[label as usize] += usize::from(near);
     }
-    hits.iter().zip(&all).map(|(&h, &n)| if n == 0 { f64::NAN } else { h as f64 / n as f64 }).collect()
+    hits.iter().zip(&all).map(|(&h, &n)| if n < min_points.max(1) { f64::NAN } else { h as f64 / n as f64 }).collect()
+}
+
+/// Per part label of the truth's surface samples: the fraction lying near
+/// the output surface (`near`, from [`near_output`]). Labels with no sample
+/// get NaN.
+pub fn part_coverage(truth_parts: &[u32], near: &[bool], parts: usize) -> Vec<f64> {
+    share_near(truth_parts.iter().copied().zip(near.iter().copied()), parts, 1)
 }
 
 /// A part needs at least this many of the truth's coverage samples inside
@@ -49,27 +55,9 @@ pub const JOINT_COVERAGE_MIN_POINTS: usize = 20;
 /// the seat it should stand on leaves its part's coverage high (most of
 /// the part is there) but not the coverage of the part where it meets the
 /// seat, which is what this measures.
-pub fn joint_coverage(
-    truth: &[DVec3],
-    truth_parts: &[u32],
-    joint: &[bool],
-    output: Option<&SurfaceDistance>,
-    parts: usize,
-    within: f64,
-) -> Vec<f64> {
-    let (points, labels): (Vec<DVec3>, Vec<u32>) =
-        truth.iter().zip(truth_parts).zip(joint).filter(|(_, &j)| j).map(|((&p, &l), _)| (p, l)).unzip();
-    let mut counts = vec![0usize; parts];
-    for &l in &labels {
-        if let Some(n) = counts.get_mut(l as usize) {
-            *n += 1;
-        }
-    }
-    part_coverage(&points, &labels, output, parts, within)
-        .into_iter()
-        .zip(counts)
-        .map(|(c, n)| if n < JOINT_COVERAGE_MIN_POINTS { f64::NAN } else { c })
-        .collect()
+pub fn joint_coverage(truth_parts: &[u32], near: &[bool], joint: &[bool], parts: usize) -> Vec<f64> {
+    let samples = truth_parts.iter().copied().zip(near.iter().copied()).zip(joint).filter(|(_, &j)| j).map(|(s, _)| s);
+    share_near(samples, parts, JOINT_COVERAGE_MIN_POINTS)
 }
 
 /// How far the output of an edited part reaches along one local axis of its
@@ -326,13 +314,17 @@ mod tests {
         let mut output = seat.clone();
         output.append(&TriMesh::axis_aligned_box(DVec3::new(-0.05, 0.1, -0.05), DVec3::new(0.05, 0.4, 0.05), 0));
         let distance = SurfaceDistance::new(&output).unwrap();
-        let c = part_coverage(&points, &parts, Some(&distance), 3, 0.01);
+        let c = part_coverage(&parts, &near_output(&points, Some(&distance), 0.01), 3);
         assert!(c[0] > 0.98, "{c:?}");
         // The leg's side walls above y = 0.1 and its top cap: about a third of its area.
         assert!((0.25..0.4).contains(&c[1]), "{c:?}");
         assert!(c[2].is_nan(), "a part without samples is undefined, not lost");
         assert_eq!(c.iter().filter(|&&x| x < LOST_PART_COVERAGE).count(), 1);
-        assert_eq!(part_coverage(&points, &parts, None, 2, 0.01), [0.0, 0.0], "an empty output covers nothing");
+        assert_eq!(
+            part_coverage(&parts, &near_output(&points, None, 0.01), 2),
+            [0.0, 0.0],
+            "an empty output covers nothing"
+        );
     }
 
     /// A back (two posts and a wide splat between them, one part) standing
@@ -364,9 +356,10 @@ mod tests {
         let mut output = seat.clone();
         output.append(&back(0.15));
         let distance = SurfaceDistance::new(&output).unwrap();
-        let whole = part_coverage(&points, &parts, Some(&distance), 2, 0.01);
+        let near = near_output(&points, Some(&distance), 0.01);
+        let whole = part_coverage(&parts, &near, 2);
         assert!(whole[1] > 0.8, "the back is kept: {whole:?}");
-        let at_joint = joint_coverage(&points, &parts, &joint, Some(&distance), 3, 0.01);
+        let at_joint = joint_coverage(&parts, &near, &joint, 3);
         assert!(at_joint[0] > 0.98, "the seat's joint band is whole: {at_joint:?}");
         // The posts' feet, the splat's bottom face (on the seat's top) and
         // its lowest 0.01: about two fifths of the back's joint band.
@@ -376,7 +369,7 @@ mod tests {
         let few: Vec<bool> = joint.iter().enumerate().map(|(i, &j)| j && (parts[i] == 0 || i % 200 == 0)).collect();
         let n = few.iter().zip(&parts).filter(|(&j, &l)| j && l == 1).count();
         assert!(n < JOINT_COVERAGE_MIN_POINTS, "{n}");
-        assert!(joint_coverage(&points, &parts, &few, Some(&distance), 2, 0.01)[1].is_nan());
+        assert!(joint_coverage(&parts, &near, &few, 2)[1].is_nan());
     }
 
     #[test]

@@ -30,7 +30,7 @@ mod truth;
 
 pub use edit_sets::{generator_edits, hard_edits, pick_edit};
 pub use measures::{
-    edited_axes, joint_coverage, part_coverage, reach, EditedAxis, Reach, JOINT_COVERAGE_MIN_POINTS,
+    edited_axes, joint_coverage, near_output, part_coverage, reach, EditedAxis, Reach, JOINT_COVERAGE_MIN_POINTS,
     LOST_PART_COVERAGE, PIECE_MIN_AREA_SHARE, REACH_TOLERANCE,
 };
 pub use protocols::{case_rng, edited_target, score, score_edit, score_reconstruction, score_undo, GeneratedShape};

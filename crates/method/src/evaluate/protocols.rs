@@ -2,7 +2,7 @@
 //! reconstruction, generator edits (exact truth), the inverse protocol.
 
 use super::measures::{
-    edited_axes, joint_coverage, part_coverage, reach, EditedAxis, COVERAGE_POINTS, PIECE_MIN_AREA_SHARE,
+    edited_axes, joint_coverage, near_output, part_coverage, reach, EditedAxis, COVERAGE_POINTS, PIECE_MIN_AREA_SHARE,
 };
 use super::report::{CaseScores, EvalOptions, Regions, VariantScores};
 use super::truth::{edited_truth, Truth};
@@ -157,16 +157,9 @@ pub fn score(
                 );
             }
         }
-        let coverage =
-            part_coverage(&truth_surface[..covered], &truth_parts[..covered], distance.as_ref(), cuboids.len(), within);
-        let joint_coverage = joint_coverage(
-            &truth_surface[..covered],
-            &truth_parts[..covered],
-            &truth_joint[..covered],
-            distance.as_ref(),
-            cuboids.len(),
-            within,
-        );
+        let near = near_output(&truth_surface[..covered], distance.as_ref(), within);
+        let coverage = part_coverage(&truth_parts[..covered], &near, cuboids.len());
+        let joint_coverage = joint_coverage(&truth_parts[..covered], &near, &truth_joint[..covered], cuboids.len());
         let mut scores = VariantScores {
             variant: v.name().into(),
             iou,
