@@ -305,12 +305,13 @@ impl Bracket {
 /// keep the half of the bracket whose ends still straddle the level,
 /// interpolate again; the Illinois rule halves the value of an end kept
 /// twice, so that a saturated end does not hold the estimate back), one
-/// batch of every vertex a round; returns how many points it evaluated. Marching cubes' linear interpolation is exact for a
-/// field linear along the edge, but a network's logit is steep at the
-/// surface and flattens away from it, which pulls an interpolated vertex
-/// towards the middle of its edge, by up to half a cell: an offset the
-/// Chamfer distance barely sees (it squares distances) and the mean
-/// signed-distance error sees in full. The vertices stay on their edges,
+/// batch of every vertex a round; returns how many points it evaluated.
+/// Marching cubes' linear interpolation is exact for a field linear along
+/// the edge, but a network's logit is steep at the surface and flattens
+/// away from it, which pulls an interpolated vertex towards the middle of
+/// its edge, by up to half a cell: an offset the Chamfer distance barely
+/// sees (it squares distances) and the mean signed-distance error sees in
+/// full. The vertices stay on their edges,
 /// so the mesh's connectivity, and its watertightness, are unchanged.
 fn refine_on_edges(
     field: &dyn BatchField,
