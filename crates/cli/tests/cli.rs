@@ -639,6 +639,34 @@ fn eval_commands_run_on_partnet_layout_folders_and_repeat_exactly() {
     let generalizable = |v: &serde_json::Value| v["cases"][0]["variants"][0].clone();
     assert_eq!(generalizable(&chg)["variant"], "generalizable");
     assert_eq!(generalizable(&chg)["iou"], generalizable(&gen)["iou"], "the same regions");
+    // The exact row comes after the variants, whose rows stay the plain
+    // run's; meshed on their grid, the exact shape scores an IoU of 1 and
+    // an SDF error below the (three-step, tiny) networks'.
+    let mut args = vec!["eval".to_string(), "edit".to_string()];
+    args.extend(common("exact"));
+    args.push("--exact-row".into());
+    let (ok, log) = run(args);
+    assert!(ok, "{log}");
+    let exact = read("exact");
+    let metrics = |v: &serde_json::Value| serde_json::json!([v["iou"], v["chamfer_x100"], v["emd"], v["sdf_x100"]]);
+    for (with, without) in exact["cases"].as_array().unwrap().iter().zip(gen["cases"].as_array().unwrap()) {
+        let (with, without) = (with["variants"].as_array().unwrap(), without["variants"].as_array().unwrap());
+        assert_eq!(with.len(), without.len() + 1);
+        for (a, b) in with.iter().zip(without) {
+            assert_eq!(metrics(a), metrics(b), "{}", a["variant"]);
+        }
+        let row = with.last().unwrap();
+        assert_eq!(row["variant"], "exact");
+        assert_eq!(row["iou"]["non_joint"], 1.0);
+        let sdf = |v: &serde_json::Value| v["sdf_x100"]["all"].as_f64().unwrap();
+        assert!(without.iter().all(|v| sdf(row) < sdf(v)), "{row} against {without:?}");
+    }
+    assert!(std::fs::read_to_string(tmp.path().join("exact/report.md")).unwrap().contains("| exact |"));
+    let mut args = vec!["eval".to_string(), "reconstruct".to_string()];
+    args.extend(common("bad"));
+    args.push("--exact-row".into());
+    let (ok, log) = run(args);
+    assert!(!ok && log.contains("--exact-row"), "{log}");
     let (ok, log) = run(["eval", "edit"]
         .map(String::from)
         .into_iter()

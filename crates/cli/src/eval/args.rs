@@ -92,6 +92,14 @@ pub struct EvalArgs {
     /// Marching-cubes resolution of a procedural truth's surface.
     #[arg(long, default_value_t = 128)]
     pub(super) truth_resolution: usize,
+    /// Generator edits (`--protocol generator`): also score the exact edited
+    /// shape, meshed on the variants' grid at `--resolution`, as a row
+    /// `exact`: what a network that is exactly right scores here, the floor
+    /// under every other row (cells and a finite surface sampling cost
+    /// something however exact the field). Read a bar such as "20% below"
+    /// against it: near the floor there is little left to gain.
+    #[arg(long)]
+    pub(super) exact_row: bool,
     /// Seed of every sample drawn.
     #[arg(long, default_value_t = 0)]
     pub(super) seed: u64,

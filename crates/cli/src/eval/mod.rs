@@ -84,6 +84,9 @@ fn run_protocol(a: &EvalArgs, protocol: Protocol) -> Result<()> {
     if !(a.kept_ends.is_finite() && a.kept_ends >= 0.0) {
         bail!("--kept-ends {}: give a length of 0 or more (0: the uniform stretch)", a.kept_ends);
     }
+    if a.exact_row && protocol != Protocol::Generator {
+        bail!("--exact-row scores the exact edited shape, which only generator edits of procedural shapes have (`neuform eval edit`, `--protocol generator`)");
+    }
     if !(a.sample_fraction > 0.0 && a.sample_fraction <= 1.0) {
         bail!("--sample-fraction {} must lie in (0, 1]", a.sample_fraction);
     }
@@ -92,6 +95,7 @@ fn run_protocol(a: &EvalArgs, protocol: Protocol) -> Result<()> {
         truth_resolution: a.truth_resolution,
         seed: a.seed,
         policy: a.policy,
+        exact_row: a.exact_row,
         ..Default::default()
     }
     .scaled(a.sample_fraction);

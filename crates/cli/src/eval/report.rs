@@ -145,6 +145,14 @@ pub(super) fn markdown(r: &Report, protocol: Protocol) -> String {
         "Model `{}` (hash {}); {} cases; {}overfitting {} steps on near-surface points of sigma {} ({:.0}% split equally over the parts, {:.0}% uniform in the parts' cuboids), points with unedited lambda >= {} left out{}; NeuForm blends with policy `{}`, scaled parts' ends kept within {} of their faces (0: uniform stretch); meshes at {}^3. Joint regions: lambda >= 0.5 (policy `all`); \"all\" = the unweighted mean of the two regions. CD: mean squared nearest-neighbour distance both ways, summed, x10^2, on up to {} / {} surface samples (non-joint / joint). EMD: sum of matched distances over {} points per region. SDF: mean absolute error x10^2 at up to {} / {} fresh points drawn like the training queries (an eighth uniform in the cube, the rest near the truth's surface; never the points overfitting trained on), both sides measured as the distance to their surface signed by inside/outside. IoU at the same points. Ablation rows are split into regions by the same (policy `all`) field.\n",
         r.model, r.model_hash, r.cases.len(), if r.overfit.latent_steps > 0 { format!("part features g_i fitted to each shape for {} steps (step size {}, weights frozen) from the encoder's, then ", r.overfit.latent_steps, r.overfit.latent_learning_rate) } else { String::new() }, r.overfit.steps, r.sampling.near_sigmas.iter().map(|s| s.to_string()).collect::<Vec<_>>().join(", "), r.sampling.near_part_share * 100.0, r.sampling.near_cuboid_share * 100.0, r.overfit.joint_threshold, if r.overfit.joint_distillation > 0.0 { format!(" (their ground truth; {:.0}% of each step's points drawn where lambda >= {} with the generalizable network's occupancy as the target)", r.overfit.joint_distillation * 100.0, r.overfit.distilled_lambda()) } else { String::new() }, o.policy.name(), r.overfit.kept_ends, o.resolution, o.chamfer_non_joint, o.chamfer_joint, o.emd_points, o.sdf_non_joint, o.sdf_joint
     );
+    if o.exact_row {
+        let _ = writeln!(
+            s,
+            "Row `{}`: the exact edited shape itself, meshed on the variants' grid at {}^3 and scored like them (inside where its SDF is negative, so its IoU is 1): what a network that is exactly right scores here, the floor under every other row.\n",
+            neuform_method::evaluate::EXACT_ROW,
+            o.resolution
+        );
+    }
     let _ = writeln!(s, "## Mean over cases\n\n| variant | joint CD | joint EMD | joint SDF | non-joint CD | non-joint EMD | non-joint SDF | all CD | all EMD | all SDF | IoU joint | IoU non-joint |\n|---|---|---|---|---|---|---|---|---|---|---|---|");
     for (v, [iou, cd, emd, sdf]) in &r.mean {
         let _ = writeln!(

@@ -33,6 +33,8 @@ pub use measures::{
     edited_axes, joint_coverage, near_output, part_coverage, reach, EditedAxis, Reach, JOINT_COVERAGE_MIN_POINTS,
     LOST_PART_COVERAGE, PIECE_MIN_AREA_SHARE, REACH_TOLERANCE,
 };
-pub use protocols::{case_rng, edited_target, score, score_edit, score_reconstruction, score_undo, GeneratedShape};
+pub use protocols::{
+    case_rng, edited_target, score, score_edit, score_reconstruction, score_undo, GeneratedShape, EXACT_ROW,
+};
 pub use report::{finite_mean, undefined_rows, CaseScores, EvalOptions, Regions, VariantScores};
 pub use truth::{edited_truth, Truth};

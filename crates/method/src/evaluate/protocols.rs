@@ -38,54 +38,142 @@ pub fn score(
     options: &EvalOptions,
     rng: &mut ChaCha8Rng,
 ) -> Result<Vec<VariantScores>, MethodError> {
-    use rand::seq::SliceRandom;
-    let points: Vec<DVec3> = truth.volume.iter().map(|v| v.0).collect();
-    let truth_sdf: Vec<f64> = truth.volume.iter().map(|v| v.1).collect();
-    let truth_inside: Vec<bool> = truth_sdf.iter().map(|&d| d < 0.0).collect();
-    let joint: Vec<bool> = points.iter().map(|&p| mask.is_joint(p)).collect();
-    let mut truth_samples: Vec<(DVec3, u32)> = sample_surface(&truth.surface, options.surface_points, rng)
-        .into_iter()
-        .map(|s| (s.point, truth.surface.face_parts[s.face as usize]))
-        .collect();
-    truth_samples.shuffle(rng);
-    let truth_surface: Vec<DVec3> = truth_samples.iter().map(|s| s.0).collect();
-    let truth_parts: Vec<u32> = truth_samples.iter().map(|s| s.1).collect();
-    let covered = COVERAGE_POINTS.min(truth_surface.len());
-    // Within 0.01, or one cell of the extraction grid where that is coarser:
-    // a kept part then counts as covered at any resolution.
-    let within = 0.01f64.max(2.0 * output::NORMALISED_EXTENT / options.resolution.max(1) as f64);
-    let truth_joint: Vec<bool> = truth_surface.iter().map(|&p| mask.is_joint(p)).collect();
-    let axes = edited_axes(comp);
-    let cuboids = comp.cuboids();
-    let nearest = |points: &[DVec3]| reach_labels(&cuboids, &axes, points);
-    let truth_nearest = nearest(&truth_surface);
-    // For the debug log's reach from mesh vertices (below): the truth's side,
-    // the same for every variant.
-    let truth_vertex_nearest = tracing::enabled!(tracing::Level::DEBUG).then(|| nearest(&truth.surface.vertices));
-    let mut out = Vec::new();
-    for &v in variants {
+    Scoring::new(comp, mask, truth, options, rng).variants(variants, rng)
+}
+
+/// The name of the row [`EvalOptions::exact_row`] adds.
+pub const EXACT_ROW: &str = "exact";
+
+/// What every output of one case is scored with: the truth's points,
+/// samples and labels, drawn once, so that every variant (and the exact
+/// row) is measured on the same draws.
+struct Scoring<'a> {
+    comp: &'a Composition<'a>,
+    mask: &'a crate::BlendingField,
+    options: &'a EvalOptions,
+    points: Vec<DVec3>,
+    truth_sdf: Vec<f64>,
+    truth_inside: Vec<bool>,
+    joint: Vec<bool>,
+    truth_surface: Vec<DVec3>,
+    truth_parts: Vec<u32>,
+    truth_joint: Vec<bool>,
+    truth_nearest: Vec<u32>,
+    truth_vertices: &'a [DVec3],
+    truth_vertex_nearest: Option<Vec<u32>>,
+    covered: usize,
+    within: f64,
+    axes: Vec<EditedAxis>,
+    cuboids: Vec<Cuboid>,
+}
+
+impl<'a> Scoring<'a> {
+    fn new(
+        comp: &'a Composition<'a>,
+        mask: &'a crate::BlendingField,
+        truth: &'a Truth,
+        options: &'a EvalOptions,
+        rng: &mut ChaCha8Rng,
+    ) -> Self {
+        use rand::seq::SliceRandom;
+        let points: Vec<DVec3> = truth.volume.iter().map(|v| v.0).collect();
+        let truth_sdf: Vec<f64> = truth.volume.iter().map(|v| v.1).collect();
+        let truth_inside: Vec<bool> = truth_sdf.iter().map(|&d| d < 0.0).collect();
+        let joint: Vec<bool> = points.iter().map(|&p| mask.is_joint(p)).collect();
+        let mut truth_samples: Vec<(DVec3, u32)> = sample_surface(&truth.surface, options.surface_points, rng)
+            .into_iter()
+            .map(|s| (s.point, truth.surface.face_parts[s.face as usize]))
+            .collect();
+        truth_samples.shuffle(rng);
+        let truth_surface: Vec<DVec3> = truth_samples.iter().map(|s| s.0).collect();
+        let truth_parts: Vec<u32> = truth_samples.iter().map(|s| s.1).collect();
+        let covered = COVERAGE_POINTS.min(truth_surface.len());
+        // Within 0.01, or one cell of the extraction grid where that is coarser:
+        // a kept part then counts as covered at any resolution.
+        let within = 0.01f64.max(2.0 * output::NORMALISED_EXTENT / options.resolution.max(1) as f64);
+        let truth_joint: Vec<bool> = truth_surface.iter().map(|&p| mask.is_joint(p)).collect();
+        let axes = edited_axes(comp);
+        let cuboids = comp.cuboids();
+        let truth_nearest = reach_labels(&cuboids, &axes, &truth_surface);
+        // For the debug log's reach from mesh vertices (below): the truth's side,
+        // the same for every variant.
+        let truth_vertex_nearest =
+            tracing::enabled!(tracing::Level::DEBUG).then(|| reach_labels(&cuboids, &axes, &truth.surface.vertices));
+        Self {
+            comp,
+            mask,
+            options,
+            points,
+            truth_sdf,
+            truth_inside,
+            joint,
+            truth_surface,
+            truth_parts,
+            truth_joint,
+            truth_nearest,
+            truth_vertices: &truth.surface.vertices,
+            truth_vertex_nearest,
+            covered,
+            within,
+            axes,
+            cuboids,
+        }
+    }
+
+    /// Each variant's occupancy at the volume points and its mesh, scored.
+    fn variants(&self, variants: &[Variant], rng: &mut ChaCha8Rng) -> Result<Vec<VariantScores>, MethodError> {
+        let mut out = Vec::new();
+        for &v in variants {
+            let start = std::time::Instant::now();
+            let comp = self.comp;
+            let logits: Vec<f64> = self.points.chunks(crate::compose::BATCH).flat_map(|c| comp.logits(c, v)).collect();
+            let inside: Vec<bool> = logits.iter().map(|&l| l > 0.0).collect();
+            tracing::debug!("{}: logits {:.1} s", v.name(), start.elapsed().as_secs_f64());
+            let (mesh, _) = output::extract(&comp.field(v), comp.extent(), self.options.resolution);
+            tracing::debug!("{}: mesh {:.1} s", v.name(), start.elapsed().as_secs_f64());
+            out.push(self.output(v.name(), &inside, &mesh, start, rng));
+        }
+        Ok(out)
+    }
+
+    /// The exact shape itself meshed as the variants are (same grid,
+    /// extraction and refinement), inside where its SDF is negative:
+    /// what every measure gives a network that is exactly right, at this
+    /// resolution and sample count ([`EvalOptions::exact_row`]).
+    fn exact(&self, shape: &ProceduralShape, rng: &mut ChaCha8Rng) -> VariantScores {
         let start = std::time::Instant::now();
-        let logits: Vec<f64> = points.chunks(crate::compose::BATCH).flat_map(|c| comp.logits(c, v)).collect();
-        let inside: Vec<bool> = logits.iter().map(|&l| l > 0.0).collect();
+        let eval = shape.evaluator();
+        let field = |p: DVec3| eval.sdf(p);
+        let (mesh, _) = output::extract(&field, self.comp.extent(), self.options.resolution);
+        self.output(EXACT_ROW, &self.truth_inside, &mesh, start, rng)
+    }
+
+    /// Scores one output: its inside/outside at the volume points and its mesh.
+    fn output(
+        &self,
+        name: &str,
+        inside: &[bool],
+        mesh: &TriMesh,
+        start: std::time::Instant,
+        rng: &mut ChaCha8Rng,
+    ) -> VariantScores {
+        use rand::seq::SliceRandom;
+        let Self { mask, options, points, joint, truth_surface, truth_joint, cuboids, axes, .. } = self;
         let region_iou = |want: bool| {
-            iou(&split(&inside, &joint, want, usize::MAX), &split(&truth_inside, &joint, want, usize::MAX))
+            iou(&split(inside, joint, want, usize::MAX), &split(&self.truth_inside, joint, want, usize::MAX))
         };
-        tracing::debug!("{}: logits {:.1} s", v.name(), start.elapsed().as_secs_f64());
-        let (mesh, _) = output::extract(&comp.field(v), comp.extent(), options.resolution);
-        tracing::debug!("{}: mesh {:.1} s", v.name(), start.elapsed().as_secs_f64());
         let mut surface: Vec<DVec3> =
-            sample_surface(&mesh, options.surface_points, rng).into_iter().map(|s| s.point).collect();
+            sample_surface(mesh, options.surface_points, rng).into_iter().map(|s| s.point).collect();
         surface.shuffle(rng);
         let surface_joint: Vec<bool> = surface.iter().map(|&p| mask.is_joint(p)).collect();
         let region_cd = |want: bool, cap: usize| {
-            100.0
-                * chamfer(&split(&surface, &surface_joint, want, cap), &split(&truth_surface, &truth_joint, want, cap))
+            100.0 * chamfer(&split(&surface, &surface_joint, want, cap), &split(truth_surface, truth_joint, want, cap))
         };
         // EMD between equally many points of each surface in the region,
         // scaled to the paper's 1024 when a region holds fewer.
         let region_emd = |want: bool| {
             let a = split(&surface, &surface_joint, want, options.emd_points);
-            let b = split(&truth_surface, &truth_joint, want, options.emd_points);
+            let b = split(truth_surface, truth_joint, want, options.emd_points);
             let m = a.len().min(b.len());
             if m == 0 {
                 f64::NAN
@@ -94,7 +182,7 @@ pub fn score(
             }
         };
         // Predicted signed distance: distance to the predicted surface, signed by the field.
-        let distance = if mesh.faces.is_empty() { None } else { SurfaceDistance::new(&mesh).ok() };
+        let distance = if mesh.faces.is_empty() { None } else { SurfaceDistance::new(mesh).ok() };
         let region_sdf = |want: bool, cap: usize| {
             let idx: Vec<usize> = (0..points.len()).filter(|&i| joint[i] == want).take(cap).collect();
             if idx.is_empty() {
@@ -105,7 +193,7 @@ pub fn score(
                 .map(|&i| {
                     let d = distance.as_ref().map_or(f64::NAN, |s| s.unsigned_distance(points[i]));
                     let predicted = if inside[i] { -d } else { d };
-                    (predicted - truth_sdf[i]).abs()
+                    (predicted - self.truth_sdf[i]).abs()
                 })
                 .sum();
             100.0 * err / idx.len() as f64
@@ -113,55 +201,23 @@ pub fn score(
         let iou = Regions::new(region_iou(true), region_iou(false));
         let chamfer_x100 =
             Regions::new(region_cd(true, options.chamfer_joint), region_cd(false, options.chamfer_non_joint));
-        tracing::debug!("{}: chamfer {:.1} s", v.name(), start.elapsed().as_secs_f64());
+        tracing::debug!("{name}: chamfer {:.1} s", start.elapsed().as_secs_f64());
         let emd = Regions::new(region_emd(true), region_emd(false));
-        tracing::debug!("{}: emd {:.1} s", v.name(), start.elapsed().as_secs_f64());
+        tracing::debug!("{name}: emd {:.1} s", start.elapsed().as_secs_f64());
         let sdf_x100 = Regions::new(region_sdf(true, options.sdf_joint), region_sdf(false, options.sdf_non_joint));
-        tracing::debug!("{}: sdf {:.1} s", v.name(), start.elapsed().as_secs_f64());
-        let surface_nearest = nearest(&surface);
-        let reach = reach((&surface, &surface_nearest), Some((&truth_surface, &truth_nearest)), &cuboids, &axes);
-        if let Some(tn) = &truth_vertex_nearest {
-            // The same reach from the two meshes' vertices, which every part
-            // end has however little area it holds: where it differs from the
-            // sampled reach, the surface samples miss the ends.
-            let (tv, ov) = (&truth.surface.vertices, &mesh.vertices);
-            let by_vertex = super::measures::reach((ov, &nearest(ov)), Some((tv, tn)), &cuboids, &axes);
-            // Matched by (part, axis): a part without truth samples has no
-            // reach, so the two lists need not line up.
-            for r in &reach {
-                let Some(b) = by_vertex.iter().find(|b| (b.part, b.axis) == (r.part, r.axis)) else { continue };
-                tracing::debug!(
-                    "{}: part {} axis {} reach {:.4} / {:.4} from samples, {:.4} / {:.4} from vertices",
-                    v.name(),
-                    r.part,
-                    r.axis,
-                    r.short_low,
-                    r.short_high,
-                    b.short_low,
-                    b.short_high
-                );
-            }
-            for r in reach.iter().filter(|r| r.worst().abs() > super::measures::REACH_TOLERANCE) {
-                tracing::debug!(
-                    "{}: part {} axis {} off by {:.4}: {}",
-                    v.name(),
-                    r.part,
-                    r.axis,
-                    r.worst(),
-                    super::measures::reach_detail(
-                        (&surface, &surface_nearest),
-                        (&truth_surface, &truth_nearest),
-                        &cuboids,
-                        r
-                    )
-                );
-            }
+        tracing::debug!("{name}: sdf {:.1} s", start.elapsed().as_secs_f64());
+        let surface_nearest = reach_labels(cuboids, axes, &surface);
+        let reach = reach((&surface, &surface_nearest), Some((truth_surface, &self.truth_nearest)), cuboids, axes);
+        if let Some(tn) = &self.truth_vertex_nearest {
+            self.log_reach(name, &reach, mesh, tn, (&surface, &surface_nearest));
         }
-        let near = near_output(&truth_surface[..covered], distance.as_ref(), within);
-        let coverage = part_coverage(&truth_parts[..covered], &near, cuboids.len());
-        let joint_coverage = joint_coverage(&truth_parts[..covered], &near, &truth_joint[..covered], cuboids.len());
+        let covered = self.covered;
+        let near = near_output(&truth_surface[..covered], distance.as_ref(), self.within);
+        let coverage = part_coverage(&self.truth_parts[..covered], &near, cuboids.len());
+        let joint_coverage =
+            joint_coverage(&self.truth_parts[..covered], &near, &truth_joint[..covered], cuboids.len());
         let mut scores = VariantScores {
-            variant: v.name().into(),
+            variant: name.into(),
             iou,
             chamfer_x100,
             emd,
@@ -175,9 +231,59 @@ pub fn score(
             seconds: start.elapsed().as_secs_f64(),
         };
         scores.lost_parts = scores.lost().count();
-        out.push(scores);
+        scores
     }
-    Ok(out)
+
+    /// The debug log's reach from the two meshes' vertices beside the one
+    /// from surface samples, and where each end that misses comes from.
+    fn log_reach(
+        &self,
+        name: &str,
+        reach: &[super::measures::Reach],
+        mesh: &TriMesh,
+        truth_vertex_nearest: &[u32],
+        (surface, surface_nearest): (&[DVec3], &[u32]),
+    ) {
+        let Self { cuboids, axes, .. } = self;
+        // The same reach from the two meshes' vertices, which every part
+        // end has however little area it holds: where it differs from the
+        // sampled reach, the surface samples miss the ends.
+        let (tv, ov) = (self.truth_vertices, &mesh.vertices);
+        let by_vertex = super::measures::reach(
+            (ov, &reach_labels(cuboids, axes, ov)),
+            Some((tv, truth_vertex_nearest)),
+            cuboids,
+            axes,
+        );
+        // Matched by (part, axis): a part without truth samples has no
+        // reach, so the two lists need not line up.
+        for r in reach {
+            let Some(b) = by_vertex.iter().find(|b| (b.part, b.axis) == (r.part, r.axis)) else { continue };
+            tracing::debug!(
+                "{name}: part {} axis {} reach {:.4} / {:.4} from samples, {:.4} / {:.4} from vertices",
+                r.part,
+                r.axis,
+                r.short_low,
+                r.short_high,
+                b.short_low,
+                b.short_high
+            );
+        }
+        for r in reach.iter().filter(|r| r.worst().abs() > super::measures::REACH_TOLERANCE) {
+            tracing::debug!(
+                "{name}: part {} axis {} off by {:.4}: {}",
+                r.part,
+                r.axis,
+                r.worst(),
+                super::measures::reach_detail(
+                    (surface, surface_nearest),
+                    (&self.truth_surface, &self.truth_nearest),
+                    cuboids,
+                    r
+                )
+            );
+        }
+    }
 }
 
 /// The random draws of one shape's case: the same for every variant and
@@ -282,10 +388,16 @@ pub fn score_edit(
     let (comp, edited) = Composition::edit(generalizable, overfit, edit, options.policy)?;
     let mut rng = case_rng(options, &prepared.id);
     let start = std::time::Instant::now();
-    let truth =
-        Truth::procedural(&shape.edited_truth(&edited.maps), options.truth_resolution, options.volume_points, &mut rng);
+    let exact = shape.edited_truth(&edited.maps);
+    let truth = Truth::procedural(&exact, options.truth_resolution, options.volume_points, &mut rng);
     tracing::debug!("{}: truth {:.1} s", prepared.id, start.elapsed().as_secs_f64());
-    let scores = score(&comp, &regions_of(&comp), &truth, variants, options, &mut rng)?;
+    let mask = regions_of(&comp);
+    let scoring = Scoring::new(&comp, &mask, &truth, options, &mut rng);
+    let mut scores = scoring.variants(variants, &mut rng)?;
+    // Last, so that the variants' draws are those of a run without it.
+    if options.exact_row {
+        scores.push(scoring.exact(&exact, &mut rng));
+    }
     Ok(case(&comp, &truth, &prepared.id, label, scores))
 }
 

@@ -188,6 +188,14 @@ pub struct EvalOptions {
     /// are split by policy `all` whatever it is, so rows compare alike.
     #[serde(default = "policy_all")]
     pub policy: Policy,
+    /// Generator edits: also score the exact edited shape meshed as the
+    /// variants are, as a row named [`EXACT_ROW`](super::EXACT_ROW): what
+    /// a network that is exactly right would score at this resolution and
+    /// sample count, the floor under every other row (a mesh's cells and
+    /// a finite sampling of its surface cost something even when the
+    /// field is exact).
+    #[serde(default)]
+    pub exact_row: bool,
 }
 
 fn policy_all() -> Policy {
@@ -225,6 +233,7 @@ impl Default for EvalOptions {
             emd_points: 1024,
             seed: 0,
             policy: Policy::All,
+            exact_row: false,
         }
     }
 }
