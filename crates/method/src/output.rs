@@ -79,20 +79,75 @@ pub fn extract_preview(field: &dyn BatchField, extent: f64, resolution: usize) -
 /// second would (README, "Vertices on the network's surface").
 pub const EDGE_REFINEMENT_ROUNDS: u32 = 1;
 
+/// How much further than asked (in half side, rounded up to whole coarse
+/// cells) [`extract`] grows its cube, once, when the surface reaches the cube's side. A part's field is its
+/// own around its cuboid too, and a stretch carries what lay beyond the
+/// cuboid along with it: a lamp pole's end, hidden in the shade's hub on
+/// the unedited shape, stands 0.09-0.14 above the pole's cuboid once the
+/// pole is 1.5x longer, and the cuboids' cube with its margin of 0.05
+/// ([`cuboid_reach`]) cut it flat, leaving the cut end a piece of its own.
+/// Bounded, so that a field inside far out costs one more extraction, not
+/// a grid up to [`MAX_EXTENT`].
+pub const EXTRACTION_GROWTH: f64 = 0.25;
+
 fn extract_with(
     field: &dyn BatchField,
     extent: f64,
     resolution: usize,
     slope: Option<f64>,
 ) -> (TriMesh, ExtractionStats) {
+    let extract_on = |grid: Grid| {
+        let coarse_resolution = grid.resolution / 4;
+        extract_hierarchical(
+            field,
+            grid,
+            0.0,
+            Hierarchy { coarse_resolution, lipschitz: slope, refine: EDGE_REFINEMENT_ROUNDS, ..Default::default() },
+        )
+    };
     let grid = grid_for(extent, resolution);
-    let coarse_resolution = grid.resolution / 4;
-    extract_hierarchical(
-        field,
-        grid,
-        0.0,
-        Hierarchy { coarse_resolution, lipschitz: slope, refine: EDGE_REFINEMENT_ROUNDS, ..Default::default() },
-    )
+    let (mesh, stats) = extract_on(grid);
+    let Some(grown) = grown_grid(grid, &mesh) else {
+        return (mesh, stats);
+    };
+    let half = grid.bounds.max.x;
+    tracing::debug!(
+        "the surface reaches the side of the extraction cube (half side {half:.3}): extracted again in {:.3}",
+        grown.bounds.max.x
+    );
+    let (mesh, more) = extract_on(grown);
+    if reaches_side(grown, &mesh) {
+        tracing::warn!(
+            "the surface reaches past the extraction cube of half side {:.3} (the most it grows): the mesh is cut there",
+            grown.bounds.max.x
+        );
+    }
+    (mesh, ExtractionStats { evaluations: stats.evaluations + more.evaluations, ..more })
+}
+
+/// Whether `mesh`, extracted on `grid`, has a vertex on the grid's side:
+/// marching cubes puts one there only on a side edge the level crosses,
+/// so the inside reaches the side and the surface is cut open there.
+fn reaches_side(grid: Grid, mesh: &TriMesh) -> bool {
+    let (lo, hi) = (grid.bounds.min, grid.bounds.max);
+    let tolerance = 1e-9 * (hi - lo).max_element();
+    mesh.vertices.iter().any(|v| (*v - lo).min_element() <= tolerance || (hi - *v).min_element() <= tolerance)
+}
+
+/// `grid` (an origin-centred cube) grown on every side by
+/// [`EXTRACTION_GROWTH`] rounded up to whole coarse cells, within
+/// [`MAX_EXTENT`], when
+/// `mesh` reaches its side; the cells keep their size and places, so what
+/// the smaller cube held is meshed as before.
+fn grown_grid(grid: Grid, mesh: &TriMesh) -> Option<Grid> {
+    if !reaches_side(grid, mesh) {
+        return None;
+    }
+    let half = grid.bounds.max.x;
+    let step = 4.0 * 2.0 * half / grid.resolution as f64;
+    let fit = ((MAX_EXTENT - half) / step + 1e-9).floor();
+    let steps = (EXTRACTION_GROWTH / step - 1e-9).ceil().min(fit).max(0.0) as usize;
+    (steps > 0).then(|| Grid::cube(half + steps as f64 * step, grid.resolution + 8 * steps))
 }
 
 /// The grid [`extract`] uses: `resolution` cells across the normalised
@@ -228,6 +283,32 @@ mod tests {
         assert_eq!((cells(&stats), cells(&wide_stats)), (32, 64));
         let (a, b) = (mesh.faces.len() as f64, wide.faces.len() as f64);
         assert!((a - b).abs() / a < 0.1, "{a} vs {b} triangles");
+    }
+
+    /// A rod standing 0.15 out of the cube's top: meshed whole in a grown
+    /// cube, its end capped where the field puts it, not cut at the side;
+    /// and a field inside everywhere beyond a plane, which no cube holds:
+    /// grown once, by [`EXTRACTION_GROWTH`] rounded up to a coarse cell, then cut.
+    #[test]
+    fn a_surface_that_reaches_the_cubes_side_is_meshed_in_a_grown_cube() {
+        let rod = |p: DVec3| ((p.x * p.x + p.z * p.z).sqrt() - 0.1).max((p.y - 0.35).abs() - 0.85);
+        let (mesh, stats) = extract(&rod, NORMALISED_EXTENT, 32);
+        let top = mesh.vertices.iter().map(|v| v.y).fold(f64::MIN, f64::max);
+        assert!((top - 1.2).abs() < 0.01, "the rod's end is at 1.2, meshed at {top}");
+        assert_eq!(mesh.pieces(0.0), 1, "one closed piece, not the rod and a cut-off end");
+        let cells = (stats.dense_evaluations as f64).cbrt().round() as usize - 1;
+        assert_eq!(cells, 32 + 8, "grown by one coarse cell (0.2625) a side, the cells kept");
+        let (sphere_mesh, sphere_stats) = extract(&sphere(0.5), NORMALISED_EXTENT, 32);
+        assert!(!reaches_side(grid_for(NORMALISED_EXTENT, 32), &sphere_mesh));
+        assert_eq!(sphere_stats.dense_evaluations, 33 * 33 * 33, "a surface inside the cube: no growth");
+
+        let beyond = |p: DVec3| 0.9 - p.y;
+        let (cut, _) = extract(&beyond, NORMALISED_EXTENT, 32);
+        let reach = cut.vertices.iter().map(|v| v.abs().max_element()).fold(0.0, f64::max);
+        assert!(
+            reach > NORMALISED_EXTENT && reach <= NORMALISED_EXTENT + 0.2625 + 1e-9,
+            "grown once, within the bound: {reach}"
+        );
     }
 
     /// A plate thinner than the coarse cells: no coarse corner is inside,
