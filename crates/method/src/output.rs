@@ -80,9 +80,9 @@ pub fn extract_preview(field: &dyn BatchField, extent: f64, resolution: usize) -
 pub const EDGE_REFINEMENT_ROUNDS: u32 = 1;
 
 /// How much further than asked (in half side, rounded up to whole coarse
-/// cells) [`extract`] grows its cube, once, when the surface reaches the cube's side. A part's field is its
-/// own around its cuboid too, and a stretch carries what lay beyond the
-/// cuboid along with it: a lamp pole's end, hidden in the shade's hub on
+/// cells) [`extract`] grows its cube, once, when the surface reaches the
+/// cube's side. A part's field is its own around its cuboid too, and a
+/// stretch carries what lay beyond the cuboid along with it: a lamp pole's end, hidden in the shade's hub on
 /// the unedited shape, stands 0.09-0.14 above the pole's cuboid once the
 /// pole is 1.5x longer, and the cuboids' cube with its margin of 0.05
 /// ([`cuboid_reach`]) cut it flat, leaving the cut end a piece of its own.
@@ -136,9 +136,8 @@ fn reaches_side(grid: Grid, mesh: &TriMesh) -> bool {
 
 /// `grid` (an origin-centred cube) grown on every side by
 /// [`EXTRACTION_GROWTH`] rounded up to whole coarse cells, within
-/// [`MAX_EXTENT`], when
-/// `mesh` reaches its side; the cells keep their size and places, so what
-/// the smaller cube held is meshed as before.
+/// [`MAX_EXTENT`], when `mesh` reaches its side; the cells keep their size
+/// and places, so what the smaller cube held is meshed as before.
 fn grown_grid(grid: Grid, mesh: &TriMesh) -> Option<Grid> {
     if !reaches_side(grid, mesh) {
         return None;
@@ -270,16 +269,21 @@ mod tests {
         move |p: DVec3| p.length() - radius
     }
 
+    /// Cells across the finest grid an extraction used (a dense grid has
+    /// (cells + 1)^3 corners).
+    fn cells(s: &ExtractionStats) -> usize {
+        (s.dense_evaluations as f64).cbrt().round() as usize - 1
+    }
+
     #[test]
     fn extraction_finds_the_surface_and_keeps_the_cell_size_in_a_larger_cube() {
         let (mesh, stats) = extract(&sphere(0.5), NORMALISED_EXTENT, 32);
         assert!(!mesh.faces.is_empty());
         let worst = mesh.vertices.iter().map(|v| (v.length() - 0.5).abs()).fold(0.0, f64::max);
         assert!(worst < 0.01, "vertices lie on the sphere: worst {worst}");
-        // Twice the extent: twice the cells across (a dense grid has
-        // (cells + 1)^3 corners), so the same cell size and the same surface.
+        // Twice the extent: twice the cells across, so the same cell size
+        // and the same surface.
         let (wide, wide_stats) = extract(&sphere(0.5), 2.0 * NORMALISED_EXTENT, 32);
-        let cells = |s: &ExtractionStats| (s.dense_evaluations as f64).cbrt().round() as usize - 1;
         assert_eq!((cells(&stats), cells(&wide_stats)), (32, 64));
         let (a, b) = (mesh.faces.len() as f64, wide.faces.len() as f64);
         assert!((a - b).abs() / a < 0.1, "{a} vs {b} triangles");
@@ -296,11 +300,10 @@ mod tests {
         let top = mesh.vertices.iter().map(|v| v.y).fold(f64::MIN, f64::max);
         assert!((top - 1.2).abs() < 0.01, "the rod's end is at 1.2, meshed at {top}");
         assert_eq!(mesh.pieces(0.0), 1, "one closed piece, not the rod and a cut-off end");
-        let cells = (stats.dense_evaluations as f64).cbrt().round() as usize - 1;
-        assert_eq!(cells, 32 + 8, "grown by one coarse cell (0.2625) a side, the cells kept");
+        assert_eq!(cells(&stats), 32 + 8, "grown by one coarse cell (0.2625) a side, the cells kept");
         let (sphere_mesh, sphere_stats) = extract(&sphere(0.5), NORMALISED_EXTENT, 32);
         assert!(!reaches_side(grid_for(NORMALISED_EXTENT, 32), &sphere_mesh));
-        assert_eq!(sphere_stats.dense_evaluations, 33 * 33 * 33, "a surface inside the cube: no growth");
+        assert_eq!(cells(&sphere_stats), 32, "a surface inside the cube: no growth");
 
         let beyond = |p: DVec3| 0.9 - p.y;
         let (cut, _) = extract(&beyond, NORMALISED_EXTENT, 32);
