@@ -107,22 +107,32 @@ fn extract_with(
     };
     let grid = grid_for(extent, resolution);
     let (mesh, stats) = extract_on(grid);
-    let Some(grown) = grown_grid(grid, &mesh) else {
+    if !reaches_side(grid, &mesh) {
+        return (mesh, stats);
+    }
+    let Some(grown) = grown_grid(grid) else {
+        warn_cut(grid);
         return (mesh, stats);
     };
-    let half = grid.bounds.max.x;
     tracing::debug!(
-        "the surface reaches the side of the extraction cube (half side {half:.3}): extracted again in {:.3}",
+        "the surface reaches the side of the extraction cube (half side {:.3}): extracted again in {:.3}",
+        grid.bounds.max.x,
         grown.bounds.max.x
     );
     let (mesh, more) = extract_on(grown);
     if reaches_side(grown, &mesh) {
-        tracing::warn!(
-            "the surface reaches past the extraction cube of half side {:.3} (the most it grows): the mesh is cut there",
-            grown.bounds.max.x
-        );
+        warn_cut(grown);
     }
     (mesh, ExtractionStats { evaluations: stats.evaluations + more.evaluations, ..more })
+}
+
+/// Said when a mesh stays cut at `grid`'s side: the largest cube
+/// [`extract`] meshes in does not hold the surface.
+fn warn_cut(grid: Grid) {
+    tracing::warn!(
+        "the surface reaches past the extraction cube of half side {:.3} (the most it grows): the mesh is cut there",
+        grid.bounds.max.x
+    );
 }
 
 /// Whether `mesh`, extracted on `grid`, has a vertex on the grid's side:
@@ -136,12 +146,9 @@ fn reaches_side(grid: Grid, mesh: &TriMesh) -> bool {
 
 /// `grid` (an origin-centred cube) grown on every side by
 /// [`EXTRACTION_GROWTH`] rounded up to whole coarse cells, within
-/// [`MAX_EXTENT`], when `mesh` reaches its side; the cells keep their size
-/// and places, so what the smaller cube held is meshed as before.
-fn grown_grid(grid: Grid, mesh: &TriMesh) -> Option<Grid> {
-    if !reaches_side(grid, mesh) {
-        return None;
-    }
+/// [`MAX_EXTENT`]; the cells keep their size and places, so what the
+/// smaller cube held is meshed as before. None when it is at the bound.
+fn grown_grid(grid: Grid) -> Option<Grid> {
     let half = grid.bounds.max.x;
     let step = 4.0 * 2.0 * half / grid.resolution as f64;
     let fit = ((MAX_EXTENT - half) / step + 1e-9).floor();
@@ -312,6 +319,11 @@ mod tests {
             reach > NORMALISED_EXTENT && reach <= NORMALISED_EXTENT + 0.2625 + 1e-9,
             "grown once, within the bound: {reach}"
         );
+        // A cube already at the bound does not grow: that mesh stays cut, and `warn_cut` says so.
+        let at_bound = grid_for(MAX_EXTENT, 32);
+        assert!(grown_grid(at_bound).is_none());
+        let (_, bound_stats) = extract(&beyond, MAX_EXTENT, 32);
+        assert_eq!(cells(&bound_stats), at_bound.resolution, "extracted once, in the cube asked for");
     }
 
     /// A plate thinner than the coarse cells: no coarse corner is inside,
