@@ -151,8 +151,8 @@ pub struct SamplingArgs {
     #[arg(long, value_delimiter = ',', default_values_t = PrepareOptions::default().near_sigmas)]
     pub near_sigmas: Vec<f64>,
     /// The share of near-surface points split equally over the parts' pieces
-    /// of the surface, so that small and thin parts get points; the rest by
-    /// area (0 is the paper's).
+    /// of the surface, so that small and thin parts get points and their
+    /// ends are learnt where they are; the rest by area (0 is the paper's).
     #[arg(long, default_value_t = PrepareOptions::default().near_part_share)]
     pub near_part_share: f64,
     /// The share of the near-surface set drawn instead uniformly inside the

@@ -19,6 +19,16 @@ pub const MIN_CUBOID_SIDE: f64 = 0.01;
 /// part's end meets its neighbour.
 pub const CUBOID_SHARE_GROWTH: f64 = 0.1;
 
+/// [`PrepareOptions::near_part_share`]'s default. Where a part ends is
+/// learnt from the points near its end, and by area a table's leg gets a
+/// few per cent of them: the overfitted feet ended a little off, and a
+/// 1.5x stretch about the legs' tops put them up to 0.037 past the truth's.
+/// A quarter split over the parts took the stretched legs of the fresh
+/// tables within 1/64 in 4 cases of 6 instead of 1 and left the chairs'
+/// and lamps' edits as they were, beyond noise (README, "Near-surface
+/// points split over the parts").
+pub const DEFAULT_NEAR_PART_SHARE: f64 = 0.25;
+
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct PrepareOptions {
     pub seed: u64,
@@ -36,7 +46,8 @@ pub struct PrepareOptions {
     pub near_sigmas: Vec<f64>,
     /// The share of the near-surface points spread equally over the parts'
     /// pieces of the surface; the rest are spread by area (the paper: all by
-    /// area), which leaves a foot or a thin rail a few dozen points.
+    /// area), which leaves a foot or a thin rail a few dozen points. A
+    /// quarter by default ([`DEFAULT_NEAR_PART_SHARE`]).
     pub near_part_share: f64,
     /// The share of the near-surface set drawn instead uniformly inside the
     /// parts' cuboids (grown by [`CUBOID_SHARE_GROWTH`]), equally over the
@@ -65,7 +76,7 @@ impl Default for PrepareOptions {
             uniform_points: 50_000,
             near_points: 50_000,
             near_sigmas: vec![0.05],
-            near_part_share: 0.0,
+            near_part_share: DEFAULT_NEAR_PART_SHARE,
             near_cuboid_share: 0.0,
             surface_resolution: 128,
         }
