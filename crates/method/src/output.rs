@@ -90,6 +90,11 @@ pub const EDGE_REFINEMENT_ROUNDS: u32 = 1;
 /// a grid up to [`MAX_EXTENT`].
 pub const EXTRACTION_GROWTH: f64 = 0.25;
 
+/// Fine cells across one coarse cell of [`extract`]'s hierarchy: every
+/// grid it meshes on is a whole number of coarse cells across, and a grown
+/// cube adds whole coarse cells, so the cells inside keep their places.
+const FINE_PER_COARSE: usize = 4;
+
 fn extract_with(
     field: &dyn BatchField,
     extent: f64,
@@ -97,7 +102,7 @@ fn extract_with(
     slope: Option<f64>,
 ) -> (TriMesh, ExtractionStats) {
     let extract_on = |grid: Grid| {
-        let coarse_resolution = grid.resolution / 4;
+        let coarse_resolution = grid.resolution / FINE_PER_COARSE;
         extract_hierarchical(
             field,
             grid,
@@ -150,16 +155,18 @@ fn reaches_side(grid: Grid, mesh: &TriMesh) -> bool {
 /// smaller cube held is meshed as before. None when it is at the bound.
 fn grown_grid(grid: Grid) -> Option<Grid> {
     let half = grid.bounds.max.x;
-    let step = 4.0 * 2.0 * half / grid.resolution as f64;
+    let step = FINE_PER_COARSE as f64 * grid.cell_size().x;
     let fit = ((MAX_EXTENT - half) / step + 1e-9).floor();
     let steps = (EXTRACTION_GROWTH / step - 1e-9).ceil().min(fit).max(0.0) as usize;
-    (steps > 0).then(|| Grid::cube(half + steps as f64 * step, grid.resolution + 8 * steps))
+    (steps > 0).then(|| Grid::cube(half + steps as f64 * step, grid.resolution + 2 * FINE_PER_COARSE * steps))
 }
 
 /// The grid [`extract`] uses: `resolution` cells across the normalised
 /// cube, a multiple of 4 across the cube of half side `extent`.
 pub fn grid_for(extent: f64, resolution: usize) -> Grid {
-    let cells = ((resolution as f64) * extent / NORMALISED_EXTENT / 4.0 - 1e-9).ceil().max(2.0) as usize * 4;
+    let coarse = FINE_PER_COARSE as f64;
+    let cells =
+        ((resolution as f64) * extent / NORMALISED_EXTENT / coarse - 1e-9).ceil().max(2.0) as usize * FINE_PER_COARSE;
     Grid::cube(extent, cells)
 }
 
