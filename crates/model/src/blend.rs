@@ -247,8 +247,11 @@ pub struct Blended<'a> {
     sources: Tensor,
     source_list: Vec<usize>,
     /// Per part (n, 3): the overfitted side's local coordinates are the
-    /// generalizable side's times this (see [`Blended::new`]).
+    /// generalizable side's times this, the frozen cuboid's size over the
+    /// current one's (see [`BlendedParts::frozen_cuboids`]).
     stretch: Tensor,
+    /// The frozen cuboids, each in its own shape's normalised frame.
+    frozen: CuboidFrames,
     /// Per part (n, 3), or none: the ends kept at the original scale
     /// ([`BlendedParts::kept_ends`]).
     kept_ends: Option<Tensor>,
@@ -277,20 +280,36 @@ pub struct BlendedParts<'t> {
     pub frozen_latents: &'t Tensor,
     /// Part `i` belongs to overfitted network `sources[i]`.
     pub sources: &'t [usize],
-    /// (n, 3) maps a part's local coordinates to those the overfitted
-    /// network knows: the frozen cuboid's size over the current one, per
-    /// local axis. An edit's transformation of a cuboid then applies to the
-    /// overfitted occupancy (paper: `sigma_hat_{P'}(x) =
-    /// sigma_hat_P(T_i^{-1}(x))`), while the generalizable network sees the
-    /// cuboid as it is; blended points take `(1 - lambda) x_hat + lambda x`,
-    /// like every other input of the blend.
-    pub stretch: &'t Tensor,
+    /// (n, 12) each part's cuboid as its overfitted network knows it (the
+    /// frozen cuboid, in its own shape's normalised frame). A part's local
+    /// coordinates are mapped to those of its frozen cuboid by the ratio of
+    /// their sizes per local axis, so that an edit's transformation of a
+    /// cuboid applies to the overfitted occupancy (paper: `sigma_hat_{P'}(x)
+    /// = sigma_hat_P(T_i^{-1}(x))`), while the generalizable network sees
+    /// the cuboid as it is; blended points take `(1 - lambda) x_hat +
+    /// lambda x`, like every other input of the blend. Where `T_i^{-1}(x)`
+    /// lies outside its shape's cube ([`OWN_SHAPE_BOUND`]), the overfitted
+    /// side has no part there.
+    pub frozen_cuboids: &'t Tensor,
     /// (n, 3), or none for the uniform stretch: per part and local axis,
     /// how far in from each face the overfitted side keeps the original
     /// scale, less than the part's current and frozen half sizes; the interior
     /// between takes up the whole change of size ([`kept_ends_local`]).
     pub kept_ends: Option<&'t Tensor>,
 }
+
+/// How far from the centre, along any axis, an overfitted network's own
+/// shape reaches: preparation fits every shape's part soup in the cube
+/// [-1, 1]^3 ([`neuform_data::prepare::normalisation`]), plus half a cell of
+/// the 128^3 grid for a watertight surface that bulges a little past it.
+/// Beyond, the truth is empty, yet the overfitted network is supervised
+/// there only by its few known-empty points a step, and it grew specks
+/// 0.01-0.2 past the cube beside a lamp's wide shade (README, "Nothing past
+/// the overfitted shape's cube"). So a point that an edit maps back (`T_i^{-1}`)
+/// past this bound gets no weight from its overfitted part, as a point
+/// beyond rho of every cuboid gets none from the generalizable network,
+/// and takes the empty feature's occupancy.
+pub const OWN_SHAPE_BOUND: f64 = 1.0 + 1.0 / 128.0;
 
 /// The overfitted side's local coordinates (N, n, 3) of local points
 /// `local` (N, n, 3) when a part of half sizes `half` (n, 3), frozen at
@@ -318,18 +337,18 @@ impl<'a> Blended<'a> {
         overfits: Vec<(&'a NeuFormNet, NearestWeights)>,
         parts: BlendedParts<'_>,
     ) -> Result<Self, ModelError> {
-        let BlendedParts { cuboids, generalizable_latents, frozen_latents, sources, stretch, kept_ends } = parts;
+        let BlendedParts { cuboids, generalizable_latents, frozen_latents, sources, frozen_cuboids, kept_ends } = parts;
         let (overfits, nearest_modes): (Vec<&NeuFormNet>, Vec<NearestWeights>) = overfits.into_iter().unzip();
         let n = cuboids.size()[0];
         if generalizable_latents.size()[0] != n
             || frozen_latents.size()[0] != n
             || sources.len() as i64 != n
-            || stretch.size() != [n, 3]
+            || frozen_cuboids.size() != [n, 12]
             || kept_ends.is_some_and(|e| e.size() != [n, 3])
         {
             return Err(ModelError::Invalid(format!(
-                "a part set of {n} cuboids needs {n} latents of each kind, {n} sources and ({n}, 3) stretches \
-                 (and kept ends, if any)"
+                "a part set of {n} cuboids needs {n} latents of each kind, {n} sources, {n} frozen cuboids \
+                 and ({n}, 3) kept ends, if any"
             )));
         }
         if let Some(&s) = sources.iter().find(|&&s| s >= overfits.len()) {
@@ -364,13 +383,17 @@ impl<'a> Blended<'a> {
             }
             let idx: Vec<i64> = sources.iter().map(|&s| s as i64).collect();
             let paired = overfits.iter().map(|o| PairedLayers::new(o, generalizable)).collect();
+            let frames = CuboidFrames::from_codes(cuboids);
+            let frozen = CuboidFrames::from_codes(frozen_cuboids);
+            let stretch = &frozen.half_sizes / frames.half_sizes.clamp_min(1e-9);
             Ok(Self {
                 generalizable,
                 overfits,
-                frames: CuboidFrames::from_codes(cuboids),
+                frames,
                 sources: Tensor::from_slice(&idx).to(cuboids.device()),
                 source_list: sources.to_vec(),
-                stretch: stretch.shallow_clone(),
+                stretch,
+                frozen,
                 kept_ends: kept_ends.map(Tensor::shallow_clone),
                 nearest_modes,
                 generalizable_kv,
@@ -444,8 +467,11 @@ impl<'a> Blended<'a> {
         };
         let sd = self.frames.signed_distance(&local);
         let own_half_sizes = &self.frames.half_sizes * &self.stretch;
-        // The overfitted side's weights, in its own (frozen) cuboids' frames.
+        // The overfitted side's weights, in its own (frozen) cuboids' frames,
+        // and none where the point maps back past its shape's cube.
         let own_sd = box_signed_distance(&local_overfitted, &own_half_sizes);
+        let in_own_shape =
+            self.frozen.world(&local_overfitted).abs().amax([2i64].as_slice(), false).le(OWN_SHAPE_BOUND);
         let frames = self.generalizable.config.frames;
         let local = frame_coordinates(&local, &self.frames.half_sizes, frames);
         let local_overfitted = frame_coordinates(&local_overfitted, &own_half_sizes, frames);
@@ -458,6 +484,7 @@ impl<'a> Blended<'a> {
             let mine = source.eq(k as i64).to_kind(Kind::Float).unsqueeze(-1);
             overfitted_weights += nearest_weights(&sd, &own_sd, self.generalizable.config.rho, mode) * mine;
         }
+        overfitted_weights *= in_own_shape.to_kind(Kind::Float);
         let lq = lambda_query.unsqueeze(-1);
         let weights: Tensor = (1.0 - &lq) * &overfitted_weights + &lq * &kernel;
         let width = self.generalizable.config.width;

@@ -399,6 +399,13 @@ impl CuboidFrames {
         Tensor::einsum("pnj,nji->pni", &[d, self.rotations.shallow_clone()], None::<i64>)
     }
 
+    /// World points (N, n, 3) of local points (N, n, 3), each in its own
+    /// cuboid's frame: the inverse of [`CuboidFrames::local`].
+    pub fn world(&self, local: &Tensor) -> Tensor {
+        Tensor::einsum("pni,nji->pnj", &[local.shallow_clone(), self.rotations.shallow_clone()], None::<i64>)
+            + self.centers.unsqueeze(0)
+    }
+
     /// Exact signed distances of local points (N, n, 3) to the boxes: (N, n).
     pub fn signed_distance(&self, local: &Tensor) -> Tensor {
         box_signed_distance(local, &self.half_sizes)

@@ -5,7 +5,7 @@ mod common;
 
 use common::{random_parts, tiny};
 
-use neuform_model::blend::{BlendMode, Blended, BlendedParts};
+use neuform_model::blend::{BlendMode, Blended, BlendedParts, OWN_SHAPE_BOUND};
 use neuform_model::network::{
     box_signed_distance, frame_coordinates, nearest_weights, scaled_frame_divisor, triweight, CuboidFrames,
     NearestWeights, NeuFormNet, ShapeContext,
@@ -55,7 +55,7 @@ fn naive(
     config: &ModelConfig,
 ) -> f64 {
     let (generalizable_vs, overfitted_vs, mode) = pair;
-    let BlendedParts { cuboids, generalizable_latents, frozen_latents: frozen, stretch, .. } = parts;
+    let BlendedParts { cuboids, generalizable_latents, frozen_latents: frozen, frozen_cuboids, .. } = parts;
     let vs = nn::VarStore::new(Device::Cpu);
     let net = NeuFormNet::new(&vs.root(), config);
     let (g, o) = (generalizable_vs.variables(), overfitted_vs.variables());
@@ -73,17 +73,23 @@ fn naive(
         let latents = frozen * (1.0 - lq) + generalizable_latents * lq;
         let ctx = net.context_from_latents(latents, cuboids);
         let frames = CuboidFrames::from_codes(cuboids);
+        let own = CuboidFrames::from_codes(frozen_cuboids);
         let local = frames.local(x);
         let sd = frames.signed_distance(&local);
         // The overfitted side's coordinates are stretched back to its frozen
-        // cuboids, and its weights are taken there.
+        // cuboids, and its weights are taken there, none where the point
+        // lies past its own shape's cube.
+        let stretch = &own.half_sizes / &frames.half_sizes;
         let local_hat = &local * stretch.unsqueeze(0);
-        let own_half_sizes = &frames.half_sizes * stretch;
-        let own_sd = box_signed_distance(&local_hat, &own_half_sizes);
-        let w = nearest_weights(&sd, &own_sd, 0.35, mode) * (1.0 - lq) + triweight(&sd, 0.35) * lq;
+        let own_sd = box_signed_distance(&local_hat, &own.half_sizes);
+        let back = local_hat.squeeze_dim(0).unsqueeze(-1) * own.rotations.transpose(1, 2);
+        let back = back.sum_dim_intlist([1i64].as_slice(), false, Kind::Float) + &own.centers;
+        let in_own_shape = back.abs().amax([1i64].as_slice(), false).le(OWN_SHAPE_BOUND).to_kind(Kind::Float);
+        let w = nearest_weights(&sd, &own_sd, 0.35, mode) * in_own_shape.unsqueeze(0) * (1.0 - lq)
+            + triweight(&sd, 0.35) * lq;
         // The networks' inputs are mixed; `logits_with_weights` takes points
         // in the cuboids' frames and scales them itself, which is undone here.
-        let mixed = frame_coordinates(&local_hat, &own_half_sizes, config.frames) * (1.0 - lq)
+        let mixed = frame_coordinates(&local_hat, &own.half_sizes, config.frames) * (1.0 - lq)
             + frame_coordinates(&local, &frames.half_sizes, config.frames) * lq;
         let local = match config.frames {
             PartFrames::Unscaled => mixed,
@@ -91,6 +97,22 @@ fn naive(
         };
         net.logits_with_weights(&ctx, &local, &w).double_value(&[0])
     })
+}
+
+/// The cuboids (n, 12) as the overfitted network knew them before an edit
+/// made them `cuboids`: moved by up to 0.5 along each axis, each side
+/// 0.7-1.4x as long, turned. Some points then map back past the cube.
+fn frozen_before_edit(cuboids: &Tensor) -> Tensor {
+    let n = cuboids.size()[0];
+    let rand = |k: i64| Tensor::rand([n, k], (Kind::Float, Device::Cpu));
+    Tensor::cat(
+        &[
+            cuboids.narrow(1, 0, 3) + rand(3) - 0.5,
+            cuboids.narrow(1, 3, 3) * (rand(3) * 0.7 + 0.7),
+            cuboids.narrow(1, 6, 6) + (rand(6) - 0.5) * 0.6,
+        ],
+        1,
+    )
 }
 
 fn points_and_factors(count: i64) -> (Tensor, Vec<f64>) {
@@ -122,14 +144,14 @@ fn blend_matches_interpolation(config: &ModelConfig) {
     let generalizable_latents = tch::no_grad(|| generalizable.context(&parts).latents);
     // Frozen latents of another configuration (the original one of an edit).
     let frozen = tch::no_grad(|| generalizable.context(&random_parts(5, 40)).latents);
-    let stretch = Tensor::rand([5, 3], (Kind::Float, Device::Cpu)) * 0.7 + 0.7;
+    let frozen_cuboids = frozen_before_edit(&parts.cuboids);
     for nearest in [NearestWeights::Kernel, NearestWeights::OneHot] {
         let set = BlendedParts {
             cuboids: &parts.cuboids,
             generalizable_latents: &generalizable_latents,
             frozen_latents: &frozen,
             sources: &[0; 5],
-            stretch: &stretch,
+            frozen_cuboids: &frozen_cuboids,
             kept_ends: None,
         };
         let blended = Blended::new(&generalizable, vec![(over, nearest)], set).unwrap();
@@ -171,14 +193,14 @@ fn mixing_uses_the_overfitted_network_of_the_nearest_part() {
     let generalizable_latents = tch::no_grad(|| generalizable.context(&parts).latents);
     let frozen = tch::no_grad(|| generalizable.context(&random_parts(4, 40)).latents);
     let sources = [0, 1, 1, 0];
-    let stretch = Tensor::rand([4, 3], (Kind::Float, Device::Cpu)) * 0.7 + 0.7;
+    let frozen_cuboids = frozen_before_edit(&parts.cuboids);
     let modes = [NearestWeights::Kernel, NearestWeights::OneHot];
     let set = BlendedParts {
         cuboids: &parts.cuboids,
         generalizable_latents: &generalizable_latents,
         frozen_latents: &frozen,
         sources: &sources,
-        stretch: &stretch,
+        frozen_cuboids: &frozen_cuboids,
         kept_ends: None,
     };
     let blended =
@@ -211,7 +233,6 @@ fn five_random_parts<'a>(generalizable: &'a NeuFormNet, over: &'a NeuFormNet) ->
     let parts = random_parts(5, 40);
     let ctx = tch::no_grad(|| generalizable.context(&parts));
     let frozen = tch::no_grad(|| generalizable.context(&random_parts(5, 40)).latents);
-    let stretch = Tensor::ones([5, 3], (Kind::Float, Device::Cpu));
     let blended = Blended::new(
         generalizable,
         vec![(over, NearestWeights::Kernel)],
@@ -220,7 +241,7 @@ fn five_random_parts<'a>(generalizable: &'a NeuFormNet, over: &'a NeuFormNet) ->
             generalizable_latents: &ctx.latents,
             frozen_latents: &frozen,
             sources: &[0; 5],
-            stretch: &stretch,
+            frozen_cuboids: &parts.cuboids,
             kept_ends: None,
         },
     )
@@ -286,4 +307,42 @@ fn logits_on_worker_threads_equal_one_call() {
             }
         }
     }
+}
+
+/// A point that an edit maps back past its overfitted shape's cube gets no
+/// weight from its part there: the overfitted side gives the empty
+/// feature's occupancy, as beyond rho of every cuboid. A part moved 0.4
+/// in from the cube's side: a point 0.17 inside its face maps back to
+/// 1.02 (past [`OWN_SHAPE_BOUND`]), one at its centre plus 0.05 to 0.9.
+#[test]
+fn nothing_maps_back_past_the_overfitted_shapes_cube() {
+    let config = tiny();
+    let (_gvs, generalizable, overfits) = networks(1, &config);
+    let (_ovs, over) = &overfits[0];
+    let code = |x: f32| Tensor::from_slice(&[x, 0.0, 0.0, 0.4, 0.4, 0.4, 1.0, 0.0, 0.0, 0.0, 1.0, 0.0]).view([1, 12]);
+    let (now, frozen_cuboids) = (code(0.45), code(0.85));
+    let parts = neuform_model::network::PartSet::new(
+        now.shallow_clone(),
+        Tensor::randn([1, 40, 6], (Kind::Float, Device::Cpu)),
+    );
+    let latents = tch::no_grad(|| generalizable.context(&parts).latents);
+    let blended = Blended::new(
+        &generalizable,
+        vec![(over, NearestWeights::Kernel)],
+        BlendedParts {
+            cuboids: &now,
+            generalizable_latents: &latents,
+            frozen_latents: &latents,
+            sources: &[0],
+            frozen_cuboids: &frozen_cuboids,
+            kept_ends: None,
+        },
+    )
+    .unwrap();
+    let x = Tensor::from_slice(&[0.62f32, 0.0, 0.0, 0.5, 0.0, 0.0]).view([2, 3]);
+    let logits = blended.logits(&x, &Tensor::zeros([2], (Kind::Float, Device::Cpu)), BlendMode::Parameters);
+    let empty = tch::no_grad(|| over.occupancy.forward(&Tensor::zeros([1, config.width], (Kind::Float, Device::Cpu))));
+    let empty = empty.double_value(&[0]);
+    assert!((logits.double_value(&[0]) - empty).abs() < 1e-6, "past the cube: {logits:?} vs {empty}");
+    assert!((logits.double_value(&[1]) - empty).abs() > 1e-3, "inside the cube the part counts: {logits:?}");
 }

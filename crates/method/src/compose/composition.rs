@@ -101,11 +101,12 @@ impl<'a> Composition<'a> {
         let code = codes(&cuboids, device);
         let latents = tch::no_grad(|| generalizable.net.mix_parts(&features, &code));
         let source_nets: Vec<usize> = parts.iter().map(|p| p.source().shape).collect();
-        // The overfitted side sees each part as it was in its own shape: the
-        // query point's local coordinates are divided by the part's stretch,
-        // so that an edit's transformation is applied to the overfitted
-        // occupancy (paper, Section "Overfitted Shape Representation").
+        // The overfitted side sees each part as it was in its own shape, its
+        // frozen cuboid, so that an edit's transformation is applied to the
+        // overfitted occupancy (paper, Section "Overfitted Shape Representation").
         let frozen_cuboids: Vec<Vec<Cuboid>> = overfits.iter().map(|o| o.cuboids()).collect();
+        let frozen_code =
+            codes(&parts.iter().map(|p| frozen_cuboids[p.source().shape][p.source().part]).collect::<Vec<_>>(), device);
         // One (n, 3) row per part of what it is now against its frozen self.
         let per_part = |row: &dyn Fn(&ComposedPart, &Cuboid, f64) -> DVec3| -> Tensor {
             let flat: Vec<f32> = parts
@@ -119,7 +120,6 @@ impl<'a> Composition<'a> {
                 .collect();
             Tensor::from_slice(&flat).view([parts.len() as i64, 3]).to(device)
         };
-        let stretch = per_part(&|p, frozen, _| frozen.size / p.cuboid().size.max(DVec3::splat(1e-9)));
         let kept_ends = parts.iter().any(|p| overfits[p.source().shape].record.options.kept_ends > 0.0).then(|| {
             per_part(&|p, frozen, margin| (frozen.size.min(p.cuboid().size) * 0.25).min(DVec3::splat(margin.max(0.0))))
         });
@@ -131,7 +131,7 @@ impl<'a> Composition<'a> {
                 generalizable_latents: &latents,
                 frozen_latents: &frozen,
                 sources: &source_nets,
-                stretch: &stretch,
+                frozen_cuboids: &frozen_code,
                 kept_ends: kept_ends.as_ref(),
             },
         )?;
