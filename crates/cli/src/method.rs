@@ -32,6 +32,7 @@ pub struct OverfitArgs {
     /// Optimizer steps (4096 query points each).
     #[arg(long, default_value_t = OverfitOptions::default().steps)]
     steps: usize,
+    /// Adam's step size, falling exponentially to a tenth of itself by the last step.
     #[arg(long, default_value_t = OverfitOptions::default().learning_rate)]
     learning_rate: f64,
     /// Training points whose blending factor (policy all) is at least this are the joint regions

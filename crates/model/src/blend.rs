@@ -466,15 +466,15 @@ impl<'a> Blended<'a> {
             Some(ends) => kept_ends_local(&local, &self.frames.half_sizes, &self.stretch, ends),
         };
         let sd = self.frames.signed_distance(&local);
-        let own_half_sizes = &self.frames.half_sizes * &self.stretch;
+        let own_half_sizes = &self.frozen.half_sizes;
         // The overfitted side's weights, in its own (frozen) cuboids' frames,
         // and none where the point maps back past its shape's cube.
-        let own_sd = box_signed_distance(&local_overfitted, &own_half_sizes);
+        let own_sd = box_signed_distance(&local_overfitted, own_half_sizes);
         let in_own_shape =
             self.frozen.world(&local_overfitted).abs().amax([2i64].as_slice(), false).le(OWN_SHAPE_BOUND);
         let frames = self.generalizable.config.frames;
         let local = frame_coordinates(&local, &self.frames.half_sizes, frames);
-        let local_overfitted = frame_coordinates(&local_overfitted, &own_half_sizes, frames);
+        let local_overfitted = frame_coordinates(&local_overfitted, own_half_sizes, frames);
         let kernel = triweight(&sd, self.generalizable.config.rho);
         let nearest = sd.argmin(1, false);
         let n = self.parts() as i64;

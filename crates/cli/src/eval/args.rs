@@ -77,6 +77,10 @@ pub struct EvalArgs {
     /// Adam's step size for `--latent-steps`.
     #[arg(long, default_value_t = OverfitOptions::default().latent_learning_rate)]
     pub(super) latent_learning_rate: f64,
+    /// Adam's step size of overfitting, falling exponentially to a tenth of
+    /// itself by the last step.
+    #[arg(long, default_value_t = OverfitOptions::default().learning_rate)]
+    pub(super) learning_rate: f64,
     /// The blending field NeuForm is evaluated with: `all` (every joint
     /// takes the generalizable network), `changed` (only the joints of
     /// changed parts) or `carried` (`all`, and where an edited part takes

@@ -76,6 +76,7 @@ fn run_protocol(a: &EvalArgs, protocol: Protocol) -> Result<()> {
         kept_ends: a.kept_ends,
         latent_steps: a.latent_steps,
         latent_learning_rate: a.latent_learning_rate,
+        learning_rate: a.learning_rate,
         ..Default::default()
     };
     if !(a.latent_learning_rate.is_finite() && a.latent_learning_rate > 0.0) {
