@@ -313,18 +313,17 @@ pub const OWN_SHAPE_BOUND: f64 = 1.0 + 1.0 / 128.0;
 
 /// The overfitted side's local coordinates (N, n, 3) of local points
 /// `local` (N, n, 3) when a part of half sizes `half` (n, 3), frozen at
-/// `half * stretch`, keeps its ends `ends` (n, 3) at the original scale:
+/// half sizes `frozen` (n, 3), keeps its ends `ends` (n, 3) at the original scale:
 /// along each axis, `|u| >= half - ends` moves by the change of half size
 /// (a part's end and what lies beyond its face keep their shape), the
 /// interior is scaled to fit. Continuous, and the identity where the size
 /// did not change.
-pub fn kept_ends_local(local: &Tensor, half: &Tensor, stretch: &Tensor, ends: &Tensor) -> Tensor {
-    let frozen = half * stretch;
+pub fn kept_ends_local(local: &Tensor, half: &Tensor, frozen: &Tensor, ends: &Tensor) -> Tensor {
     let inner_new = (half - ends).clamp_min(1e-9).unsqueeze(0);
-    let inner_frozen = (&frozen - ends).unsqueeze(0);
+    let inner_frozen = (frozen - ends).unsqueeze(0);
     let a = local.abs();
     let inner = &a * (&inner_frozen / &inner_new);
-    let outer = &a - (half - &frozen).unsqueeze(0);
+    let outer = &a - (half - frozen).unsqueeze(0);
     local.sign() * inner.where_self(&a.lt_tensor(&inner_new), &outer)
 }
 
@@ -463,7 +462,7 @@ impl<'a> Blended<'a> {
         let local = self.frames.local(x);
         let local_overfitted = match &self.kept_ends {
             None => &local * self.stretch.unsqueeze(0),
-            Some(ends) => kept_ends_local(&local, &self.frames.half_sizes, &self.stretch, ends),
+            Some(ends) => kept_ends_local(&local, &self.frames.half_sizes, &self.frozen.half_sizes, ends),
         };
         let sd = self.frames.signed_distance(&local);
         let own_half_sizes = &self.frozen.half_sizes;
@@ -631,11 +630,12 @@ mod tests {
     fn kept_ends_move_the_ends_and_scale_the_interior() {
         let half = Tensor::from_slice(&[0.1f32, 0.3, 0.1]).view([1, 3]);
         let stretch = Tensor::from_slice(&[1.0f32, 0.2 / 0.3, 1.0]).view([1, 3]);
+        let frozen = &half * &stretch;
         let ends = Tensor::from_slice(&[0.05f32, 0.1, 0.05]).view([1, 3]);
         let points = [[0.07f32, 0.3, 0.0], [0.0, -0.25, 0.0], [0.0, 0.4, -0.2], [0.0, 0.1, 0.0], [0.0, 0.2, 0.0]];
         let flat: Vec<f32> = points.iter().flatten().copied().collect();
         let local = Tensor::from_slice(&flat).view([5, 1, 3]);
-        let mapped = kept_ends_local(&local, &half, &stretch, &ends);
+        let mapped = kept_ends_local(&local, &half, &frozen, &ends);
         let want = [[0.07f32, 0.2, 0.0], [0.0, -0.15, 0.0], [0.0, 0.3, -0.2], [0.0, 0.05, 0.0], [0.0, 0.1, 0.0]];
         for (i, w) in want.iter().enumerate() {
             let got = at(&mapped, i as i64);
@@ -644,7 +644,7 @@ mod tests {
             }
         }
         // Without kept ends it is the uniform stretch inside the cuboid.
-        let none = kept_ends_local(&local, &half, &stretch, &ends.zeros_like());
+        let none = kept_ends_local(&local, &half, &frozen, &ends.zeros_like());
         let uniform = &local * stretch.unsqueeze(0);
         for i in [1, 3, 4] {
             let (a, b) = (at(&none, i), at(&uniform, i));
