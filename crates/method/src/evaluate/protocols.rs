@@ -183,20 +183,19 @@ impl<'a> Scoring<'a> {
         };
         // Predicted signed distance: distance to the predicted surface, signed by the field.
         let distance = if mesh.faces.is_empty() { None } else { SurfaceDistance::new(mesh).ok() };
+        let sdf_error: Vec<f64> = (0..points.len())
+            .map(|i| {
+                let d = distance.as_ref().map_or(f64::NAN, |s| s.unsigned_distance(points[i]));
+                let predicted = if inside[i] { -d } else { d };
+                (predicted - self.truth_sdf[i]).abs()
+            })
+            .collect();
         let region_sdf = |want: bool, cap: usize| {
             let idx: Vec<usize> = (0..points.len()).filter(|&i| joint[i] == want).take(cap).collect();
             if idx.is_empty() {
                 return f64::NAN;
             }
-            let err: f64 = idx
-                .iter()
-                .map(|&i| {
-                    let d = distance.as_ref().map_or(f64::NAN, |s| s.unsigned_distance(points[i]));
-                    let predicted = if inside[i] { -d } else { d };
-                    (predicted - self.truth_sdf[i]).abs()
-                })
-                .sum();
-            100.0 * err / idx.len() as f64
+            100.0 * idx.iter().map(|&i| sdf_error[i]).sum::<f64>() / idx.len() as f64
         };
         let iou = Regions::new(region_iou(true), region_iou(false));
         let chamfer_x100 =
@@ -206,6 +205,7 @@ impl<'a> Scoring<'a> {
         tracing::debug!("{name}: emd {:.1} s", start.elapsed().as_secs_f64());
         let sdf_x100 = Regions::new(region_sdf(true, options.sdf_joint), region_sdf(false, options.sdf_non_joint));
         tracing::debug!("{name}: sdf {:.1} s", start.elapsed().as_secs_f64());
+        self.log_sdf_by_lambda(name, &sdf_error);
         let surface_nearest = reach_labels(cuboids, axes, &surface);
         let reach = reach((&surface, &surface_nearest), Some((truth_surface, &self.truth_nearest)), cuboids, axes);
         if let Some(tn) = &self.truth_vertex_nearest {
@@ -236,6 +236,31 @@ impl<'a> Scoring<'a> {
 
     /// The debug log's reach from the two meshes' vertices beside the one
     /// from surface samples, and where each end that misses comes from.
+    /// The SDF error by blending factor (`RUST_LOG=neuform_method=debug`):
+    /// a point's error is the distance to the nearest output surface, so a
+    /// joint band that one network leaves untrained shows in the bins
+    /// beside it, which the two regions' means do not tell apart.
+    fn log_sdf_by_lambda(&self, name: &str, sdf_error: &[f64]) {
+        if !tracing::enabled!(tracing::Level::DEBUG) {
+            return;
+        }
+        const BINS: [(&str, f64); 5] =
+            [("0", 1e-9), ("(0, 0.1)", 0.1), ("[0.1, 0.5)", 0.5), ("[0.5, 0.9)", 0.9), ("[0.9, 1]", f64::INFINITY)];
+        let mut sums = [(0usize, 0.0f64); BINS.len()];
+        for (p, e) in self.points.iter().zip(sdf_error) {
+            let lambda = self.mask.lambda(*p);
+            let k = BINS.iter().position(|&(_, below)| lambda < below).unwrap_or(BINS.len() - 1);
+            sums[k].0 += 1;
+            sums[k].1 += e;
+        }
+        let line: Vec<String> = BINS
+            .iter()
+            .zip(sums)
+            .map(|((label, _), (n, sum))| format!("{label} {n} points {:.3}", 100.0 * sum / n.max(1) as f64))
+            .collect();
+        tracing::debug!("{name}: SDF error x100 by lambda: {}", line.join(", "));
+    }
+
     fn log_reach(
         &self,
         name: &str,
