@@ -183,19 +183,17 @@ impl<'a> Scoring<'a> {
         };
         // Predicted signed distance: distance to the predicted surface, signed by the field.
         let distance = if mesh.faces.is_empty() { None } else { SurfaceDistance::new(mesh).ok() };
-        let sdf_error: Vec<f64> = (0..points.len())
-            .map(|i| {
-                let d = distance.as_ref().map_or(f64::NAN, |s| s.unsigned_distance(points[i]));
-                let predicted = if inside[i] { -d } else { d };
-                (predicted - self.truth_sdf[i]).abs()
-            })
-            .collect();
+        let sdf_error = |i: usize| {
+            let d = distance.as_ref().map_or(f64::NAN, |s| s.unsigned_distance(points[i]));
+            let predicted = if inside[i] { -d } else { d };
+            (predicted - self.truth_sdf[i]).abs()
+        };
         let region_sdf = |want: bool, cap: usize| {
             let idx: Vec<usize> = (0..points.len()).filter(|&i| joint[i] == want).take(cap).collect();
             if idx.is_empty() {
                 return f64::NAN;
             }
-            100.0 * idx.iter().map(|&i| sdf_error[i]).sum::<f64>() / idx.len() as f64
+            100.0 * idx.iter().map(|&i| sdf_error(i)).sum::<f64>() / idx.len() as f64
         };
         let iou = Regions::new(region_iou(true), region_iou(false));
         let chamfer_x100 =
@@ -234,24 +232,23 @@ impl<'a> Scoring<'a> {
         scores
     }
 
-    /// The debug log's reach from the two meshes' vertices beside the one
-    /// from surface samples, and where each end that misses comes from.
-    /// The SDF error by blending factor (`RUST_LOG=neuform_method=debug`):
-    /// a point's error is the distance to the nearest output surface, so a
-    /// joint band that one network leaves untrained shows in the bins
-    /// beside it, which the two regions' means do not tell apart.
-    fn log_sdf_by_lambda(&self, name: &str, sdf_error: &[f64]) {
+    /// The SDF error by blending factor over every volume point
+    /// (`RUST_LOG=neuform_method=debug`): a point's error is the distance to
+    /// the nearest output surface, so a joint band that one network leaves
+    /// untrained shows in the bins beside it, which the two regions' means
+    /// do not tell apart.
+    fn log_sdf_by_lambda(&self, name: &str, sdf_error: &dyn Fn(usize) -> f64) {
         if !tracing::enabled!(tracing::Level::DEBUG) {
             return;
         }
         const BINS: [(&str, f64); 5] =
             [("0", 1e-9), ("(0, 0.1)", 0.1), ("[0.1, 0.5)", 0.5), ("[0.5, 0.9)", 0.9), ("[0.9, 1]", f64::INFINITY)];
         let mut sums = [(0usize, 0.0f64); BINS.len()];
-        for (p, e) in self.points.iter().zip(sdf_error) {
+        for (i, p) in self.points.iter().enumerate() {
             let lambda = self.mask.lambda(*p);
             let k = BINS.iter().position(|&(_, below)| lambda < below).unwrap_or(BINS.len() - 1);
             sums[k].0 += 1;
-            sums[k].1 += e;
+            sums[k].1 += sdf_error(i);
         }
         let line: Vec<String> = BINS
             .iter()
@@ -261,6 +258,8 @@ impl<'a> Scoring<'a> {
         tracing::debug!("{name}: SDF error x100 by lambda: {}", line.join(", "));
     }
 
+    /// The debug log's reach from the two meshes' vertices beside the one
+    /// from surface samples, and where each end that misses comes from.
     fn log_reach(
         &self,
         name: &str,
