@@ -9,7 +9,7 @@ use neuform_geometry::render::write_png;
 use neuform_method::compose::{Composition, Placement, SwapSpec};
 use neuform_method::edit::{EditFile, PartRef};
 use neuform_method::overfit::{OverfitOptions, Overfitted};
-use neuform_method::{BlendMode, Policy};
+use neuform_method::{BlendMode, MethodDefaults};
 use std::path::PathBuf;
 use std::time::Instant;
 
@@ -96,7 +96,13 @@ pub fn run_demo(a: DemoArgs) -> Result<()> {
 
     // 2. The model (the shipped one unless --model), and each chair overfitted.
     let generalizable = model_for(&a.model, "chair", a.cuda)?;
-    let options = OverfitOptions { steps: a.steps, latent_steps: a.latent_steps, ..Default::default() };
+    let defaults = MethodDefaults::read(&generalizable.dir)?;
+    let options = OverfitOptions {
+        steps: a.steps,
+        latent_steps: a.latent_steps,
+        joint_threshold: defaults.joint_threshold,
+        ..Default::default()
+    };
     let start = Instant::now();
     let overfitted = overfit_with_progress(&generalizable, shape, &options)?;
     time(
@@ -114,19 +120,19 @@ pub fn run_demo(a: DemoArgs) -> Result<()> {
 
     // 3. Reconstruction, the edit and the part swap.
     let start = Instant::now();
-    let c = Composition::unedited(&generalizable, &overfitted, Policy::All)?;
+    let c = Composition::unedited(&generalizable, &overfitted, defaults.policy)?;
     let (recon, _) = write_result(&c, BlendMode::Parameters, a.resolution, &out.join("reconstruction"), &[])?;
     time("reconstruction: three meshes and pictures", start);
     let start = Instant::now();
     let edits: EditFile = toml::from_str(DEMO_EDIT).expect("the demo's edit parses");
     neuform_geometry::write_atomic(&out.join("edit.toml"), DEMO_EDIT.as_bytes())?;
-    let (c, _) = Composition::edit(&generalizable, &overfitted, &edits, Policy::All)?;
+    let (c, _) = Composition::edit(&generalizable, &overfitted, &edits, defaults.policy)?;
     let (edit, _) = write_result(&c, BlendMode::Parameters, a.resolution, &out.join("edit"), &[])?;
     time("edit: three meshes and pictures", start);
     let start = Instant::now();
     let back = vec![PartRef::Name("chair_back".into())];
     let swaps = [SwapSpec { donor: &d, parts: back.clone(), replace: back, placement: Placement::Fit }];
-    let c = Composition::mix(&generalizable, &overfitted, &swaps, Policy::All)?;
+    let c = Composition::mix(&generalizable, &overfitted, &swaps, defaults.policy)?;
     let (mix, _) = write_result(&c, BlendMode::Parameters, a.resolution, &out.join("mix"), &[])?;
     time("mix: three meshes and pictures", start);
 
@@ -185,9 +191,17 @@ fn demo_report(
             r.joint_points_left_out
         );
     }
+    let threshold = overfits[0].record.options.joint_threshold;
+    let points = if threshold >= 1.0 {
+        "every training point, the joints' included".to_string()
+    } else {
+        format!("the training points outside the joints (lambda below {threshold})")
+    };
     let _ = writeln!(
         s,
-        "\nIoU on the non-joint training points: before = the generalizable network, after = the overfitted one.\n"
+        "\nIoU on {points}: before = the generalizable network, after = the overfitted one. NeuForm blends with \
+         policy `{}`. Both as the model folder's `method.toml` asks (the paper's where it has none).\n",
+        results[0].1.policy
     );
     let _ = writeln!(s, "## Meshes (marching cubes at {}^3)\n", a.resolution);
     let _ = writeln!(

@@ -12,7 +12,7 @@ use neuform_method::compose::{Composition, CompositionSpec, Placement, SwapSpec,
 use neuform_method::edit::{EditFile, PartRef};
 use neuform_method::output;
 use neuform_method::overfit::{overfit, read_record, OverfitOptions, OverfitTarget, Overfitted};
-use neuform_method::{BlendMode, Policy};
+use neuform_method::{BlendMode, MethodDefaults, Policy};
 use neuform_model::checkpoint::LoadedModel;
 use serde::{Deserialize, Serialize};
 use std::path::{Path, PathBuf};
@@ -36,11 +36,11 @@ pub struct OverfitArgs {
     #[arg(long, default_value_t = OverfitOptions::default().learning_rate)]
     learning_rate: f64,
     /// Training points whose blending factor (policy all) is at least this are the joint regions
-    /// and are left out, as the paper does (0.5); 2 overfits on every point, which keeps thin
-    /// parts at joints on real shapes (then blend with `neuform edit --policy changed`; README,
-    /// "Real chairs at 128^3").
-    #[arg(long, default_value_t = OverfitOptions::default().joint_threshold)]
-    joint_threshold: f64,
+    /// and are left out, as the paper does (0.5); 1 or more overfits on every point, which keeps
+    /// thin parts at joints on real shapes (README, "Overfitting on every point, measured again").
+    /// Default: the model folder's `method.toml`, else the paper's 0.5.
+    #[arg(long)]
+    joint_threshold: Option<f64>,
     /// The share of each step's query points drawn from the joint regions, with the
     /// generalizable network's occupancy as their target instead of the ground truth left
     /// out; 0 leaves the joint regions free, as the paper does.
@@ -105,10 +105,11 @@ pub fn overfit_with_progress(
 pub fn run_overfit(a: OverfitArgs) -> Result<()> {
     let shape = neuform_data::prepare::load(&a.shape)?;
     let generalizable = model_for(&a.model, &shape.category, a.cuda)?;
+    let defaults = MethodDefaults::read(&generalizable.dir)?.overridden(a.joint_threshold, None)?;
     let options = OverfitOptions {
         steps: a.steps,
         learning_rate: a.learning_rate,
-        joint_threshold: a.joint_threshold,
+        joint_threshold: defaults.joint_threshold,
         joint_distillation: a.joint_distillation,
         distilled_from: a.distilled_from,
         empty_points: a.empty_points,
@@ -136,9 +137,9 @@ pub struct ResultArgs {
     out: PathBuf,
     /// Blending-field policy: all (the generalizable network at every joint), changed (only near
     /// changed parts) or carried (all, and where an edited part takes its old joints to, which
-    /// overfitting left out).
-    #[arg(long, value_enum, default_value_t = Policy::All)]
-    policy: Policy,
+    /// overfitting left out). Default: the model folder's `method.toml`, else all (the paper's).
+    #[arg(long, value_enum)]
+    policy: Option<Policy>,
     /// What is blended: parameters (NeuForm), query-only, occupancy-only, or occupancy (direct blending of the two fields).
     #[arg(long, value_enum, default_value_t = BlendMode::Parameters)]
     mode: BlendMode,
@@ -150,11 +151,16 @@ pub struct ResultArgs {
 }
 
 impl ResultArgs {
-    fn parsed(&self) -> Result<(Policy, BlendMode)> {
+    fn parsed(&self) -> Result<BlendMode> {
         if self.resolution < 16 || self.resolution > 1024 {
             bail!("--resolution {} must lie between 16 and 1024", self.resolution);
         }
-        Ok((self.policy, self.mode))
+        Ok(self.mode)
+    }
+
+    /// `--policy`, else the one `generalizable`'s folder asks for.
+    fn policy(&self, generalizable: &LoadedModel) -> Result<Policy> {
+        Ok(MethodDefaults::read(&generalizable.dir)?.overridden(None, self.policy)?.policy)
     }
 }
 
@@ -273,9 +279,10 @@ fn fill_result(
 }
 
 pub fn run_edit(a: EditArgs) -> Result<()> {
-    let (policy, mode) = a.result.parsed()?;
+    let mode = a.result.parsed()?;
     let edits = EditFile::read(&a.edit)?;
     let (generalizable, overfitted) = load_overfitted(&a.overfit, &a.result.model, a.result.cuda)?;
+    let policy = a.result.policy(&generalizable)?;
     if let Some(s) = &a.shape {
         let shape = neuform_data::prepare::load(s)?;
         overfitted.check_shape(&shape.id, &shape.cuboids)?;
@@ -362,13 +369,14 @@ impl MixArgs {
 }
 
 pub fn run_mix(a: MixArgs) -> Result<()> {
-    let (policy, mode) = a.result.parsed()?;
+    let mode = a.result.parsed()?;
     let mut recipe = a.recipe()?;
     if let Some(path) = &a.edit {
         recipe.edits.extend(EditFile::read(path)?.edits);
     }
     let record = read_record(&recipe.recipient)?;
     let generalizable = model_for(&a.result.model, &record.category, a.result.cuda)?;
+    let policy = a.result.policy(&generalizable)?;
     let loaded = recipe.try_map(|path| Overfitted::load(path, &generalizable))?;
     let c = Composition::from_spec(&generalizable, &loaded.as_ref(), policy)?;
     let extra = [("recipe.toml", toml::to_string_pretty(&recipe)?.into_bytes())];

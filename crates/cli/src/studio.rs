@@ -41,16 +41,18 @@ pub struct StudioArgs {
     #[arg(long, default_value_t = 64)]
     import_limit_mib: usize,
     /// Overfitting leaves out the training points whose blending factor is at least this: the
-    /// joint regions, as the paper does (0.5). 2 overfits on every point. With `--policy changed`
-    /// it keeps what the generalizable network tears on real shapes (README, "Real chairs at
-    /// 128^3"): thin feet, arms and back posts at their joints.
-    #[arg(long, default_value_t = neuform_method::OverfitOptions::default().joint_threshold)]
-    joint_threshold: f64,
+    /// joint regions, as the paper does (0.5). 1 or more overfits on every point, which keeps
+    /// what the generalizable network tears on real shapes (thin feet, arms and back posts at
+    /// their joints; README, "Overfitting on every point, measured again"). Default: each model
+    /// folder's `method.toml`, else 0.5.
+    #[arg(long)]
+    joint_threshold: Option<f64>,
     /// Which joints the blending field hands to the generalizable network: all (the paper's
     /// equation), changed (only the joints of edited or swapped parts) or carried (all, and
-    /// where an edited part takes its old joints to, which overfitting left out).
-    #[arg(long, value_enum, default_value_t = neuform_method::Policy::All)]
-    policy: neuform_method::Policy,
+    /// where an edited part takes its old joints to). Default: each model folder's
+    /// `method.toml`, else all.
+    #[arg(long, value_enum)]
+    policy: Option<neuform_method::Policy>,
     /// Steps of fitting each part's feature vector to the shape before overfitting (every weight
     /// frozen), from the encoder's: the paper's auto-decoder alternative, which gives the
     /// generalizable network, and so NeuForm's joints, the shape's own parts. 0: the encoder's alone.

@@ -639,6 +639,36 @@ fn eval_commands_run_on_partnet_layout_folders_and_repeat_exactly() {
     let generalizable = |v: &serde_json::Value| v["cases"][0]["variants"][0].clone();
     assert_eq!(generalizable(&chg)["variant"], "generalizable");
     assert_eq!(generalizable(&chg)["iou"], generalizable(&gen)["iou"], "the same regions");
+    // The same options asked for by the model folder's `method.toml`, and
+    // the command line over it; a bad file is refused by name.
+    let asking = tmp.path().join("model-asking");
+    std::fs::create_dir_all(&asking).unwrap();
+    for f in ["model.safetensors", "config.toml", "optimizer.safetensors", "state.json"] {
+        std::fs::copy(tmp.path().join("model").join(f), asking.join(f)).unwrap();
+    }
+    std::fs::write(asking.join("method.toml"), "joint_threshold = 2.0\npolicy = \"changed\"\n").unwrap();
+    let with_model = |out: &str, extra: &[&str]| -> Vec<String> {
+        let mut args = vec!["eval".to_string(), "edit".to_string()];
+        args.extend(common(out));
+        let at = args.iter().position(|a| a == "--model").unwrap() + 1;
+        args[at] = asking.to_str().unwrap().to_string();
+        args.extend(extra.iter().map(|s| s.to_string()));
+        args
+    };
+    let (ok, log) = run(with_model("asked", &[]));
+    assert!(ok, "{log}");
+    let asked = read("asked");
+    assert_eq!(asked["options"]["policy"], "changed");
+    assert_eq!(asked["overfit"]["joint_threshold"], 2.0);
+    assert_eq!(scores("asked"), scores("chg"), "the same run as with the options given");
+    let (ok, log) = run(with_model("over", &["--policy", "all", "--joint-threshold", "0.5"]));
+    assert!(ok, "{log}");
+    let over = read("over");
+    assert_eq!(over["options"]["policy"], "all");
+    assert_eq!(over["overfit"]["joint_threshold"], 0.5);
+    std::fs::write(asking.join("method.toml"), "policy = \"sometimes\"\n").unwrap();
+    let (ok, log) = run(with_model("bad", &[]));
+    assert!(!ok && log.contains("method.toml"), "{log}");
     // The exact row comes after the variants, whose rows stay the plain
     // run's; meshed on their grid, the exact shape scores an IoU of 1 and
     // an SDF error below the (three-step, tiny) networks'.

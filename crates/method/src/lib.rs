@@ -6,6 +6,7 @@
 
 pub mod blending_field;
 pub mod compose;
+pub mod defaults;
 pub mod edit;
 pub mod error;
 pub mod evaluate;
@@ -15,6 +16,7 @@ pub mod part;
 
 pub use blending_field::{BlendingField, Policy};
 pub use compose::{ComposedPart, Composition, CompositionSpec, PartSource, Placement, SwapSpec, Variant};
+pub use defaults::MethodDefaults;
 pub use edit::{EditFile, EditedParts};
 pub use error::MethodError;
 pub use neuform_model::blend::BlendMode;

@@ -34,11 +34,12 @@ pub struct StudioOptions {
     /// The largest upload `/api/import` takes, in MiB.
     pub import_limit_mib: usize,
     /// Overfitting leaves out training points whose unedited blending
-    /// factor is at least this (`OverfitOptions::joint_threshold`; above 1:
-    /// none).
-    pub joint_threshold: f64,
+    /// factor is at least this (`OverfitOptions::joint_threshold`; 1 or
+    /// more: none). None: each model folder's `method.toml`.
+    pub joint_threshold: Option<f64>,
     /// Which joints the blending field hands to the generalizable network.
-    pub policy: neuform_method::Policy,
+    /// None: each model folder's `method.toml`.
+    pub policy: Option<neuform_method::Policy>,
     /// Steps of fitting the part features before overfitting
     /// (`OverfitOptions::latent_steps`; 0: the encoder's).
     pub latent_steps: usize,
@@ -62,21 +63,21 @@ pub fn app(options: &StudioOptions) -> Result<axum::Router> {
     tch::set_num_threads(1);
     let overfit = neuform_method::OverfitOptions {
         steps: options.overfit_steps,
-        joint_threshold: options.joint_threshold,
         latent_steps: options.latent_steps,
         ..Default::default()
     };
-    let engine = engine::Engine::start(
-        root.clone(),
-        engine::EngineOptions {
-            models: options.models.clone(),
-            overfit,
-            max_resolution: 256,
-            save_resolution: options.refined_resolution,
-            threads: options.threads.max(1),
-            policy: options.policy,
-        },
-    )?;
+    let engine_options = engine::EngineOptions {
+        models: options.models.clone(),
+        overfit,
+        max_resolution: 256,
+        save_resolution: options.refined_resolution,
+        threads: options.threads.max(1),
+        joint_threshold: options.joint_threshold,
+        policy: options.policy,
+    };
+    // A bad option or `method.toml` fails the start, not the first shape.
+    engine_options.method_for(&fallback)?;
+    let engine = engine::Engine::start(root.clone(), engine_options)?;
     let config = api::PageConfig {
         preview_resolution: options.preview_resolution,
         refined_resolution: options.refined_resolution,

@@ -27,8 +27,8 @@ fn options(data: &Path) -> StudioOptions {
         refined_resolution: 32,
         threads: 1,
         import_limit_mib: 1,
-        joint_threshold: neuform_method::OverfitOptions::default().joint_threshold,
-        policy: neuform_method::Policy::All,
+        joint_threshold: None,
+        policy: None,
         latent_steps: 0,
     }
 }
@@ -269,7 +269,8 @@ async fn the_policy_option_decides_which_joints_blend() {
     let tmp = tempfile::tempdir().unwrap();
     let data = tmp.path().join("data");
     std::fs::create_dir_all(&data).unwrap();
-    let changed = StudioOptions { policy: neuform_method::Policy::Changed, joint_threshold: 2.0, ..options(&data) };
+    let changed =
+        StudioOptions { policy: Some(neuform_method::Policy::Changed), joint_threshold: Some(2.0), ..options(&data) };
     let server = app(&changed).unwrap();
     let (s, _) = post(&server, "/api/procedural", json!({ "category": "chair", "seed": 3 })).await;
     assert_eq!(s, StatusCode::OK);

@@ -38,9 +38,10 @@ pub struct EvalArgs {
     pub(super) steps: usize,
     /// Overfitting leaves out the points whose unedited blending factor is
     /// at least this (the joint regions, as the paper does); 1 or more
-    /// trains on every point, joints included.
-    #[arg(long, default_value_t = OverfitOptions::default().joint_threshold)]
-    pub(super) joint_threshold: f64,
+    /// trains on every point, joints included. Default: the model folder's
+    /// `method.toml`, else the paper's 0.5.
+    #[arg(long)]
+    pub(super) joint_threshold: Option<f64>,
     /// The share of each overfitting step's query points drawn from the
     /// joint regions, with the generalizable network's occupancy as their
     /// target instead of the ground truth left out; 0 leaves them free
@@ -84,9 +85,10 @@ pub struct EvalArgs {
     /// The blending field NeuForm is evaluated with: `all` (every joint
     /// takes the generalizable network), `changed` (only the joints of
     /// changed parts) or `carried` (`all`, and where an edited part takes
-    /// its old joints to). Regions are split by `all` either way.
-    #[arg(long, value_enum, default_value_t = Policy::All)]
-    pub(super) policy: Policy,
+    /// its old joints to). Regions are split by `all` either way. Default:
+    /// the model folder's `method.toml`, else `all` (the paper's).
+    #[arg(long, value_enum)]
+    pub(super) policy: Option<Policy>,
     /// Marching-cubes resolution of the scored meshes.
     #[arg(long, default_value_t = 128)]
     pub(super) resolution: usize,

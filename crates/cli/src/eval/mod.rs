@@ -23,7 +23,7 @@ use neuform_method::compose::Variant;
 use neuform_method::edit::EditCases;
 use neuform_method::evaluate::{CaseScores, EvalOptions, Regions, VariantScores};
 use neuform_method::overfit::OverfitOptions;
-use neuform_method::BlendMode;
+use neuform_method::{BlendMode, MethodDefaults};
 use std::path::{Path, PathBuf};
 
 pub fn run(c: EvalCommand) -> Result<()> {
@@ -57,9 +57,7 @@ fn run_protocol(a: &EvalArgs, protocol: Protocol) -> Result<()> {
     let first = neuform_data::partnet::read_shape(&dirs[0])?;
     let category = first.category.clone();
     let generalizable = model_for(&a.model, &category, a.cuda)?;
-    if !(a.joint_threshold.is_finite() && a.joint_threshold > 0.0) {
-        bail!("--joint-threshold {}: give a blending factor above 0 (1 or more: every point)", a.joint_threshold);
-    }
+    let defaults = MethodDefaults::read(&generalizable.dir)?.overridden(a.joint_threshold, a.policy)?;
     if !(0.0..1.0).contains(&a.joint_distillation) {
         bail!("--joint-distillation {} must lie in [0, 1)", a.joint_distillation);
     }
@@ -68,7 +66,7 @@ fn run_protocol(a: &EvalArgs, protocol: Protocol) -> Result<()> {
     }
     let overfit_options = OverfitOptions {
         steps: a.steps,
-        joint_threshold: a.joint_threshold,
+        joint_threshold: defaults.joint_threshold,
         joint_distillation: a.joint_distillation,
         distilled_from: a.distilled_from,
         uniform_fraction: a.uniform_fraction,
@@ -95,7 +93,7 @@ fn run_protocol(a: &EvalArgs, protocol: Protocol) -> Result<()> {
         resolution: a.resolution,
         truth_resolution: a.truth_resolution,
         seed: a.seed,
-        policy: a.policy,
+        policy: defaults.policy,
         exact_row: a.exact_row,
         ..Default::default()
     }

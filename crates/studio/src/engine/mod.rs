@@ -36,7 +36,7 @@ use neuform_geometry::marching::BatchField;
 use neuform_method::compose::{ComposedPart, Variant};
 use neuform_method::edit::mirror_partner;
 use neuform_method::overfit::{untrained, OverfitTarget};
-use neuform_method::{output, Composition, Overfitted};
+use neuform_method::{output, Composition, Overfitted, Policy};
 use neuform_model::checkpoint::LoadedModel;
 use std::collections::HashMap;
 use std::path::{Path, PathBuf};
@@ -72,6 +72,8 @@ struct OpenShape {
     overfit_path: PathBuf,
     /// Its generalizable model's folder (a key of `EngineState::models`).
     model: PathBuf,
+    /// The blending policy for its model ([`EngineOptions::method_for`]).
+    policy: Policy,
 }
 
 /// The handle the web server talks to.
@@ -87,7 +89,7 @@ impl Engine {
     /// Loads the model on the engine thread and starts the overfitter.
     pub fn start(root: DataRoot, options: EngineOptions) -> anyhow::Result<Self> {
         let jobs: Jobs = Default::default();
-        let overfitter = Overfitter::start(options.clone(), jobs.clone())?;
+        let overfitter = Overfitter::start(jobs.clone())?;
         let (sender, receiver) = mpsc::channel::<Request>();
         let (ready_tx, ready_rx) = mpsc::channel::<Result<(), neuform_model::ModelError>>();
         let pending = Arc::new(AtomicUsize::new(0));
@@ -213,12 +215,12 @@ impl EngineState {
         if !self.shapes.contains_key(shape) {
             let (prepared, source_hash) = cache::prepared(&self.root, shape)?;
             let model = self.options.models.dir_for(&prepared.category);
+            let (overfit, policy) = self.options.method_for(&model)?;
             let generalizable = self.models.get(&model).map_err(|e| EngineError::Internal(e.to_string()))?;
             let target = OverfitTarget::from_prepared(&prepared, generalizable.vs.device());
-            let untrained = untrained(generalizable, &target, &self.options.overfit)?;
+            let untrained = untrained(generalizable, &target, &overfit)?;
             drop(target);
-            let overfit_path =
-                cache::overfit_path(&self.root, shape, &generalizable.hash, source_hash, &self.options.overfit);
+            let overfit_path = cache::overfit_path(&self.root, shape, &generalizable.hash, source_hash, &overfit);
             let info = ShapeInfo {
                 shape: shape.to_string(),
                 id: prepared.id.clone(),
@@ -227,7 +229,7 @@ impl EngineState {
                 parts: parts_info(&neuform_method::compose::parts_of(&untrained), &[shape]),
             };
             let prepared = Arc::new(prepared);
-            let fitted = Overfitted::load_matching(&overfit_path, generalizable, &prepared, &self.options.overfit);
+            let fitted = Overfitted::load_matching(&overfit_path, generalizable, &prepared, &overfit);
             let status =
                 if let Some(o) = &fitted { JobStatus::Done { seconds: o.record.seconds } } else { JobStatus::Queued };
             let mut jobs = self.jobs.lock().unwrap();
@@ -237,9 +239,15 @@ impl EngineState {
             }
             drop(jobs);
             if fitted.is_none() && !known {
-                self.overfitter.queue(shape.to_string(), prepared.clone(), overfit_path.clone(), model.clone());
+                self.overfitter.queue(
+                    shape.to_string(),
+                    prepared.clone(),
+                    overfit_path.clone(),
+                    model.clone(),
+                    overfit,
+                );
             }
-            self.shapes.insert(shape.to_string(), OpenShape { info, untrained, fitted, overfit_path, model });
+            self.shapes.insert(shape.to_string(), OpenShape { info, untrained, fitted, overfit_path, model, policy });
         }
         let entry = self.shapes.get_mut(shape).expect("inserted above");
         if entry.fitted.is_none() && matches!(self.jobs.lock().unwrap().get(shape), Some(JobStatus::Done { .. })) {
@@ -276,15 +284,16 @@ impl EngineState {
                 &e.untrained
             }
         };
-        let generalizable = self.model_of(spec)?;
+        let (generalizable, policy) = self.model_of(spec)?;
         let spec = spec.map(|shape| pick(shape));
-        Ok(Composition::from_spec(generalizable, &spec, self.options.policy)?)
+        Ok(Composition::from_spec(generalizable, &spec, policy)?)
     }
 
-    /// The one generalizable model of the (opened) shapes of `spec`: NeuForm
-    /// blends each overfitted network with the model it was overfitted from,
-    /// so a mix of shapes with different models has no meaning.
-    fn model_of(&self, spec: &CompositionSpec) -> Result<&LoadedModel, EngineError> {
+    /// The one generalizable model of the (opened) shapes of `spec`, and its
+    /// blending policy: NeuForm blends each overfitted network with the
+    /// model it was overfitted from, so a mix of shapes with different
+    /// models has no meaning.
+    fn model_of(&self, spec: &CompositionSpec) -> Result<(&LoadedModel, Policy), EngineError> {
         let mut shapes = spec.shapes();
         let first = shapes.next().expect("a composition has its recipient");
         let model = &self.shapes[first].model;
@@ -296,7 +305,7 @@ impl EngineState {
                 self.shapes[other].model.display()
             )));
         }
-        Ok(self.models.loaded(model))
+        Ok((self.models.loaded(model), self.shapes[first].policy))
     }
 
     /// Opens every shape of `spec` (checking that they are overfitted unless

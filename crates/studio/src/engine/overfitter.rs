@@ -2,9 +2,8 @@
 //! at a time, its progress in [`Jobs`] for the page and its results on disk.
 
 use super::models::LoadedModels;
-use super::options::EngineOptions;
 use neuform_data::prepare::PreparedShape;
-use neuform_method::overfit::OverfitTarget;
+use neuform_method::overfit::{OverfitOptions, OverfitTarget};
 use neuform_method::MethodError;
 use serde::Serialize;
 use std::collections::HashMap;
@@ -23,9 +22,10 @@ pub enum JobStatus {
 
 pub type Jobs = Arc<Mutex<HashMap<String, JobStatus>>>;
 
-/// A shape to overfit: its name, prepared data, where the result goes and
-/// the folder of the generalizable model to start from.
-type Job = (String, Arc<PreparedShape>, PathBuf, PathBuf);
+/// A shape to overfit: its name, prepared data, where the result goes, the
+/// folder of the generalizable model to start from and the options for it
+/// ([`EngineOptions::method_for`](super::EngineOptions::method_for)).
+type Job = (String, Arc<PreparedShape>, PathBuf, PathBuf, OverfitOptions);
 
 /// The background overfitting thread, with its own copy of each model.
 pub struct Overfitter {
@@ -33,14 +33,14 @@ pub struct Overfitter {
 }
 
 impl Overfitter {
-    pub(super) fn start(options: EngineOptions, jobs: Jobs) -> anyhow::Result<Self> {
+    pub(super) fn start(jobs: Jobs) -> anyhow::Result<Self> {
         let (sender, receiver) = mpsc::channel::<Job>();
         let precision = neuform_model::precision::current();
         std::thread::Builder::new().name("neuform-overfit".into()).spawn(move || {
             // The caller's precision (`neuform --precision`): it is per thread.
             neuform_model::precision::set(precision);
             let mut models = LoadedModels::default();
-            for (shape, prepared, path, model) in receiver {
+            for (shape, prepared, path, model, overfit) in receiver {
                 let set = |s: JobStatus| {
                     jobs.lock().unwrap().insert(shape.clone(), s);
                 };
@@ -52,10 +52,10 @@ impl Overfitter {
                         continue;
                     }
                 };
-                let steps = options.overfit.steps;
+                let steps = overfit.steps;
                 set(JobStatus::Running { step: 0, steps });
                 let target = OverfitTarget::from_prepared(&prepared, generalizable.vs.device());
-                let result = neuform_method::overfit(generalizable, &target, &options.overfit, |step, _| {
+                let result = neuform_method::overfit(generalizable, &target, &overfit, |step, _| {
                     set(JobStatus::Running { step: step + 1, steps })
                 })
                 .and_then(|o| {
@@ -80,7 +80,14 @@ impl Overfitter {
         Ok(Self { sender })
     }
 
-    pub(super) fn queue(&self, shape: String, prepared: Arc<PreparedShape>, path: PathBuf, model: PathBuf) {
-        let _ = self.sender.send((shape, prepared, path, model));
+    pub(super) fn queue(
+        &self,
+        shape: String,
+        prepared: Arc<PreparedShape>,
+        path: PathBuf,
+        model: PathBuf,
+        overfit: OverfitOptions,
+    ) {
+        let _ = self.sender.send((shape, prepared, path, model, overfit));
     }
 }

@@ -1,0 +1,125 @@
+//! The overfitting and blending options a model folder asks for
+//! (`method.toml` beside its weights).
+
+use crate::error::MethodError;
+use crate::overfit::OverfitOptions;
+use crate::Policy;
+use serde::{Deserialize, Serialize};
+use std::path::Path;
+
+/// The file in a model folder that holds its [`MethodDefaults`].
+pub const METHOD_DEFAULTS_FILE: &str = "method.toml";
+
+/// What NeuForm uses with a model where a command line says nothing: which
+/// training points overfitting leaves out as joints, and which joints the
+/// blending field hands to the generalizable network. They belong to the
+/// model, not to the tool, because the categories it is trained for want
+/// different ones: on chairs, overfitting every point and blending with
+/// `carried` lowers NeuForm's SDF, on tables `carried` grows flaps at a
+/// widened top's corners (README, "Overfitting on every point, measured
+/// again"). A folder without the file gets the paper's: joints (lambda >=
+/// 0.5) left out, every joint to the generalizable network.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct MethodDefaults {
+    /// [`OverfitOptions::joint_threshold`]: training points whose unedited
+    /// blending factor is at least this are left out; 1 or more: none.
+    pub joint_threshold: f64,
+    /// The blending field's [`Policy`].
+    pub policy: Policy,
+}
+
+impl Default for MethodDefaults {
+    fn default() -> Self {
+        Self { joint_threshold: OverfitOptions::default().joint_threshold, policy: Policy::All }
+    }
+}
+
+impl MethodDefaults {
+    /// The defaults of the model folder `dir`: its `method.toml`, or the
+    /// paper's where it has none. A file that cannot be read, or holds an
+    /// unknown key or a joint threshold that is not above 0, is an error
+    /// naming it.
+    pub fn read(dir: &Path) -> Result<Self, MethodError> {
+        let path = dir.join(METHOD_DEFAULTS_FILE);
+        let text = match std::fs::read_to_string(&path) {
+            Ok(text) => text,
+            Err(e) if e.kind() == std::io::ErrorKind::NotFound => return Ok(Self::default()),
+            Err(e) => return Err(MethodError::file(&path, e)),
+        };
+        let defaults: Self = toml::from_str(&text)
+            .map_err(|e| MethodError::file(&path, format!("not a valid {METHOD_DEFAULTS_FILE}: {e}")))?;
+        check_joint_threshold("joint_threshold =", defaults.joint_threshold)
+            .map_err(|m| MethodError::file(&path, m))?;
+        tracing::info!(
+            "{}: overfitting leaves out points with lambda >= {}, blending policy {}",
+            path.display(),
+            defaults.joint_threshold,
+            defaults.policy.name()
+        );
+        Ok(defaults)
+    }
+
+    /// These defaults with what a command line gave in their place.
+    pub fn overridden(self, given: Option<f64>, policy: Option<Policy>) -> Result<Self, MethodError> {
+        let joint_threshold = given.unwrap_or(self.joint_threshold);
+        if let Some(t) = given {
+            check_joint_threshold("--joint-threshold", t).map_err(MethodError::Overfit)?;
+        }
+        Ok(Self { joint_threshold, policy: policy.unwrap_or(self.policy) })
+    }
+}
+
+/// A joint threshold is a blending factor above 0: at 0 every point would
+/// be a joint point and none left to overfit on.
+fn check_joint_threshold(name: &str, t: f64) -> Result<(), String> {
+    if t.is_finite() && t > 0.0 {
+        Ok(())
+    } else {
+        Err(format!("{name} {t}: give a blending factor above 0 (1 or more: every point)"))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_folder_without_the_file_gets_the_papers() {
+        let tmp = tempfile::tempdir().unwrap();
+        let d = MethodDefaults::read(tmp.path()).unwrap();
+        assert_eq!(d, MethodDefaults { joint_threshold: 0.5, policy: Policy::All });
+    }
+
+    #[test]
+    fn the_file_is_read_and_the_command_line_wins() {
+        let tmp = tempfile::tempdir().unwrap();
+        std::fs::write(tmp.path().join(METHOD_DEFAULTS_FILE), "joint_threshold = 1.0\npolicy = \"carried\"\n").unwrap();
+        let d = MethodDefaults::read(tmp.path()).unwrap();
+        assert_eq!(d, MethodDefaults { joint_threshold: 1.0, policy: Policy::Carried });
+        let o = d.overridden(Some(0.5), None).unwrap();
+        assert_eq!(o, MethodDefaults { joint_threshold: 0.5, policy: Policy::Carried });
+        let o = d.overridden(None, Some(Policy::All)).unwrap();
+        assert_eq!(o, MethodDefaults { joint_threshold: 1.0, policy: Policy::All });
+        assert!(d.overridden(Some(0.0), None).is_err());
+        // One key alone keeps the paper's other.
+        std::fs::write(tmp.path().join(METHOD_DEFAULTS_FILE), "policy = \"changed\"\n").unwrap();
+        assert_eq!(MethodDefaults::read(tmp.path()).unwrap().joint_threshold, 0.5);
+    }
+
+    #[test]
+    fn a_bad_file_is_an_error_naming_it() {
+        let tmp = tempfile::tempdir().unwrap();
+        let path = tmp.path().join(METHOD_DEFAULTS_FILE);
+        for text in
+            ["joint_threshold = 0.0\n", "policy = \"some\"\n", "joint_treshold = 1.0\n", "joint_threshold = [\n"]
+        {
+            std::fs::write(&path, text).unwrap();
+            let e = MethodDefaults::read(tmp.path()).unwrap_err().to_string();
+            assert!(e.contains(&path.display().to_string()), "{text:?}: {e}");
+        }
+        let nan = "joint_threshold = nan\n";
+        std::fs::write(&path, nan).unwrap();
+        assert!(MethodDefaults::read(tmp.path()).is_err());
+    }
+}
