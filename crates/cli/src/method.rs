@@ -36,8 +36,9 @@ pub struct OverfitArgs {
     #[arg(long, default_value_t = OverfitOptions::default().learning_rate)]
     learning_rate: f64,
     /// Training points whose blending factor (policy all) is at least this are the joint regions
-    /// and are left out, as the paper does (0.5); 1 or more overfits on every point, which keeps
-    /// thin parts at joints on real shapes (README, "Overfitting on every point, measured again").
+    /// and are left out, as the paper does (0.5); 1 leaves out only the points inside another
+    /// part's cuboid (lambda 1), above 1 none: overfitting the joints keeps thin parts at joints
+    /// on real shapes (README, "Overfitting on every point, measured again").
     /// Default: the model folder's `method.toml`, else the paper's 0.5.
     #[arg(long)]
     joint_threshold: Option<f64>,

@@ -41,7 +41,8 @@ pub struct StudioArgs {
     #[arg(long, default_value_t = 64)]
     import_limit_mib: usize,
     /// Overfitting leaves out the training points whose blending factor is at least this: the
-    /// joint regions, as the paper does (0.5). 1 or more overfits on every point, which keeps
+    /// joint regions, as the paper does (0.5). 1 leaves out only the points inside another part's
+    /// cuboid (lambda 1), above 1 none: overfitting the joints keeps
     /// what the generalizable network tears on real shapes (thin feet, arms and back posts at
     /// their joints; README, "Overfitting on every point, measured again"). Default: each model
     /// folder's `method.toml`, else 0.5.

@@ -14,7 +14,7 @@ pub const METHOD_DEFAULTS_FILE: &str = "method.toml";
 /// training points overfitting leaves out as joints, and which joints the
 /// blending field hands to the generalizable network. They belong to the
 /// model, not to the tool, because the categories it is trained for want
-/// different ones: on chairs, overfitting every point and blending with
+/// different ones: on chairs, overfitting the joints too and blending with
 /// `carried` lowers NeuForm's SDF, on tables `carried` grows flaps at a
 /// widened top's corners (README, "Overfitting on every point, measured
 /// again"). A folder without the file gets the paper's: joints (lambda >=
@@ -23,7 +23,9 @@ pub const METHOD_DEFAULTS_FILE: &str = "method.toml";
 #[serde(default, deny_unknown_fields)]
 pub struct MethodDefaults {
     /// [`OverfitOptions::joint_threshold`]: training points whose unedited
-    /// blending factor is at least this are left out; 1 or more: none.
+    /// blending factor is at least this are left out: 1 leaves out only
+    /// those where it is 1, inside another part's cuboid (0.6-3.5% of the
+    /// training points of chairs 6000-6007); above 1, none.
     pub joint_threshold: f64,
     /// The blending field's [`Policy`].
     pub policy: Policy,
@@ -76,7 +78,7 @@ fn check_joint_threshold(name: &str, t: f64) -> Result<(), String> {
     if t.is_finite() && t > 0.0 {
         Ok(())
     } else {
-        Err(format!("{name} {t}: give a blending factor above 0 (1 or more: every point)"))
+        Err(format!("{name} {t}: give a blending factor above 0 (1: all but the points inside another part's cuboid; above 1: every point)"))
     }
 }
 

@@ -37,8 +37,9 @@ pub struct EvalArgs {
     #[arg(long, default_value_t = OverfitOptions::default().steps)]
     pub(super) steps: usize,
     /// Overfitting leaves out the points whose unedited blending factor is
-    /// at least this (the joint regions, as the paper does); 1 or more
-    /// trains on every point, joints included. Default: the model folder's
+    /// at least this (the joint regions, as the paper does); 1 leaves out
+    /// only the points inside another part's cuboid (lambda 1), above 1
+    /// none. Default: the model folder's
     /// `method.toml`, else the paper's 0.5.
     #[arg(long)]
     pub(super) joint_threshold: Option<f64>,
