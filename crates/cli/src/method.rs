@@ -90,7 +90,7 @@ pub fn overfit_with_progress(
     bar.finish_and_clear();
     let r = &result.record;
     crate::data::bars().suspend(|| tracing::info!(
-        "{}: {} steps in {:.1} s, IoU on non-joint training points {:.3}{} -> {:.3} ({} points, {} joint points left out)",
+        "{}: {} steps in {:.1} s, IoU on the training points {:.3}{} -> {:.3} ({} points, {} joint points left out)",
         r.shape_id,
         r.options.steps,
         r.seconds,

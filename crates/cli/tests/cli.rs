@@ -346,7 +346,7 @@ fn overfit_edit_and_mix_with_a_tiny_model_and_refuse_bad_input() {
             threshold,
         ]);
         assert!(ok, "{log}");
-        assert!(log.contains("IoU on non-joint training points"), "{log}");
+        assert!(log.contains("IoU on the training points"), "{log}");
         assert_eq!(log.contains(", 0 joint points left out"), threshold == "2", "{log}");
     }
     std::fs::write(
