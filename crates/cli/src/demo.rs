@@ -192,10 +192,10 @@ fn demo_report(
         );
     }
     let threshold = overfits[0].record.options.joint_threshold;
-    let points = if threshold >= 1.0 {
+    let points = if threshold > 1.0 {
         "every training point, the joints' included".to_string()
     } else {
-        format!("the training points outside the joints (lambda below {threshold})")
+        format!("the training points whose blending factor lambda is below {threshold}")
     };
     let _ = writeln!(
         s,
