@@ -35,7 +35,7 @@ use glam::DVec3;
 use neuform_geometry::marching::BatchField;
 use neuform_method::compose::{ComposedPart, Variant};
 use neuform_method::edit::mirror_partner;
-use neuform_method::overfit::{untrained, OverfitTarget};
+use neuform_method::overfit::{untrained, OverfitOptions, OverfitTarget};
 use neuform_method::{output, Composition, Overfitted, Policy};
 use neuform_model::checkpoint::LoadedModel;
 use std::collections::HashMap;
@@ -110,7 +110,15 @@ impl Engine {
                     return;
                 }
             }
-            let mut state = EngineState { root, options, models, shapes: HashMap::new(), jobs: jobs2, overfitter };
+            let mut state = EngineState {
+                root,
+                options,
+                models,
+                methods: HashMap::new(),
+                shapes: HashMap::new(),
+                jobs: jobs2,
+                overfitter,
+            };
             for request in receiver {
                 // A panic in one request (a bug) answers that request with
                 // a 500 when its reply is dropped; the engine goes on.
@@ -155,6 +163,9 @@ struct EngineState {
     options: EngineOptions,
     /// The generalizable models loaded so far.
     models: LoadedModels,
+    /// Each loaded model folder's overfitting options and policy, read once
+    /// ([`EngineOptions::method_for`]), as its weights are.
+    methods: HashMap<PathBuf, (OverfitOptions, Policy)>,
     shapes: HashMap<String, OpenShape>,
     jobs: Jobs,
     overfitter: Overfitter,
@@ -209,13 +220,23 @@ impl EngineState {
         }
     }
 
+    /// The overfitting options and blending policy of the model in `dir`.
+    fn method_for(&mut self, dir: &Path) -> Result<(OverfitOptions, Policy), EngineError> {
+        if let Some(m) = self.methods.get(dir) {
+            return Ok(m.clone());
+        }
+        let m = self.options.method_for(dir)?;
+        self.methods.insert(dir.to_path_buf(), m.clone());
+        Ok(m)
+    }
+
     /// Prepares (or loads the prepared) shape and queues its overfitting
     /// unless the cache already holds it.
     fn open(&mut self, shape: &str) -> Result<&OpenShape, EngineError> {
         if !self.shapes.contains_key(shape) {
             let (prepared, source_hash) = cache::prepared(&self.root, shape)?;
             let model = self.options.models.dir_for(&prepared.category);
-            let (overfit, policy) = self.options.method_for(&model)?;
+            let (overfit, policy) = self.method_for(&model)?;
             let generalizable = self.models.get(&model).map_err(|e| EngineError::Internal(e.to_string()))?;
             let target = OverfitTarget::from_prepared(&prepared, generalizable.vs.device());
             let untrained = untrained(generalizable, &target, &overfit)?;
@@ -239,13 +260,13 @@ impl EngineState {
             }
             drop(jobs);
             if fitted.is_none() && !known {
-                self.overfitter.queue(
-                    shape.to_string(),
-                    prepared.clone(),
-                    overfit_path.clone(),
-                    model.clone(),
+                self.overfitter.queue(overfitter::Job {
+                    shape: shape.to_string(),
+                    prepared: prepared.clone(),
+                    path: overfit_path.clone(),
+                    model: model.clone(),
                     overfit,
-                );
+                });
             }
             self.shapes.insert(shape.to_string(), OpenShape { info, untrained, fitted, overfit_path, model, policy });
         }

@@ -22,10 +22,18 @@ pub enum JobStatus {
 
 pub type Jobs = Arc<Mutex<HashMap<String, JobStatus>>>;
 
-/// A shape to overfit: its name, prepared data, where the result goes, the
-/// folder of the generalizable model to start from and the options for it
-/// ([`EngineOptions::method_for`](super::EngineOptions::method_for)).
-type Job = (String, Arc<PreparedShape>, PathBuf, PathBuf, OverfitOptions);
+/// A shape to overfit.
+pub(super) struct Job {
+    /// The shape's name, the key of its [`Jobs`] entry.
+    pub shape: String,
+    pub prepared: Arc<PreparedShape>,
+    /// Where the overfitted file goes.
+    pub path: PathBuf,
+    /// The folder of the generalizable model to start from.
+    pub model: PathBuf,
+    /// Its model's options ([`EngineOptions::method_for`](super::EngineOptions::method_for)).
+    pub overfit: OverfitOptions,
+}
 
 /// The background overfitting thread, with its own copy of each model.
 pub struct Overfitter {
@@ -40,7 +48,7 @@ impl Overfitter {
             // The caller's precision (`neuform --precision`): it is per thread.
             neuform_model::precision::set(precision);
             let mut models = LoadedModels::default();
-            for (shape, prepared, path, model, overfit) in receiver {
+            for Job { shape, prepared, path, model, overfit } in receiver {
                 let set = |s: JobStatus| {
                     jobs.lock().unwrap().insert(shape.clone(), s);
                 };
@@ -80,14 +88,7 @@ impl Overfitter {
         Ok(Self { sender })
     }
 
-    pub(super) fn queue(
-        &self,
-        shape: String,
-        prepared: Arc<PreparedShape>,
-        path: PathBuf,
-        model: PathBuf,
-        overfit: OverfitOptions,
-    ) {
-        let _ = self.sender.send((shape, prepared, path, model, overfit));
+    pub(super) fn queue(&self, job: Job) {
+        let _ = self.sender.send(job);
     }
 }
