@@ -162,6 +162,15 @@ pub struct SamplingArgs {
     /// With --near-part-share, at most 1 in all.
     #[arg(long, default_value_t = PrepareOptions::default().near_cuboid_share)]
     pub near_cuboid_share: f64,
+    /// How many near-surface query points each shape gets (the uniform
+    /// ones stay as they are). Default: 50,000 for `data prepare` (a
+    /// training set), 200,000 where a shape is prepared to be overfitted
+    /// (`neuform eval`, as the Studio and the demo do). Overfitting draws
+    /// every step from one shape's set, so for a shape you will give to
+    /// `neuform overfit`, prepare it with `--near-points 200000`: the
+    /// overfitted network then learns the shape rather than its samples.
+    #[arg(long)]
+    pub near_points: Option<usize>,
 }
 
 impl SamplingArgs {
@@ -171,6 +180,7 @@ impl SamplingArgs {
             near_sigmas: self.near_sigmas.clone(),
             near_part_share: self.near_part_share,
             near_cuboid_share: self.near_cuboid_share,
+            near_points: self.near_points.unwrap_or(options.near_points),
             ..options
         };
         options.check().map_err(anyhow::Error::msg)?;

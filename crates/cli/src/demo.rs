@@ -73,7 +73,8 @@ pub fn run_demo(a: DemoArgs) -> Result<()> {
     for seed in [a.seed, a.donor_seed] {
         let dir = neuform_data::synth::synth_shape("chair", seed, &out.join("shapes"), 128)?;
         let part_shape = neuform_data::partnet::read_shape(&dir)?;
-        let prepared = neuform_data::prepare::prepare_shape(&part_shape, &Default::default())?;
+        let prepared =
+            neuform_data::prepare::prepare_shape(&part_shape, &neuform_data::prepare::PrepareOptions::overfitting())?;
         shapes.push(prepared);
     }
     time("synthesise and prepare two chairs", start);

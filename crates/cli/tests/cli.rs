@@ -580,6 +580,9 @@ fn eval_commands_run_on_partnet_layout_folders_and_repeat_exactly() {
             "0.03".into(),
             "--truth-resolution".into(),
             "48".into(),
+            // Overfitting's own near-surface set (200,000 by default), small.
+            "--near-points".into(),
+            "4000".into(),
         ]
     };
     let run = |args: Vec<String>| {
@@ -618,6 +621,7 @@ fn eval_commands_run_on_partnet_layout_folders_and_repeat_exactly() {
         assert!(ok, "eval {cmd} {extra:?}: {log}");
         let report = std::fs::read_to_string(tmp.path().join(out).join("report.md")).unwrap();
         assert!(report.contains("paper: NeuForm") && report.contains("| neuform |"), "{report}");
+        assert!(report.contains("on 4000 near-surface points"), "{report}");
         assert!(tmp.path().join(out).join("chair-000003.png").exists());
     }
     // Overfitting on the joints too, NeuForm blending by the `changed`
@@ -704,6 +708,12 @@ fn eval_commands_run_on_partnet_layout_folders_and_repeat_exactly() {
         .chain(["--joint-threshold", "0"].map(String::from))
         .collect());
     assert!(!ok && log.contains("--joint-threshold 0"), "{log}");
+    let mut args = vec!["eval".to_string(), "edit".to_string()];
+    args.extend(common("bad"));
+    let at = args.iter().position(|a| a == "--near-points").unwrap() + 1;
+    args[at] = "0".into();
+    let (ok, log) = run(args);
+    assert!(!ok && log.contains("near-surface points: give at least one"), "{log}");
     let report = std::fs::read_to_string(tmp.path().join("abl/report.md")).unwrap();
     for row in [
         "neuform-occupancy-blend",

@@ -121,7 +121,7 @@ fn run_protocol(a: &EvalArgs, protocol: Protocol) -> Result<()> {
         tch::set_num_threads(1);
     }
     let bar = progress(dirs.len() as u64, "eval");
-    let sampling = a.sampling.apply(PrepareOptions::default())?;
+    let sampling = a.sampling.apply(PrepareOptions::overfitting())?;
     let ctx = ShapeContext {
         a,
         sampling: &sampling,

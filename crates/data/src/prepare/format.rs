@@ -83,7 +83,24 @@ impl Default for PrepareOptions {
     }
 }
 
+/// Near-surface query points of a shape that is to be overfitted
+/// ([`PrepareOptions::overfitting`]): four times a training set's.
+pub const OVERFITTING_NEAR_POINTS: usize = 200_000;
+
 impl PrepareOptions {
+    /// The samples of a shape that is to be overfitted (the Studio, the demo,
+    /// the shapes `neuform eval` overfits): [`Default`]'s with
+    /// [`OVERFITTING_NEAR_POINTS`] near-surface points. Overfitting draws
+    /// every one of its steps from this one shape's set: from 50,000 the
+    /// overfitted network learns the set more than the shape (more steps
+    /// raise its IoU on the set and its error at fresh points), and four
+    /// times as many points lower its error at fresh points and NeuForm's
+    /// (README, "More samples to overfit on"). A training set has many shapes,
+    /// each drawn a few thousand points at a time, and keeps the default.
+    pub fn overfitting() -> Self {
+        Self { near_points: OVERFITTING_NEAR_POINTS, ..Self::default() }
+    }
+
     /// The paper's sampling: near-surface offsets of one standard deviation
     /// (0.05), spread by area. The evaluation measures on these samples
     /// whatever the overfitting was given, so that figures stay comparable.
@@ -93,6 +110,9 @@ impl PrepareOptions {
 
     /// Why these options cannot make samples, if they cannot.
     pub fn check(&self) -> Result<(), String> {
+        if self.near_points == 0 {
+            return Err("near-surface points: give at least one".into());
+        }
         if self.near_sigmas.is_empty() || self.near_sigmas.iter().any(|s| !(s.is_finite() && *s > 0.0)) {
             return Err(format!("near-surface sigmas {:?}: give one or more positive numbers", self.near_sigmas));
         }

@@ -34,7 +34,7 @@ pub use cache::source_hash;
 pub use driver::{prepare_all, EditedVariants, Skipped, Summary};
 pub use format::{
     normalisation, normaliser, PrepareOptions, PreparedShape, Queries, CUBOID_SHARE_GROWTH, DEFAULT_NEAR_PART_SHARE,
-    FORMAT_VERSION, MIN_CUBOID_SIDE,
+    FORMAT_VERSION, MIN_CUBOID_SIDE, OVERFITTING_NEAR_POINTS,
 };
 pub use shape::prepare_shape;
 pub(crate) use shape::{label_queries, near_surface_points};

@@ -12,7 +12,7 @@ use std::path::PathBuf;
 /// from the cache or prepared now (and cached).
 pub(super) fn prepared(root: &DataRoot, shape: &str) -> Result<(PreparedShape, u64), EngineError> {
     let dir = root.shape_dir(shape)?;
-    let options = PrepareOptions::default();
+    let options = PrepareOptions::overfitting();
     let bad = |e: neuform_data::DataError| EngineError::Invalid(format!("{shape}: {e}"));
     let source_hash = neuform_data::prepare::source_hash(&dir, &options).map_err(bad)?;
     let cached = root.cache_dir().join("prepared").join(format!("{}-{source_hash:016x}", file_stem(shape)));
