@@ -95,7 +95,7 @@ impl PrepareOptions {
     /// overfitted network learns the set more than the shape (more steps
     /// raise its IoU on the set and its error at fresh points), and four
     /// times as many points lower its error at fresh points and NeuForm's
-    /// (README, "More samples to overfit on"). A training set has many shapes,
+    /// (README, "More near-surface points to overfit on"). A training set has many shapes,
     /// each drawn a few thousand points at a time, and keeps the default.
     pub fn overfitting() -> Self {
         Self { near_points: OVERFITTING_NEAR_POINTS, ..Self::default() }
