@@ -397,3 +397,41 @@ fn show_prepared(a: ShowArgs) -> Result<()> {
     );
     Ok(())
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use clap::{CommandFactory, Parser};
+    use neuform_data::prepare::OVERFITTING_NEAR_POINTS;
+
+    #[derive(Parser)]
+    struct Probe {
+        #[command(flatten)]
+        sampling: SamplingArgs,
+    }
+
+    /// `n` as the help text writes it: 200000 -> "200,000".
+    fn with_commas(n: usize) -> String {
+        let digits = n.to_string();
+        let mut out = String::new();
+        for (i, c) in digits.chars().enumerate() {
+            if i > 0 && (digits.len() - i) % 3 == 0 {
+                out.push(',');
+            }
+            out.push(c);
+        }
+        out
+    }
+
+    /// The `--near-points` help writes both defaults out; it must name the
+    /// counts the code uses, not ones it used to.
+    #[test]
+    fn near_points_help_names_the_defaults_in_use() {
+        assert_eq!(with_commas(1_234_567), "1,234,567");
+        let help = Probe::command().render_long_help().to_string();
+        for n in [PrepareOptions::default().near_points, OVERFITTING_NEAR_POINTS] {
+            assert!(help.contains(&with_commas(n)), "the --near-points help does not name {n}:\n{help}");
+        }
+        assert!(help.contains(&format!("--near-points {OVERFITTING_NEAR_POINTS}")), "{help}");
+    }
+}
