@@ -98,12 +98,8 @@ pub fn run_demo(a: DemoArgs) -> Result<()> {
     // 2. The model (the shipped one unless --model), and each chair overfitted.
     let generalizable = model_for(&a.model, "chair", a.cuda)?;
     let defaults = MethodDefaults::read(&generalizable.dir)?;
-    let options = OverfitOptions {
-        steps: a.steps,
-        latent_steps: a.latent_steps,
-        joint_threshold: defaults.joint_threshold,
-        ..Default::default()
-    };
+    let options =
+        defaults.applied(OverfitOptions { steps: a.steps, latent_steps: a.latent_steps, ..Default::default() });
     let start = Instant::now();
     let overfitted = overfit_with_progress(&generalizable, shape, &options)?;
     time(

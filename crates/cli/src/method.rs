@@ -12,7 +12,7 @@ use neuform_method::compose::{Composition, CompositionSpec, Placement, SwapSpec,
 use neuform_method::edit::{EditFile, PartRef};
 use neuform_method::output;
 use neuform_method::overfit::{overfit, read_record, OverfitOptions, OverfitTarget, Overfitted};
-use neuform_method::{BlendMode, MethodDefaults, Policy};
+use neuform_method::{BlendMode, MethodDefaults, MethodOverrides, Policy};
 use neuform_model::checkpoint::LoadedModel;
 use serde::{Deserialize, Serialize};
 use std::path::{Path, PathBuf};
@@ -106,18 +106,18 @@ pub fn overfit_with_progress(
 pub fn run_overfit(a: OverfitArgs) -> Result<()> {
     let shape = neuform_data::prepare::load(&a.shape)?;
     let generalizable = model_for(&a.model, &shape.category, a.cuda)?;
-    let defaults = MethodDefaults::read(&generalizable.dir)?.overridden(a.joint_threshold, None)?;
-    let options = OverfitOptions {
+    let overrides = MethodOverrides { joint_threshold: a.joint_threshold, ..MethodOverrides::default() };
+    let defaults = MethodDefaults::read(&generalizable.dir)?.overridden(overrides)?;
+    let options = defaults.applied(OverfitOptions {
         steps: a.steps,
         learning_rate: a.learning_rate,
-        joint_threshold: defaults.joint_threshold,
         joint_distillation: a.joint_distillation,
         distilled_from: a.distilled_from,
         empty_points: a.empty_points,
         latent_steps: a.latent_steps,
         latent_learning_rate: a.latent_learning_rate,
         ..Default::default()
-    };
+    });
     let result = overfit_with_progress(&generalizable, &shape, &options)?;
     if let Some(parent) = a.out.parent() {
         std::fs::create_dir_all(parent)?;
@@ -161,7 +161,8 @@ impl ResultArgs {
 
     /// `--policy`, else the one `generalizable`'s folder asks for.
     fn policy(&self, generalizable: &LoadedModel) -> Result<Policy> {
-        Ok(MethodDefaults::read(&generalizable.dir)?.overridden(None, self.policy)?.policy)
+        let overrides = MethodOverrides { policy: self.policy, ..MethodOverrides::default() };
+        Ok(MethodDefaults::read(&generalizable.dir)?.overridden(overrides)?.policy)
     }
 }
 

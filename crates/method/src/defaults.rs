@@ -11,14 +11,17 @@ use std::path::Path;
 pub const METHOD_DEFAULTS_FILE: &str = "method.toml";
 
 /// What NeuForm uses with a model where a command line says nothing: which
-/// training points overfitting leaves out as joints, and which joints the
-/// blending field hands to the generalizable network. They belong to the
+/// training points overfitting leaves out as joints, which joints the
+/// blending field hands to the generalizable network, and how a scaled part's
+/// overfitted side is stretched. They belong to the
 /// model, not to the tool, because the categories it is trained for want
 /// different ones: on chairs, overfitting the joints too and blending with
 /// `carried` lowers NeuForm's SDF, on tables `carried` grows flaps at a
 /// widened top's corners (README, "Overfitting on every point, measured
-/// again"). A folder without the file gets the paper's: joints (lambda >=
-/// 0.5) left out, every joint to the generalizable network.
+/// again"), and kept ends bring tables' stretched legs to the truth's feet
+/// but lose lamps' poles (README, "Kept ends for the table model"). A folder
+/// without the file gets the paper's: joints (lambda >= 0.5) left out, every
+/// joint to the generalizable network, the uniform stretch.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(default, deny_unknown_fields)]
 pub struct MethodDefaults {
@@ -29,19 +32,24 @@ pub struct MethodDefaults {
     pub joint_threshold: f64,
     /// The blending field's [`Policy`].
     pub policy: Policy,
+    /// [`OverfitOptions::kept_ends`]: how far in from each face of a scaled
+    /// part's cuboid the overfitted side keeps the original scale (0: the
+    /// paper's uniform stretch).
+    pub kept_ends: f64,
 }
 
 impl Default for MethodDefaults {
     fn default() -> Self {
-        Self { joint_threshold: OverfitOptions::default().joint_threshold, policy: Policy::All }
+        let o = OverfitOptions::default();
+        Self { joint_threshold: o.joint_threshold, policy: Policy::All, kept_ends: o.kept_ends }
     }
 }
 
 impl MethodDefaults {
     /// The defaults of the model folder `dir`: its `method.toml`, or the
     /// paper's where it has none. A file that cannot be read, or holds an
-    /// unknown key or a joint threshold that is not above 0, is an error
-    /// naming it.
+    /// unknown key, a joint threshold that is not above 0 or kept ends below
+    /// 0, is an error naming it.
     pub fn read(dir: &Path) -> Result<Self, MethodError> {
         let path = dir.join(METHOD_DEFAULTS_FILE);
         let text = match std::fs::read_to_string(&path) {
@@ -53,22 +61,52 @@ impl MethodDefaults {
             .map_err(|e| MethodError::file(&path, format!("not a valid {METHOD_DEFAULTS_FILE}: {e}")))?;
         check_joint_threshold("joint_threshold =", defaults.joint_threshold)
             .map_err(|m| MethodError::file(&path, m))?;
+        check_kept_ends("kept_ends =", defaults.kept_ends).map_err(|m| MethodError::file(&path, m))?;
         tracing::info!(
-            "{}: overfitting leaves out points with lambda >= {}, blending policy {}",
+            "{}: overfitting leaves out points with lambda >= {}, blending policy {}, scaled parts' ends kept within {} of their faces",
             path.display(),
             defaults.joint_threshold,
-            defaults.policy.name()
+            defaults.policy.name(),
+            defaults.kept_ends
         );
         Ok(defaults)
     }
 
     /// These defaults with what a command line gave in their place.
-    pub fn overridden(self, given: Option<f64>, policy: Option<Policy>) -> Result<Self, MethodError> {
-        let joint_threshold = given.unwrap_or(self.joint_threshold);
-        if let Some(t) = given {
+    pub fn overridden(self, given: MethodOverrides) -> Result<Self, MethodError> {
+        if let Some(t) = given.joint_threshold {
             check_joint_threshold("--joint-threshold", t).map_err(MethodError::Overfit)?;
         }
-        Ok(Self { joint_threshold, policy: policy.unwrap_or(self.policy) })
+        if let Some(e) = given.kept_ends {
+            check_kept_ends("--kept-ends", e).map_err(MethodError::Overfit)?;
+        }
+        Ok(Self {
+            joint_threshold: given.joint_threshold.unwrap_or(self.joint_threshold),
+            policy: given.policy.unwrap_or(self.policy),
+            kept_ends: given.kept_ends.unwrap_or(self.kept_ends),
+        })
+    }
+
+    /// `options` overfitted and blended as these defaults say.
+    pub fn applied(&self, options: OverfitOptions) -> OverfitOptions {
+        OverfitOptions { joint_threshold: self.joint_threshold, kept_ends: self.kept_ends, ..options }
+    }
+}
+
+/// What a command line gave of [`MethodDefaults`] (`None`: the model's).
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct MethodOverrides {
+    pub joint_threshold: Option<f64>,
+    pub policy: Option<Policy>,
+    pub kept_ends: Option<f64>,
+}
+
+/// Kept ends are a length of 0 or more (0: the uniform stretch).
+fn check_kept_ends(name: &str, e: f64) -> Result<(), String> {
+    if e.is_finite() && e >= 0.0 {
+        Ok(())
+    } else {
+        Err(format!("{name} {e}: give a length of 0 or more (0: the uniform stretch)"))
     }
 }
 
@@ -90,20 +128,33 @@ mod tests {
     fn a_folder_without_the_file_gets_the_papers() {
         let tmp = tempfile::tempdir().unwrap();
         let d = MethodDefaults::read(tmp.path()).unwrap();
-        assert_eq!(d, MethodDefaults { joint_threshold: 0.5, policy: Policy::All });
+        assert_eq!(d, MethodDefaults { joint_threshold: 0.5, policy: Policy::All, kept_ends: 0.0 });
     }
 
     #[test]
     fn the_file_is_read_and_the_command_line_wins() {
         let tmp = tempfile::tempdir().unwrap();
-        std::fs::write(tmp.path().join(METHOD_DEFAULTS_FILE), "joint_threshold = 1.0\npolicy = \"carried\"\n").unwrap();
+        std::fs::write(
+            tmp.path().join(METHOD_DEFAULTS_FILE),
+            "joint_threshold = 1.0\npolicy = \"carried\"\nkept_ends = 0.16\n",
+        )
+        .unwrap();
         let d = MethodDefaults::read(tmp.path()).unwrap();
-        assert_eq!(d, MethodDefaults { joint_threshold: 1.0, policy: Policy::Carried });
-        let o = d.overridden(Some(0.5), None).unwrap();
-        assert_eq!(o, MethodDefaults { joint_threshold: 0.5, policy: Policy::Carried });
-        let o = d.overridden(None, Some(Policy::All)).unwrap();
-        assert_eq!(o, MethodDefaults { joint_threshold: 1.0, policy: Policy::All });
-        assert!(d.overridden(Some(0.0), None).is_err());
+        assert_eq!(d, MethodDefaults { joint_threshold: 1.0, policy: Policy::Carried, kept_ends: 0.16 });
+        let o = d.overridden(MethodOverrides { joint_threshold: Some(0.5), ..MethodOverrides::default() }).unwrap();
+        assert_eq!(o, MethodDefaults { joint_threshold: 0.5, policy: Policy::Carried, kept_ends: 0.16 });
+        let o = d
+            .overridden(MethodOverrides {
+                policy: Some(Policy::All),
+                kept_ends: Some(0.0),
+                ..MethodOverrides::default()
+            })
+            .unwrap();
+        assert_eq!(o, MethodDefaults { joint_threshold: 1.0, policy: Policy::All, kept_ends: 0.0 });
+        assert!(d.overridden(MethodOverrides { joint_threshold: Some(0.0), ..MethodOverrides::default() }).is_err());
+        assert!(d.overridden(MethodOverrides { kept_ends: Some(-0.1), ..MethodOverrides::default() }).is_err());
+        let applied = d.applied(OverfitOptions { steps: 7, ..Default::default() });
+        assert_eq!((applied.steps, applied.joint_threshold, applied.kept_ends), (7, 1.0, 0.16));
         // One key alone keeps the paper's other.
         std::fs::write(tmp.path().join(METHOD_DEFAULTS_FILE), "policy = \"changed\"\n").unwrap();
         assert_eq!(MethodDefaults::read(tmp.path()).unwrap().joint_threshold, 0.5);
@@ -113,9 +164,13 @@ mod tests {
     fn a_bad_file_is_an_error_naming_it() {
         let tmp = tempfile::tempdir().unwrap();
         let path = tmp.path().join(METHOD_DEFAULTS_FILE);
-        for text in
-            ["joint_threshold = 0.0\n", "policy = \"some\"\n", "joint_treshold = 1.0\n", "joint_threshold = [\n"]
-        {
+        for text in [
+            "joint_threshold = 0.0\n",
+            "policy = \"some\"\n",
+            "joint_treshold = 1.0\n",
+            "joint_threshold = [\n",
+            "kept_ends = -0.1\n",
+        ] {
             std::fs::write(&path, text).unwrap();
             let e = MethodDefaults::read(tmp.path()).unwrap_err().to_string();
             assert!(e.contains(&path.display().to_string()), "{text:?}: {e}");

@@ -16,7 +16,7 @@ pub mod part;
 
 pub use blending_field::{BlendingField, Policy};
 pub use compose::{ComposedPart, Composition, CompositionSpec, PartSource, Placement, SwapSpec, Variant};
-pub use defaults::MethodDefaults;
+pub use defaults::{MethodDefaults, MethodOverrides};
 pub use edit::{EditFile, EditedParts};
 pub use error::MethodError;
 pub use neuform_model::blend::BlendMode;

@@ -66,9 +66,10 @@ pub struct EvalArgs {
     /// cuboid the overfitted side keeps the original scale (each end at
     /// most a quarter of the part; the interior takes up the change of
     /// size), e.g. 0.16, where the joint band ends; 0 is the
-    /// paper's uniform stretch. Overfitted files are reused whatever it is.
-    #[arg(long, default_value_t = OverfitOptions::default().kept_ends)]
-    pub(super) kept_ends: f64,
+    /// paper's uniform stretch. Default: the model's `method.toml`
+    /// (`kept_ends`), else 0. Overfitted files are reused whatever it is.
+    #[arg(long)]
+    pub(super) kept_ends: Option<f64>,
     /// Steps of fitting each part's feature vector g_i to the shape before
     /// overfitting (every weight frozen, every sample, joints included),
     /// from the encoder's: the paper's auto-decoder alternative to the

@@ -23,7 +23,7 @@ use neuform_method::compose::Variant;
 use neuform_method::edit::EditCases;
 use neuform_method::evaluate::{CaseScores, EvalOptions, Regions, VariantScores};
 use neuform_method::overfit::OverfitOptions;
-use neuform_method::{BlendMode, MethodDefaults};
+use neuform_method::{BlendMode, MethodDefaults, MethodOverrides};
 use std::path::{Path, PathBuf};
 
 pub fn run(c: EvalCommand) -> Result<()> {
@@ -57,31 +57,30 @@ fn run_protocol(a: &EvalArgs, protocol: Protocol) -> Result<()> {
     let first = neuform_data::partnet::read_shape(&dirs[0])?;
     let category = first.category.clone();
     let generalizable = model_for(&a.model, &category, a.cuda)?;
-    let defaults = MethodDefaults::read(&generalizable.dir)?.overridden(a.joint_threshold, a.policy)?;
+    let defaults = MethodDefaults::read(&generalizable.dir)?.overridden(MethodOverrides {
+        joint_threshold: a.joint_threshold,
+        policy: a.policy,
+        kept_ends: a.kept_ends,
+    })?;
     if !(0.0..1.0).contains(&a.joint_distillation) {
         bail!("--joint-distillation {} must lie in [0, 1)", a.joint_distillation);
     }
     if !(0.0..=1.0).contains(&a.uniform_fraction) {
         bail!("--uniform-fraction {} must lie in [0, 1]", a.uniform_fraction);
     }
-    let overfit_options = OverfitOptions {
+    let overfit_options = defaults.applied(OverfitOptions {
         steps: a.steps,
-        joint_threshold: defaults.joint_threshold,
         joint_distillation: a.joint_distillation,
         distilled_from: a.distilled_from,
         uniform_fraction: a.uniform_fraction,
         empty_points: a.empty_points,
-        kept_ends: a.kept_ends,
         latent_steps: a.latent_steps,
         latent_learning_rate: a.latent_learning_rate,
         learning_rate: a.learning_rate,
         ..Default::default()
-    };
+    });
     if !(a.latent_learning_rate.is_finite() && a.latent_learning_rate > 0.0) {
         bail!("--latent-learning-rate {}: give a step size above 0", a.latent_learning_rate);
-    }
-    if !(a.kept_ends.is_finite() && a.kept_ends >= 0.0) {
-        bail!("--kept-ends {}: give a length of 0 or more (0: the uniform stretch)", a.kept_ends);
     }
     if a.exact_row && protocol != Protocol::Generator {
         bail!("--exact-row scores the exact edited shape, which only generator edits of procedural shapes have (`neuform eval edit`, `--protocol generator`)");

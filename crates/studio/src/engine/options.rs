@@ -1,7 +1,7 @@
 //! The engine's settings, which its overfitter thread shares.
 
 use super::models::Models;
-use neuform_method::{MethodDefaults, MethodError, OverfitOptions, Policy};
+use neuform_method::{MethodDefaults, MethodError, MethodOverrides, OverfitOptions, Policy};
 use std::path::Path;
 
 /// Settings shared by the engine and the overfitter.
@@ -24,10 +24,15 @@ pub struct EngineOptions {
 impl EngineOptions {
     /// How shapes edited with the model in `dir` are overfitted and blended:
     /// the command line's joint threshold and policy, else the folder's
-    /// `method.toml` ([`MethodDefaults`]).
+    /// `method.toml` ([`MethodDefaults`]), which alone gives the kept ends.
     pub fn method_for(&self, dir: &Path) -> Result<(OverfitOptions, Policy), MethodError> {
-        let d = MethodDefaults::read(dir)?.overridden(self.joint_threshold, self.policy)?;
-        Ok((OverfitOptions { joint_threshold: d.joint_threshold, ..self.overfit.clone() }, d.policy))
+        let overrides = MethodOverrides {
+            joint_threshold: self.joint_threshold,
+            policy: self.policy,
+            ..MethodOverrides::default()
+        };
+        let d = MethodDefaults::read(dir)?.overridden(overrides)?;
+        Ok((d.applied(self.overfit.clone()), d.policy))
     }
 }
 
@@ -38,7 +43,11 @@ mod tests {
     #[test]
     fn the_command_line_goes_over_the_model_folders_method_toml() {
         let tmp = tempfile::tempdir().unwrap();
-        std::fs::write(tmp.path().join("method.toml"), "joint_threshold = 1.0\npolicy = \"carried\"\n").unwrap();
+        std::fs::write(
+            tmp.path().join("method.toml"),
+            "joint_threshold = 1.0\npolicy = \"carried\"\nkept_ends = 0.16\n",
+        )
+        .unwrap();
         let mut options = EngineOptions {
             models: Models::One(tmp.path().to_path_buf()),
             overfit: OverfitOptions { steps: 7, ..Default::default() },
@@ -49,7 +58,10 @@ mod tests {
             policy: None,
         };
         let (overfit, policy) = options.method_for(tmp.path()).unwrap();
-        assert_eq!((overfit.joint_threshold, overfit.steps, policy), (1.0, 7, Policy::Carried));
+        assert_eq!(
+            (overfit.joint_threshold, overfit.steps, overfit.kept_ends, policy),
+            (1.0, 7, 0.16, Policy::Carried)
+        );
         options.joint_threshold = Some(0.5);
         options.policy = Some(Policy::Changed);
         let (overfit, policy) = options.method_for(tmp.path()).unwrap();
@@ -59,6 +71,6 @@ mod tests {
         options.joint_threshold = None;
         options.policy = None;
         let (overfit, policy) = options.method_for(bare.path()).unwrap();
-        assert_eq!((overfit.joint_threshold, policy), (0.5, Policy::All));
+        assert_eq!((overfit.joint_threshold, overfit.kept_ends, policy), (0.5, 0.0, Policy::All));
     }
 }
