@@ -40,8 +40,16 @@ pub struct OverfitArgs {
     /// part's cuboid (lambda 1), above 1 none: overfitting the joints keeps thin parts at joints
     /// on real shapes (README, "Overfitting on every point, measured again").
     /// Default: the model folder's `method.toml`, else the paper's 0.5.
-    #[arg(long)]
+    #[arg(long, allow_negative_numbers = true)]
     joint_threshold: Option<f64>,
+    /// How far in from each face of a scaled part's cuboid its overfitted side keeps the
+    /// original scale when the shape is edited (the rest of the part, its interior, stretches to
+    /// fit; each end at most a quarter of the part); 0 stretches the part uniformly, as the paper
+    /// does. Recorded in the file and used only when blending (`neuform edit --kept-ends` blends
+    /// the same file otherwise). Default: the model folder's `method.toml` (the shipped table
+    /// model's 0.16), else 0.
+    #[arg(long, allow_negative_numbers = true)]
+    kept_ends: Option<f64>,
     /// The share of each step's query points drawn from the joint regions, with the
     /// generalizable network's occupancy as their target instead of the ground truth left
     /// out; 0 leaves the joint regions free, as the paper does.
@@ -106,7 +114,8 @@ pub fn overfit_with_progress(
 pub fn run_overfit(a: OverfitArgs) -> Result<()> {
     let shape = neuform_data::prepare::load(&a.shape)?;
     let generalizable = model_for(&a.model, &shape.category, a.cuda)?;
-    let overrides = MethodOverrides { joint_threshold: a.joint_threshold, ..MethodOverrides::default() };
+    let overrides =
+        MethodOverrides { joint_threshold: a.joint_threshold, kept_ends: a.kept_ends, ..MethodOverrides::default() };
     let defaults = MethodDefaults::read(&generalizable.dir)?.overridden(overrides)?;
     let options = defaults.applied(OverfitOptions {
         steps: a.steps,
@@ -141,6 +150,11 @@ pub struct ResultArgs {
     /// overfitting left out). Default: the model folder's `method.toml`, else all (the paper's).
     #[arg(long, value_enum)]
     policy: Option<Policy>,
+    /// How far in from each face of a scaled part's cuboid the overfitted side keeps the original
+    /// scale (0: the uniform stretch), for every overfitted file blended. Default: each file's
+    /// own, which `neuform overfit` took from the model folder's `method.toml`.
+    #[arg(long, allow_negative_numbers = true)]
+    kept_ends: Option<f64>,
     /// What is blended: parameters (NeuForm), query-only, occupancy-only, or occupancy (direct blending of the two fields).
     #[arg(long, value_enum, default_value_t = BlendMode::Parameters)]
     mode: BlendMode,
@@ -157,6 +171,14 @@ impl ResultArgs {
             bail!("--resolution {} must lie between 16 and 1024", self.resolution);
         }
         Ok(self.mode)
+    }
+
+    /// `overfitted`, blending with `--kept-ends` where one was given.
+    fn blending(&self, mut overfitted: Overfitted) -> Result<Overfitted> {
+        if let Some(e) = self.kept_ends {
+            overfitted.blend_with_kept_ends(e)?;
+        }
+        Ok(overfitted)
     }
 
     /// `--policy`, else the one `generalizable`'s folder asks for.
@@ -284,6 +306,7 @@ pub fn run_edit(a: EditArgs) -> Result<()> {
     let mode = a.result.parsed()?;
     let edits = EditFile::read(&a.edit)?;
     let (generalizable, overfitted) = load_overfitted(&a.overfit, &a.result.model, a.result.cuda)?;
+    let overfitted = a.result.blending(overfitted)?;
     let policy = a.result.policy(&generalizable)?;
     if let Some(s) = &a.shape {
         let shape = neuform_data::prepare::load(s)?;
@@ -379,7 +402,7 @@ pub fn run_mix(a: MixArgs) -> Result<()> {
     let record = read_record(&recipe.recipient)?;
     let generalizable = model_for(&a.result.model, &record.category, a.result.cuda)?;
     let policy = a.result.policy(&generalizable)?;
-    let loaded = recipe.try_map(|path| Overfitted::load(path, &generalizable))?;
+    let loaded = recipe.try_map(|path| a.result.blending(Overfitted::load(path, &generalizable)?))?;
     let c = Composition::from_spec(&generalizable, &loaded.as_ref(), policy)?;
     let extra = [("recipe.toml", toml::to_string_pretty(&recipe)?.into_bytes())];
     write_result(&c, mode, a.result.resolution, &a.result.out, &extra)?;

@@ -46,7 +46,7 @@ pub struct StudioArgs {
     /// what the generalizable network tears on real shapes (thin feet, arms and back posts at
     /// their joints; README, "Overfitting on every point, measured again"). Default: each model
     /// folder's `method.toml`, else 0.5.
-    #[arg(long)]
+    #[arg(long, allow_negative_numbers = true)]
     joint_threshold: Option<f64>,
     /// Which joints the blending field hands to the generalizable network: all (the paper's
     /// equation), changed (only the joints of edited or swapped parts) or carried (all, and
@@ -54,6 +54,12 @@ pub struct StudioArgs {
     /// `method.toml`, else all.
     #[arg(long, value_enum)]
     policy: Option<neuform_method::Policy>,
+    /// How far in from each face of a scaled part's cuboid its overfitted side keeps the original
+    /// scale (the interior stretches to fit); 0 stretches the part uniformly, as the paper does.
+    /// Used only when blending: an overfitted shape in the cache serves any. Default: each model
+    /// folder's `method.toml` (the shipped table model's 0.16), else 0.
+    #[arg(long, allow_negative_numbers = true)]
+    kept_ends: Option<f64>,
     /// Steps of fitting each part's feature vector to the shape before overfitting (every weight
     /// frozen), from the encoder's: the paper's auto-decoder alternative, which gives the
     /// generalizable network, and so NeuForm's joints, the shape's own parts. 0: the encoder's alone.
@@ -80,8 +86,11 @@ pub fn run(a: StudioArgs) -> Result<()> {
         refined_resolution: a.refined_resolution,
         threads: a.threads.unwrap_or_else(|| std::thread::available_parallelism().map_or(1, |n| n.get())),
         import_limit_mib: a.import_limit_mib,
-        joint_threshold: a.joint_threshold,
-        policy: a.policy,
+        method: neuform_method::MethodOverrides {
+            joint_threshold: a.joint_threshold,
+            policy: a.policy,
+            kept_ends: a.kept_ends,
+        },
         latent_steps: a.latent_steps,
     })
 }

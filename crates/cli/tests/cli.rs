@@ -329,9 +329,11 @@ fn overfit_edit_and_mix_with_a_tiny_model_and_refuse_bad_input() {
     std::fs::write(&other, std::fs::read_to_string(&config).unwrap() + "seed = 9\n").unwrap();
     let (ok, log) = neuform(&["train", "--data", &t("prepared"), "--config", &other, "--out", &t("other-model")]);
     assert!(ok, "{log}");
-    // The second on every point (`--joint-threshold 2`), the first with the
-    // paper's joint regions left out.
-    for (shape, file, threshold) in [("chair-000003", "a.safetensors", "0.5"), ("chair-000004", "b.safetensors", "2")] {
+    // The second on every point (`--joint-threshold 2`) and to blend with kept
+    // ends, the first with the paper's joint regions left out and the uniform stretch.
+    for (shape, file, threshold, kept_ends) in
+        [("chair-000003", "a.safetensors", "0.5", "0"), ("chair-000004", "b.safetensors", "2", "0.2")]
+    {
         let (ok, log) = neuform(&[
             "overfit",
             "--shape",
@@ -344,6 +346,8 @@ fn overfit_edit_and_mix_with_a_tiny_model_and_refuse_bad_input() {
             "8",
             "--joint-threshold",
             threshold,
+            "--kept-ends",
+            kept_ends,
         ]);
         assert!(ok, "{log}");
         assert!(log.contains("IoU on the training points"), "{log}");
@@ -382,6 +386,21 @@ fn overfit_edit_and_mix_with_a_tiny_model_and_refuse_bad_input() {
         assert!(tmp.path().join("edit").join(f).exists(), "{f}: {log}");
     }
     assert_eq!(png_size(&tmp.path().join("edit/comparison.png")), (3 * 320, 2 * 320), "three columns, two views");
+    // Kept ends: `overfit --kept-ends` records them in the file, `edit
+    // --kept-ends` blends in their place; the stretched legs' overfitted side
+    // shows which was used.
+    let overfitted_b = |out: &str, extra: &[&str]| -> Vec<u8> {
+        let (b, edit, model, out_dir) = (t("b.safetensors"), t("edit.toml"), t("model"), t(out));
+        let mut args = vec!["edit", "--overfit", &b, "--edit", &edit, "--model", &model, "--out", &out_dir];
+        args.extend(["--resolution", "32"]);
+        args.extend(extra);
+        let (ok, log) = neuform(&args);
+        assert!(ok, "{log}");
+        std::fs::read(tmp.path().join(out).join("overfitted.obj")).unwrap()
+    };
+    let recorded = overfitted_b("b-recorded", &[]);
+    assert_eq!(recorded, overfitted_b("b-given", &["--kept-ends", "0.2"]), "the file's kept ends are 0.2");
+    assert_ne!(recorded, overfitted_b("b-uniform", &["--kept-ends", "0"]), "--kept-ends 0 stretches uniformly");
     let (ok, log) = neuform(&[
         "mix",
         "--recipient",
@@ -496,6 +515,9 @@ fn overfit_edit_and_mix_with_a_tiny_model_and_refuse_bad_input() {
         &t("bad-out"),
     ]);
     assert!(!ok && log.contains("wing"), "{log}");
+    assert!(!tmp.path().join("bad-out").exists());
+    let (ok, log) = edit_a("edit.toml", "bad-out", &["--kept-ends", "-1"]);
+    assert!(!ok && log.contains("--kept-ends -1: give a length of 0 or more"), "{log}");
     assert!(!tmp.path().join("bad-out").exists());
 
     // Editing into an existing result folder replaces it whole: nothing of the

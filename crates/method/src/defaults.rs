@@ -102,7 +102,7 @@ pub struct MethodOverrides {
 }
 
 /// Kept ends are a length of 0 or more (0: the uniform stretch).
-fn check_kept_ends(name: &str, e: f64) -> Result<(), String> {
+pub(crate) fn check_kept_ends(name: &str, e: f64) -> Result<(), String> {
     if e.is_finite() && e >= 0.0 {
         Ok(())
     } else {

@@ -33,13 +33,10 @@ pub struct StudioOptions {
     pub threads: usize,
     /// The largest upload `/api/import` takes, in MiB.
     pub import_limit_mib: usize,
-    /// Overfitting leaves out training points whose unedited blending
-    /// factor is at least this (`OverfitOptions::joint_threshold`; 1 or
-    /// more: none). None: each model folder's `method.toml`.
-    pub joint_threshold: Option<f64>,
-    /// Which joints the blending field hands to the generalizable network.
-    /// None: each model folder's `method.toml`.
-    pub policy: Option<neuform_method::Policy>,
+    /// The joint threshold overfitting leaves out points from, the
+    /// blending field's policy and the kept ends of scaled parts, where the
+    /// command line gave them; else each model folder's `method.toml`.
+    pub method: neuform_method::MethodOverrides,
     /// Steps of fitting the part features before overfitting
     /// (`OverfitOptions::latent_steps`; 0: the encoder's).
     pub latent_steps: usize,
@@ -72,8 +69,7 @@ pub fn app(options: &StudioOptions) -> Result<axum::Router> {
         max_resolution: 256,
         save_resolution: options.refined_resolution,
         threads: options.threads.max(1),
-        joint_threshold: options.joint_threshold,
-        policy: options.policy,
+        method: options.method,
     };
     // A bad option or `method.toml` fails the start, not the first shape.
     engine_options.method_for(&fallback)?;

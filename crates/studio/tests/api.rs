@@ -27,8 +27,7 @@ fn options(data: &Path) -> StudioOptions {
         refined_resolution: 32,
         threads: 1,
         import_limit_mib: 1,
-        joint_threshold: None,
-        policy: None,
+        method: neuform_method::MethodOverrides::default(),
         latent_steps: 0,
     }
 }
@@ -269,8 +268,12 @@ async fn the_policy_option_decides_which_joints_blend() {
     let tmp = tempfile::tempdir().unwrap();
     let data = tmp.path().join("data");
     std::fs::create_dir_all(&data).unwrap();
-    let changed =
-        StudioOptions { policy: Some(neuform_method::Policy::Changed), joint_threshold: Some(2.0), ..options(&data) };
+    let method = neuform_method::MethodOverrides {
+        policy: Some(neuform_method::Policy::Changed),
+        joint_threshold: Some(2.0),
+        ..Default::default()
+    };
+    let changed = StudioOptions { method, ..options(&data) };
     let server = app(&changed).unwrap();
     let (s, _) = post(&server, "/api/procedural", json!({ "category": "chair", "seed": 3 })).await;
     assert_eq!(s, StatusCode::OK);

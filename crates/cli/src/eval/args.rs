@@ -41,7 +41,7 @@ pub struct EvalArgs {
     /// only the points inside another part's cuboid (lambda 1), above 1
     /// none. Default: the model folder's
     /// `method.toml`, else the paper's 0.5.
-    #[arg(long)]
+    #[arg(long, allow_negative_numbers = true)]
     pub(super) joint_threshold: Option<f64>,
     /// The share of each overfitting step's query points drawn from the
     /// joint regions, with the generalizable network's occupancy as their
@@ -68,7 +68,7 @@ pub struct EvalArgs {
     /// size), e.g. 0.16, where the joint band ends; 0 is the
     /// paper's uniform stretch. Default: the model's `method.toml`
     /// (`kept_ends`), else 0. Overfitted files are reused whatever it is.
-    #[arg(long)]
+    #[arg(long, allow_negative_numbers = true)]
     pub(super) kept_ends: Option<f64>,
     /// Steps of fitting each part's feature vector g_i to the shape before
     /// overfitting (every weight frozen, every sample, joints included),

@@ -135,12 +135,21 @@ impl Overfitted {
         options: &OverfitOptions,
     ) -> Option<Self> {
         let mut o = Self::load(path, generalizable).ok()?;
-        // `kept_ends` is used only when blending: a file trained alike
-        // serves, and blends as asked.
-        let trained_alike = OverfitOptions { kept_ends: options.kept_ends, ..o.record.options.clone() } == *options;
+        // A file trained alike serves, and blends as asked.
+        let trained_alike = o.record.options.trained() == options.trained();
         o.record.options.kept_ends = options.kept_ends;
         let same_samples = o.record.samples == prepared.samples_hash();
         (trained_alike && same_samples && o.check_shape(&prepared.id, &prepared.cuboids).is_ok()).then_some(o)
+    }
+
+    /// Blends this file's scaled parts with ends kept within `kept_ends` of
+    /// their faces ([`OverfitOptions::kept_ends`]) in place of what it was
+    /// overfitted with: they are used only when blending, so the weights
+    /// serve any. Below 0, or not finite, is an error.
+    pub fn blend_with_kept_ends(&mut self, kept_ends: f64) -> Result<(), MethodError> {
+        crate::defaults::check_kept_ends("--kept-ends", kept_ends).map_err(MethodError::Overfit)?;
+        self.record.options.kept_ends = kept_ends;
+        Ok(())
     }
 
     /// Refuses to blend with a shape other than the one overfitted: the

@@ -107,6 +107,13 @@ impl Default for OverfitOptions {
 }
 
 impl OverfitOptions {
+    /// These options less what is used only when blending (`kept_ends`):
+    /// two option sets that agree here train the same weights, so one
+    /// overfitted file serves both.
+    pub fn trained(&self) -> Self {
+        Self { kept_ends: 0.0, ..self.clone() }
+    }
+
     /// The blending factor joint points are distilled from: `distilled_from`,
     /// and never below `joint_threshold`, under which no point is a joint point.
     pub fn distilled_lambda(&self) -> f64 {

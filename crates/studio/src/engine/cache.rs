@@ -36,6 +36,7 @@ pub(super) fn overfit_path(
     source_hash: u64,
     options: &OverfitOptions,
 ) -> PathBuf {
-    let key = neuform_geometry::fnv1a(format!("{model_hash}/{source_hash:016x}/{options:?}").as_bytes());
+    // Keyed by what decides the weights: a file serves every kept ends.
+    let key = neuform_geometry::fnv1a(format!("{model_hash}/{source_hash:016x}/{:?}", options.trained()).as_bytes());
     root.cache_dir().join("overfits").join(format!("{}-{key:016x}.safetensors", file_stem(shape)))
 }

@@ -15,23 +15,18 @@ pub struct EngineOptions {
     pub save_resolution: usize,
     /// libtorch threads for extraction while nothing is being overfitted.
     pub threads: usize,
-    /// The joint threshold and the blending field's policy the command line
-    /// gave for every shape; where it gave none, each model folder's own.
-    pub joint_threshold: Option<f64>,
-    pub policy: Option<Policy>,
+    /// The joint threshold, the blending field's policy and the kept ends
+    /// the command line gave for every shape; where it gave none, each
+    /// model folder's own.
+    pub method: MethodOverrides,
 }
 
 impl EngineOptions {
     /// How shapes edited with the model in `dir` are overfitted and blended:
-    /// the command line's joint threshold and policy, else the folder's
-    /// `method.toml` ([`MethodDefaults`]), which alone gives the kept ends.
+    /// what the command line gave, else the folder's `method.toml`
+    /// ([`MethodDefaults`]).
     pub fn method_for(&self, dir: &Path) -> Result<(OverfitOptions, Policy), MethodError> {
-        let overrides = MethodOverrides {
-            joint_threshold: self.joint_threshold,
-            policy: self.policy,
-            ..MethodOverrides::default()
-        };
-        let d = MethodDefaults::read(dir)?.overridden(overrides)?;
+        let d = MethodDefaults::read(dir)?.overridden(self.method)?;
         Ok((d.applied(self.overfit.clone()), d.policy))
     }
 }
@@ -54,22 +49,24 @@ mod tests {
             max_resolution: 64,
             save_resolution: 32,
             threads: 1,
-            joint_threshold: None,
-            policy: None,
+            method: MethodOverrides::default(),
         };
         let (overfit, policy) = options.method_for(tmp.path()).unwrap();
         assert_eq!(
             (overfit.joint_threshold, overfit.steps, overfit.kept_ends, policy),
             (1.0, 7, 0.16, Policy::Carried)
         );
-        options.joint_threshold = Some(0.5);
-        options.policy = Some(Policy::Changed);
+        options.method =
+            MethodOverrides { joint_threshold: Some(0.5), policy: Some(Policy::Changed), kept_ends: Some(0.0) };
         let (overfit, policy) = options.method_for(tmp.path()).unwrap();
-        assert_eq!((overfit.joint_threshold, policy), (0.5, Policy::Changed));
+        assert_eq!((overfit.joint_threshold, overfit.kept_ends, policy), (0.5, 0.0, Policy::Changed));
+        // A bad value given is refused by name.
+        options.method.kept_ends = Some(-0.1);
+        let e = options.method_for(tmp.path()).unwrap_err().to_string();
+        assert!(e.contains("--kept-ends -0.1"), "{e}");
         // A folder without the file: the paper's.
         let bare = tempfile::tempdir().unwrap();
-        options.joint_threshold = None;
-        options.policy = None;
+        options.method = MethodOverrides::default();
         let (overfit, policy) = options.method_for(bare.path()).unwrap();
         assert_eq!((overfit.joint_threshold, overfit.kept_ends, policy), (0.5, 0.0, Policy::All));
     }
