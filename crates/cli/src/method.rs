@@ -146,8 +146,10 @@ pub struct ResultArgs {
     #[arg(long)]
     out: PathBuf,
     /// Blending-field policy: all (the generalizable network at every joint), changed (only near
-    /// changed parts) or carried (all, and where an edited part takes its old joints to, which
-    /// overfitting left out). Default: the model folder's `method.toml`, else all (the paper's).
+    /// changed parts), carried (all, and where an edited part takes its old joints to, which
+    /// overfitting left out) or narrowed (carried at changed parts' joints, every other joint
+    /// with half the kernel's radius; the chair model's). Default: the model folder's
+    /// `method.toml`, else all (the paper's).
     #[arg(long, value_enum)]
     policy: Option<Policy>,
     /// How far in from each face of a scaled part's cuboid the overfitted side keeps the original

@@ -49,9 +49,10 @@ pub struct StudioArgs {
     #[arg(long, allow_negative_numbers = true)]
     joint_threshold: Option<f64>,
     /// Which joints the blending field hands to the generalizable network: all (the paper's
-    /// equation), changed (only the joints of edited or swapped parts) or carried (all, and
-    /// where an edited part takes its old joints to). Default: each model folder's
-    /// `method.toml`, else all.
+    /// equation), changed (only the joints of edited or swapped parts), carried (all, and
+    /// where an edited part takes its old joints to) or narrowed (carried at changed parts'
+    /// joints, every other joint with half the kernel's radius). Default: each model folder's
+    /// `method.toml` (the chair model's narrowed), else all.
     #[arg(long, value_enum)]
     policy: Option<neuform_method::Policy>,
     /// How far in from each face of a scaled part's cuboid its overfitted side keeps the original

@@ -21,6 +21,10 @@ fn part(j: usize, cuboid: Cuboid, origin: Option<usize>, changed: bool) -> Compo
     ComposedPart::new(PartSource { shape: 0, part: j }, cuboid, String::new(), origin, changed)
 }
 
+/// The kernel radius of [`Policy::Narrowed`] at joints no edit touched, as a
+/// share of `rho`: half, a first choice that was not tuned.
+pub const NARROWED_RADIUS: f64 = 0.5;
+
 /// Which cuboids make the set `S` of Eq. 6.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, serde::Serialize, serde::Deserialize, clap::ValueEnum)]
 #[serde(rename_all = "lowercase")]
@@ -41,6 +45,20 @@ pub enum Policy {
     /// its old leg joints out to its new corners, a stretched leg its
     /// stretcher joint down its length. Not the paper's.
     Carried,
+    /// `Carried` at the joints of changed parts and where they carry their
+    /// old joints to; every joint no edit touched with the kernel at half
+    /// the radius (`0.5 rho`), so that the generalizable network keeps only
+    /// its deepest band. Meant for an overfitted network trained on the
+    /// joints too (`joint_threshold` 1): there it is better than the
+    /// generalizable network in the joint band but for where lambda is near 1,
+    /// inside another part's cuboid, which it never saw (chairs 7000-7003
+    /// reconstructed, SDF x10^2 at lambda in [0.5, 0.9): 0.21-0.33 against
+    /// 0.29-0.38; in [0.9, 1]: 0.49-1.14 against 0.30-0.45). At a changed
+    /// joint the overfitted side is moved with its part and no longer holds,
+    /// so the full radius stays there (`Changed` alone gives those joints
+    /// to it whole and loses: README, "Joints no edit touched"). Not the
+    /// paper's.
+    Narrowed,
 }
 
 impl Policy {
@@ -49,6 +67,7 @@ impl Policy {
             Policy::All => "all",
             Policy::Changed => "changed",
             Policy::Carried => "carried",
+            Policy::Narrowed => "narrowed",
         }
     }
 }
@@ -117,12 +136,16 @@ impl BlendingField {
         let d: Vec<f64> = self.edited.iter().map(|c| c.signed_distance(x)).collect();
         let Some(nearest) = (0..d.len()).min_by(|&a, &b| d[a].total_cmp(&d[b])) else { return 0.0 };
         let mut best = f64::INFINITY;
+        let mut unchanged = f64::INFINITY;
+        let only_changed = matches!(self.policy, Policy::Changed | Policy::Narrowed);
         for (i, &di) in d.iter().enumerate() {
             // `changed`: a joint counts when either of its two parts changed.
-            if i != nearest
-                && (self.policy != Policy::Changed || self.edited_changed[i] || self.edited_changed[nearest])
-            {
-                best = best.min(di);
+            if i != nearest {
+                if !only_changed || self.edited_changed[i] || self.edited_changed[nearest] {
+                    best = best.min(di);
+                } else {
+                    unchanged = unchanged.min(di);
+                }
             }
         }
         for (j, c) in self.original.iter().enumerate() {
@@ -130,9 +153,14 @@ impl BlendingField {
                 best = best.min(c.signed_distance(x));
             }
         }
-        let here = self.kernel(best);
+        let mut here = self.kernel(best);
+        if self.policy == Policy::Narrowed && unchanged.is_finite() {
+            here = here.max(triweight(unchanged, NARROWED_RADIUS * self.rho));
+        }
         match (self.policy, self.to_original[nearest]) {
-            (Policy::Carried, Some((j, back))) => here.max(self.original_joint(j, back.transform_point3(x))),
+            (Policy::Carried | Policy::Narrowed, Some((j, back))) => {
+                here.max(self.original_joint(j, back.transform_point3(x)))
+            }
             _ => here,
         }
     }
@@ -231,6 +259,33 @@ mod tests {
         for x in [-0.7, -0.2, 0.0, 0.3] {
             assert_eq!(a.lambda(DVec3::new(x, 0.1, 0.0)), b.lambda(DVec3::new(x, 0.1, 0.0)));
         }
+    }
+
+    /// The right cube moved 2 up beside a third cube that stays: the joint
+    /// of the two unchanged cubes gets the half-radius kernel, the moved
+    /// cube's joints and the band it carries what `Carried` gives them.
+    #[test]
+    fn the_narrowed_policy_halves_the_radius_at_joints_no_edit_touched() {
+        let mut c = two_boxes();
+        c.push(Cuboid::axis_aligned(DVec3::new(-0.55, -1.1, 0.0), DVec3::ONE));
+        let moved = [c[0], c[1].translated(DVec3::new(0.0, 2.0, 0.0)), c[2]];
+        let parts =
+            [part(0, moved[0], Some(0), false), part(1, moved[1], Some(1), true), part(2, moved[2], Some(2), false)];
+        let carried = BlendingField::new(&c, &parts, Policy::Carried, 0.35);
+        let narrowed = BlendingField::new(&c, &parts, Policy::Narrowed, 0.35);
+        // Inside the left cube, 0.15 above the bottom cube: an unchanged joint.
+        let unchanged = DVec3::new(-0.55, -0.45, 0.0);
+        assert!((carried.lambda(unchanged) - triweight(0.15, 0.35)).abs() < 1e-12);
+        assert!((narrowed.lambda(unchanged) - triweight(0.15, NARROWED_RADIUS * 0.35)).abs() < 1e-12);
+        assert!(narrowed.lambda(unchanged) < carried.lambda(unchanged));
+        // The moved cube's old place, its carried band and the left cube's
+        // old joint with it: as `Carried`.
+        for x in [DVec3::new(0.55, 0.0, 0.0), DVec3::new(0.1, 2.0, 0.0), DVec3::new(-0.1, 0.3, 0.0)] {
+            assert_eq!(narrowed.lambda(x), carried.lambda(x), "{x}");
+        }
+        // With no edit every joint is one no edit touched.
+        let n = BlendingField::unedited(&c, Policy::Narrowed, 0.35);
+        assert!((n.lambda(DVec3::new(-0.2, 0.0, 0.0)) - triweight(0.25, NARROWED_RADIUS * 0.35)).abs() < 1e-12);
     }
 
     #[test]

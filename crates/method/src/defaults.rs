@@ -16,7 +16,7 @@ pub const METHOD_DEFAULTS_FILE: &str = "method.toml";
 /// overfitted side is stretched. They belong to the
 /// model, not to the tool, because the categories it is trained for want
 /// different ones: on chairs, overfitting the joints too and blending with
-/// `carried` lowers NeuForm's SDF, on tables `carried` grows flaps at a
+/// `carried` or `narrowed` lowers NeuForm's SDF, on tables `carried` grows flaps at a
 /// widened top's corners (README, "Overfitting on every point, measured
 /// again"), and kept ends bring tables' stretched legs to the truth's feet
 /// but lose lamps' poles (README, "Kept ends for the table model"). A folder

@@ -86,8 +86,10 @@ pub struct EvalArgs {
     pub(super) learning_rate: f64,
     /// The blending field NeuForm is evaluated with: `all` (every joint
     /// takes the generalizable network), `changed` (only the joints of
-    /// changed parts) or `carried` (`all`, and where an edited part takes
-    /// its old joints to). Regions are split by `all` either way. Default:
+    /// changed parts), `carried` (`all`, and where an edited part takes
+    /// its old joints to) or `narrowed` (`carried` at changed parts'
+    /// joints, every other joint with half the kernel's radius). Regions
+    /// are split by `all` either way. Default:
     /// the model folder's `method.toml`, else `all` (the paper's).
     #[arg(long, value_enum)]
     pub(super) policy: Option<Policy>,
