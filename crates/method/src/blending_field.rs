@@ -139,7 +139,8 @@ impl BlendingField {
         let mut unchanged = f64::INFINITY;
         let only_changed = matches!(self.policy, Policy::Changed | Policy::Narrowed);
         for (i, &di) in d.iter().enumerate() {
-            // `changed`: a joint counts when either of its two parts changed.
+            // `changed` (and `narrowed`'s full radius): a joint counts when
+            // either of its two parts changed.
             if i != nearest {
                 if !only_changed || self.edited_changed[i] || self.edited_changed[nearest] {
                     best = best.min(di);
