@@ -21,6 +21,16 @@ fn part(j: usize, cuboid: Cuboid, origin: Option<usize>, changed: bool) -> Compo
     ComposedPart::new(PartSource { shape: 0, part: j }, cuboid, String::new(), origin, changed)
 }
 
+/// The kernel of the distance to the nearest cuboid of a set (infinite
+/// when the set is empty: 0).
+fn kernel(distance: f64, radius: f64) -> f64 {
+    if distance.is_finite() {
+        triweight(distance, radius)
+    } else {
+        0.0
+    }
+}
+
 /// The kernel radius of [`Policy::Narrowed`] at joints no edit touched, as a
 /// share of `rho`: half, a first choice that was not tuned.
 pub const NARROWED_RADIUS: f64 = 0.5;
@@ -154,9 +164,9 @@ impl BlendingField {
                 best = best.min(c.signed_distance(x));
             }
         }
-        let mut here = self.kernel(best);
-        if self.policy == Policy::Narrowed && unchanged.is_finite() {
-            here = here.max(triweight(unchanged, NARROWED_RADIUS * self.rho));
+        let mut here = kernel(best, self.rho);
+        if self.policy == Policy::Narrowed {
+            here = here.max(kernel(unchanged, NARROWED_RADIUS * self.rho));
         }
         match (self.policy, self.to_original[nearest]) {
             (Policy::Carried | Policy::Narrowed, Some((j, back))) => {
@@ -176,17 +186,7 @@ impl BlendingField {
             .filter(|&(k, _)| k != j)
             .map(|(_, c)| c.signed_distance(x))
             .fold(f64::INFINITY, f64::min);
-        self.kernel(d)
-    }
-
-    /// The kernel of the distance to the nearest cuboid of a set (infinite
-    /// when the set is empty: 0).
-    fn kernel(&self, distance: f64) -> f64 {
-        if distance.is_finite() {
-            triweight(distance, self.rho)
-        } else {
-            0.0
-        }
+        kernel(d, self.rho)
     }
 
     /// Joint regions, as the metrics split them: `lambda >= 0.5`.

@@ -8,8 +8,8 @@ use std::path::Path;
 #[derive(Clone)]
 pub struct EngineOptions {
     pub models: Models,
-    /// Overfitting's options but the joint threshold, which comes from
-    /// [`method_for`](Self::method_for).
+    /// Overfitting's options but the joint threshold and the kept ends,
+    /// which come from [`method_for`](Self::method_for).
     pub overfit: OverfitOptions,
     pub max_resolution: usize,
     pub save_resolution: usize,
