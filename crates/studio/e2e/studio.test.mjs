@@ -130,6 +130,9 @@ try {
   await page.waitForFunction(() => window.studio.jobs['chair-000003']?.state === 'done', null, { timeout: 240000 });
   await refined(0, 'neuform');
   await shot('1-opened');
+  // The page says how the chair model overfits and blends (models/chair/method.toml).
+  const method = await page.textContent('#method');
+  assert.ok(method.includes('blending policy narrowed') && method.includes('points inside other parts'), method);
   const original = await fingerprint();
   const originalMinY = await minY();
 

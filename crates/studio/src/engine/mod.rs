@@ -36,7 +36,7 @@ use neuform_geometry::marching::BatchField;
 use neuform_method::compose::{ComposedPart, Variant};
 use neuform_method::edit::mirror_partner;
 use neuform_method::overfit::{untrained, OverfitOptions, OverfitTarget};
-use neuform_method::{output, Composition, Overfitted, Policy};
+use neuform_method::{output, Composition, MethodDefaults, Overfitted, Policy};
 use neuform_model::checkpoint::LoadedModel;
 use std::collections::HashMap;
 use std::path::{Path, PathBuf};
@@ -72,8 +72,6 @@ struct OpenShape {
     overfit_path: PathBuf,
     /// Its generalizable model's folder (a key of `EngineState::models`).
     model: PathBuf,
-    /// The blending policy for its model ([`EngineOptions::method_for`]).
-    policy: Policy,
 }
 
 /// The handle the web server talks to.
@@ -163,9 +161,9 @@ struct EngineState {
     options: EngineOptions,
     /// The generalizable models loaded so far.
     models: LoadedModels,
-    /// Each loaded model folder's overfitting options and policy, read once
+    /// Each loaded model folder's overfitting and blending options, read once
     /// ([`EngineOptions::method_for`]), as its weights are.
-    methods: HashMap<PathBuf, (OverfitOptions, Policy)>,
+    methods: HashMap<PathBuf, (OverfitOptions, MethodDefaults)>,
     shapes: HashMap<String, OpenShape>,
     jobs: Jobs,
     overfitter: Overfitter,
@@ -221,7 +219,7 @@ impl EngineState {
     }
 
     /// The overfitting options and blending policy of the model in `dir`.
-    fn method_for(&mut self, dir: &Path) -> Result<(OverfitOptions, Policy), EngineError> {
+    fn method_for(&mut self, dir: &Path) -> Result<(OverfitOptions, MethodDefaults), EngineError> {
         if let Some(m) = self.methods.get(dir) {
             return Ok(m.clone());
         }
@@ -236,7 +234,7 @@ impl EngineState {
         if !self.shapes.contains_key(shape) {
             let (prepared, source_hash) = cache::prepared(&self.root, shape)?;
             let model = self.options.models.dir_for(&prepared.category);
-            let (overfit, policy) = self.method_for(&model)?;
+            let (overfit, method) = self.method_for(&model)?;
             let generalizable = self.models.get(&model).map_err(|e| EngineError::Internal(e.to_string()))?;
             let target = OverfitTarget::from_prepared(&prepared, generalizable.vs.device());
             let untrained = untrained(generalizable, &target, &overfit)?;
@@ -247,6 +245,7 @@ impl EngineState {
                 id: prepared.id.clone(),
                 category: prepared.category.clone(),
                 model: model.display().to_string(),
+                method,
                 parts: parts_info(&neuform_method::compose::parts_of(&untrained), &[shape]),
             };
             let prepared = Arc::new(prepared);
@@ -268,7 +267,7 @@ impl EngineState {
                     overfit,
                 });
             }
-            self.shapes.insert(shape.to_string(), OpenShape { info, untrained, fitted, overfit_path, model, policy });
+            self.shapes.insert(shape.to_string(), OpenShape { info, untrained, fitted, overfit_path, model });
         }
         let entry = self.shapes.get_mut(shape).expect("inserted above");
         if entry.fitted.is_none() && matches!(self.jobs.lock().unwrap().get(shape), Some(JobStatus::Done { .. })) {
@@ -326,7 +325,7 @@ impl EngineState {
                 self.shapes[other].model.display()
             )));
         }
-        Ok((self.models.loaded(model), self.shapes[first].policy))
+        Ok((self.models.loaded(model), self.shapes[first].info.method.policy))
     }
 
     /// Opens every shape of `spec` (checking that they are overfitted unless

@@ -1,7 +1,7 @@
 //! The engine's settings, which its overfitter thread shares.
 
 use super::models::Models;
-use neuform_method::{MethodDefaults, MethodError, MethodOverrides, OverfitOptions, Policy};
+use neuform_method::{MethodDefaults, MethodError, MethodOverrides, OverfitOptions};
 use std::path::Path;
 
 /// Settings shared by the engine and the overfitter.
@@ -24,16 +24,18 @@ pub struct EngineOptions {
 impl EngineOptions {
     /// How shapes edited with the model in `dir` are overfitted and blended:
     /// what the command line gave, else the folder's `method.toml`
-    /// ([`MethodDefaults`]).
-    pub fn method_for(&self, dir: &Path) -> Result<(OverfitOptions, Policy), MethodError> {
+    /// ([`MethodDefaults`]): the overfitting options with them applied, and
+    /// the options themselves (the blending field's policy among them).
+    pub fn method_for(&self, dir: &Path) -> Result<(OverfitOptions, MethodDefaults), MethodError> {
         let d = MethodDefaults::read(dir)?.overridden(self.method)?;
-        Ok((d.applied(self.overfit.clone()), d.policy))
+        Ok((d.applied(self.overfit.clone()), d))
     }
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
+    use neuform_method::Policy;
 
     #[test]
     fn the_command_line_goes_over_the_model_folders_method_toml() {
@@ -51,14 +53,14 @@ mod tests {
             threads: 1,
             method: MethodOverrides::default(),
         };
-        let (overfit, policy) = options.method_for(tmp.path()).unwrap();
+        let (overfit, MethodDefaults { policy, .. }) = options.method_for(tmp.path()).unwrap();
         assert_eq!(
             (overfit.joint_threshold, overfit.steps, overfit.kept_ends, policy),
             (1.0, 7, 0.16, Policy::Carried)
         );
         options.method =
             MethodOverrides { joint_threshold: Some(0.5), policy: Some(Policy::Changed), kept_ends: Some(0.0) };
-        let (overfit, policy) = options.method_for(tmp.path()).unwrap();
+        let (overfit, MethodDefaults { policy, .. }) = options.method_for(tmp.path()).unwrap();
         assert_eq!((overfit.joint_threshold, overfit.kept_ends, policy), (0.5, 0.0, Policy::Changed));
         // A bad value given is refused by name.
         options.method.kept_ends = Some(-0.1);
@@ -67,7 +69,7 @@ mod tests {
         // A folder without the file: the paper's.
         let bare = tempfile::tempdir().unwrap();
         options.method = MethodOverrides::default();
-        let (overfit, policy) = options.method_for(bare.path()).unwrap();
+        let (overfit, MethodDefaults { policy, .. }) = options.method_for(bare.path()).unwrap();
         assert_eq!((overfit.joint_threshold, overfit.kept_ends, policy), (0.5, 0.0, Policy::All));
     }
 }

@@ -59,5 +59,9 @@ pub struct ShapeInfo {
     pub category: String,
     /// The generalizable model's folder (the category's own where there is one).
     pub model: String,
+    /// How it is overfitted and blended: the model folder's `method.toml`
+    /// with what the command line gave in its place
+    /// ([`EngineOptions::method_for`](super::EngineOptions::method_for)).
+    pub method: neuform_method::MethodDefaults,
     pub parts: Vec<PartInfo>,
 }
