@@ -218,7 +218,7 @@ impl EngineState {
         }
     }
 
-    /// The overfitting options and blending policy of the model in `dir`.
+    /// The overfitting options and the method options of the model in `dir`.
     fn method_for(&mut self, dir: &Path) -> Result<(OverfitOptions, MethodDefaults), EngineError> {
         if let Some(m) = self.methods.get(dir) {
             return Ok(m.clone());
