@@ -35,21 +35,10 @@ pub struct OverfitArgs {
     /// Adam's step size, falling exponentially to a tenth of itself by the last step.
     #[arg(long, default_value_t = OverfitOptions::default().learning_rate)]
     learning_rate: f64,
-    /// Training points whose blending factor (policy all) is at least this are the joint regions
-    /// and are left out, as the paper does (0.5); 1 leaves out only the points inside another
-    /// part's cuboid (lambda 1), above 1 none: overfitting the joints keeps thin parts at joints
-    /// on real shapes (README, "Overfitting on every point, measured again").
-    /// Default: the model folder's `method.toml`, else the paper's 0.5.
-    #[arg(long, allow_negative_numbers = true)]
-    joint_threshold: Option<f64>,
-    /// How far in from each face of a scaled part's cuboid its overfitted side keeps the
-    /// original scale when the shape is edited (the rest of the part, its interior, stretches to
-    /// fit; each end at most a quarter of the part); 0 stretches the part uniformly, as the paper
-    /// does. Recorded in the file and used only when blending (`neuform edit --kept-ends` blends
-    /// the same file otherwise). Default: the model folder's `method.toml` (the shipped table
-    /// model's 0.16), else 0.
-    #[arg(long, allow_negative_numbers = true)]
-    kept_ends: Option<f64>,
+    #[command(flatten)]
+    joint: JointThresholdArg,
+    #[command(flatten)]
+    ends: KeptEndsArg,
     /// The share of each step's query points drawn from the joint regions, with the
     /// generalizable network's occupancy as their target instead of the ground truth left
     /// out; 0 leaves the joint regions free, as the paper does.
@@ -114,8 +103,11 @@ pub fn overfit_with_progress(
 pub fn run_overfit(a: OverfitArgs) -> Result<()> {
     let shape = neuform_data::prepare::load(&a.shape)?;
     let generalizable = model_for(&a.model, &shape.category, a.cuda)?;
-    let overrides =
-        MethodOverrides { joint_threshold: a.joint_threshold, kept_ends: a.kept_ends, ..MethodOverrides::default() };
+    let overrides = MethodOverrides {
+        joint_threshold: a.joint.joint_threshold,
+        kept_ends: a.ends.kept_ends,
+        ..MethodOverrides::default()
+    };
     let defaults = MethodDefaults::read(&generalizable.dir)?.overridden(overrides)?;
     let options = defaults.applied(OverfitOptions {
         steps: a.steps,
@@ -136,6 +128,59 @@ pub fn run_overfit(a: OverfitArgs) -> Result<()> {
     Ok(())
 }
 
+/// The command line's say over how NeuForm overfits and blends, each option
+/// described once for every command that takes it; what it leaves out comes
+/// from the model folder's `method.toml` ([`MethodDefaults`]).
+#[derive(Args, Clone)]
+pub(crate) struct MethodArgs {
+    #[command(flatten)]
+    joint: JointThresholdArg,
+    #[command(flatten)]
+    blending: PolicyArg,
+    #[command(flatten)]
+    ends: KeptEndsArg,
+}
+
+impl MethodArgs {
+    pub(crate) fn overrides(&self) -> MethodOverrides {
+        MethodOverrides {
+            joint_threshold: self.joint.joint_threshold,
+            policy: self.blending.policy,
+            kept_ends: self.ends.kept_ends,
+        }
+    }
+}
+
+#[derive(Args, Clone)]
+pub(crate) struct JointThresholdArg {
+    /// Overfitting leaves out the training points whose blending factor (policy all) is at
+    /// least this: the joint regions, as the paper does (0.5). 1 leaves out only the points
+    /// inside another part's cuboid (lambda 1), above 1 none: overfitting the joints keeps thin
+    /// parts at joints (README, "Overfitting on every point, measured again"). Default: the
+    /// model folder's `method.toml` (the chair model's 1), else the paper's 0.5.
+    #[arg(long, allow_negative_numbers = true)]
+    joint_threshold: Option<f64>,
+}
+
+#[derive(Args, Clone)]
+pub(crate) struct PolicyArg {
+    /// Which joints the blending field (Eq. 6) hands to the generalizable network. Default: the
+    /// model folder's `method.toml` (the chair model's narrowed), else all (the paper's).
+    #[arg(long, value_enum)]
+    policy: Option<Policy>,
+}
+
+#[derive(Args, Clone)]
+pub(crate) struct KeptEndsArg {
+    /// How far in from each face of a scaled part's cuboid its overfitted side keeps the
+    /// original scale when the shape is edited (the part's interior stretches to fit; each end
+    /// at most a quarter of the part), e.g. 0.16, where the joint band ends; 0 stretches the
+    /// part uniformly, as the paper does. Used only when blending: one overfitted file serves
+    /// any. Default: the model folder's `method.toml` (the shipped table model's 0.16), else 0.
+    #[arg(long, allow_negative_numbers = true)]
+    kept_ends: Option<f64>,
+}
+
 /// Options shared by `edit` and `mix`.
 #[derive(Args, Clone)]
 pub struct ResultArgs {
@@ -145,13 +190,8 @@ pub struct ResultArgs {
     /// Output folder.
     #[arg(long)]
     out: PathBuf,
-    /// Blending-field policy: all (the generalizable network at every joint), changed (only near
-    /// changed parts), carried (all, and where an edited part takes its old joints to, which
-    /// overfitting left out) or narrowed (carried at changed parts' joints, every other joint
-    /// with half the kernel's radius; the chair model's). Default: the model folder's
-    /// `method.toml`, else all (the paper's).
-    #[arg(long, value_enum)]
-    policy: Option<Policy>,
+    #[command(flatten)]
+    blending: PolicyArg,
     /// How far in from each face of a scaled part's cuboid the overfitted side keeps the original
     /// scale (0: the uniform stretch), for every overfitted file blended. Default: each file's
     /// own, which `neuform overfit` took from the model folder's `method.toml`.
@@ -185,7 +225,7 @@ impl ResultArgs {
 
     /// `--policy`, else the one `generalizable`'s folder asks for.
     fn policy(&self, generalizable: &LoadedModel) -> Result<Policy> {
-        let overrides = MethodOverrides { policy: self.policy, ..MethodOverrides::default() };
+        let overrides = MethodOverrides { policy: self.blending.policy, ..MethodOverrides::default() };
         Ok(MethodDefaults::read(&generalizable.dir)?.overridden(overrides)?.policy)
     }
 }

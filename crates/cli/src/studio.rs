@@ -40,27 +40,8 @@ pub struct StudioArgs {
     /// The largest mesh file the page's Import takes, in MiB.
     #[arg(long, default_value_t = 64)]
     import_limit_mib: usize,
-    /// Overfitting leaves out the training points whose blending factor is at least this: the
-    /// joint regions, as the paper does (0.5). 1 leaves out only the points inside another part's
-    /// cuboid (lambda 1), above 1 none: overfitting the joints keeps
-    /// what the generalizable network tears on real shapes (thin feet, arms and back posts at
-    /// their joints; README, "Overfitting on every point, measured again"). Default: each model
-    /// folder's `method.toml`, else 0.5.
-    #[arg(long, allow_negative_numbers = true)]
-    joint_threshold: Option<f64>,
-    /// Which joints the blending field hands to the generalizable network: all (the paper's
-    /// equation), changed (only the joints of edited or swapped parts), carried (all, and
-    /// where an edited part takes its old joints to) or narrowed (carried at changed parts'
-    /// joints, every other joint with half the kernel's radius). Default: each model folder's
-    /// `method.toml` (the chair model's narrowed), else all.
-    #[arg(long, value_enum)]
-    policy: Option<neuform_method::Policy>,
-    /// How far in from each face of a scaled part's cuboid its overfitted side keeps the original
-    /// scale (the interior stretches to fit); 0 stretches the part uniformly, as the paper does.
-    /// Used only when blending: an overfitted shape in the cache serves any. Default: each model
-    /// folder's `method.toml` (the shipped table model's 0.16), else 0.
-    #[arg(long, allow_negative_numbers = true)]
-    kept_ends: Option<f64>,
+    #[command(flatten)]
+    method: crate::method::MethodArgs,
     /// Steps of fitting each part's feature vector to the shape before overfitting (every weight
     /// frozen), from the encoder's: the paper's auto-decoder alternative, which gives the
     /// generalizable network, and so NeuForm's joints, the shape's own parts. 0: the encoder's alone.
@@ -87,11 +68,7 @@ pub fn run(a: StudioArgs) -> Result<()> {
         refined_resolution: a.refined_resolution,
         threads: a.threads.unwrap_or_else(|| std::thread::available_parallelism().map_or(1, |n| n.get())),
         import_limit_mib: a.import_limit_mib,
-        method: neuform_method::MethodOverrides {
-            joint_threshold: a.joint_threshold,
-            policy: a.policy,
-            kept_ends: a.kept_ends,
-        },
+        method: a.method.overrides(),
         latent_steps: a.latent_steps,
     })
 }

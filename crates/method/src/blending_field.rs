@@ -41,10 +41,12 @@ pub const NARROWED_RADIUS: f64 = 0.5;
 pub enum Policy {
     /// Every cuboid of the original and the edited part set (an unchanged one
     /// counts once): the generalizable network at every joint, edited or not.
+    #[value(help = "the generalizable network at every joint, edited or not (the paper's equation)")]
     All,
     /// Only joints that involve a changed part (the changed cuboids at
     /// their original and edited places, and every cuboid near a changed
     /// one): with no edit, lambda is 0 everywhere.
+    #[value(help = "only the joints of changed (edited or swapped) parts; no edit, no generalizable network")]
     Changed,
     /// `All`, and also where a changed part carries its original joint
     /// bands to: a point whose place before the edit (through the affine
@@ -54,6 +56,7 @@ pub enum Policy {
     /// overfitted values there are untrained: a seat widened 1.3x carries
     /// its old leg joints out to its new corners, a stretched leg its
     /// stretcher joint down its length. Not the paper's.
+    #[value(help = "all, and where an edited part takes its old joints to, which overfitting left out")]
     Carried,
     /// `Carried` at the joints of changed parts and where they carry their
     /// old joints to; every joint no edit touched with the kernel at half
@@ -68,6 +71,7 @@ pub enum Policy {
     /// so the full radius stays there (`Changed` alone gives those joints
     /// to it whole and loses: README, "Joints no edit touched"). Not the
     /// paper's.
+    #[value(help = "carried at changed parts' joints, every other joint with half the kernel's radius")]
     Narrowed,
 }
 

@@ -1,8 +1,8 @@
 //! The command line of `neuform eval`, and the protocols it names.
 
+use crate::method::MethodArgs;
 use clap::{Args, Subcommand};
 use neuform_method::overfit::OverfitOptions;
-use neuform_method::Policy;
 use std::path::PathBuf;
 
 #[derive(Subcommand)]
@@ -36,13 +36,6 @@ pub struct EvalArgs {
     /// Overfitting steps per shape.
     #[arg(long, default_value_t = OverfitOptions::default().steps)]
     pub(super) steps: usize,
-    /// Overfitting leaves out the points whose unedited blending factor is
-    /// at least this (the joint regions, as the paper does); 1 leaves out
-    /// only the points inside another part's cuboid (lambda 1), above 1
-    /// none. Default: the model folder's
-    /// `method.toml`, else the paper's 0.5.
-    #[arg(long, allow_negative_numbers = true)]
-    pub(super) joint_threshold: Option<f64>,
     /// The share of each overfitting step's query points drawn from the
     /// joint regions, with the generalizable network's occupancy as their
     /// target instead of the ground truth left out; 0 leaves them free
@@ -62,14 +55,6 @@ pub struct EvalArgs {
     /// its parts' cuboids and the extraction cube); 0 is the paper's sampling.
     #[arg(long, default_value_t = OverfitOptions::default().empty_points)]
     pub(super) empty_points: usize,
-    /// When blending a scaled part, how far in from each face of its
-    /// cuboid the overfitted side keeps the original scale (each end at
-    /// most a quarter of the part; the interior takes up the change of
-    /// size), e.g. 0.16, where the joint band ends; 0 is the
-    /// paper's uniform stretch. Default: the model's `method.toml`
-    /// (`kept_ends`), else 0. Overfitted files are reused whatever it is.
-    #[arg(long, allow_negative_numbers = true)]
-    pub(super) kept_ends: Option<f64>,
     /// Steps of fitting each part's feature vector g_i to the shape before
     /// overfitting (every weight frozen, every sample, joints included),
     /// from the encoder's: the paper's auto-decoder alternative to the
@@ -84,15 +69,10 @@ pub struct EvalArgs {
     /// itself by the last step.
     #[arg(long, default_value_t = OverfitOptions::default().learning_rate)]
     pub(super) learning_rate: f64,
-    /// The blending field NeuForm is evaluated with: `all` (every joint
-    /// takes the generalizable network), `changed` (only the joints of
-    /// changed parts), `carried` (`all`, and where an edited part takes
-    /// its old joints to) or `narrowed` (`carried` at changed parts'
-    /// joints, every other joint with half the kernel's radius). Regions
-    /// are split by `all` either way. Default:
-    /// the model folder's `method.toml`, else `all` (the paper's).
-    #[arg(long, value_enum)]
-    pub(super) policy: Option<Policy>,
+    // The joint threshold, blending policy and kept ends (the regions
+    // scores are split by are policy `all`'s whatever `--policy` is).
+    #[command(flatten)]
+    pub(super) method: MethodArgs,
     /// Marching-cubes resolution of the scored meshes.
     #[arg(long, default_value_t = 128)]
     pub(super) resolution: usize,

@@ -23,7 +23,7 @@ use neuform_method::compose::Variant;
 use neuform_method::edit::EditCases;
 use neuform_method::evaluate::{CaseScores, EvalOptions, Regions, VariantScores};
 use neuform_method::overfit::OverfitOptions;
-use neuform_method::{BlendMode, MethodDefaults, MethodOverrides};
+use neuform_method::{BlendMode, MethodDefaults};
 use std::path::{Path, PathBuf};
 
 pub fn run(c: EvalCommand) -> Result<()> {
@@ -57,11 +57,7 @@ fn run_protocol(a: &EvalArgs, protocol: Protocol) -> Result<()> {
     let first = neuform_data::partnet::read_shape(&dirs[0])?;
     let category = first.category.clone();
     let generalizable = model_for(&a.model, &category, a.cuda)?;
-    let defaults = MethodDefaults::read(&generalizable.dir)?.overridden(MethodOverrides {
-        joint_threshold: a.joint_threshold,
-        policy: a.policy,
-        kept_ends: a.kept_ends,
-    })?;
+    let defaults = MethodDefaults::read(&generalizable.dir)?.overridden(a.method.overrides())?;
     if !(0.0..1.0).contains(&a.joint_distillation) {
         bail!("--joint-distillation {} must lie in [0, 1)", a.joint_distillation);
     }
