@@ -30,6 +30,7 @@ fn tiny_model_in(dir: &Path, seed: i64, frames: PartFrames) -> LoadedModel {
             rho: 0.35,
             max_parts: 16,
             frames,
+            ..ModelConfig::small()
         },
         train: TrainConfig::default(),
     };

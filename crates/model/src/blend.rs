@@ -471,7 +471,7 @@ impl<'a> Blended<'a> {
         let own_sd = box_signed_distance(&local_overfitted, own_half_sizes);
         let in_own_shape =
             self.frozen.world(&local_overfitted).abs().amax([2i64].as_slice(), false).le(OWN_SHAPE_BOUND);
-        let frames = self.generalizable.config.frames;
+        let frames = self.generalizable.config.frame_map();
         let local = frame_coordinates(&local, &self.frames.half_sizes, frames);
         let local_overfitted = frame_coordinates(&local_overfitted, own_half_sizes, frames);
         let kernel = triweight(&sd, self.generalizable.config.rho);

@@ -35,6 +35,20 @@ pub struct ModelConfig {
     /// models made before it keep their config and content hash.
     #[serde(default, skip_serializing_if = "PartFrames::is_unscaled")]
     pub frames: PartFrames,
+    /// The least divisor of a scaled frame's axis ([`FrameMap`]). Left out
+    /// of the file at [`SCALED_FRAME_MIN_HALF_SIZE`], the value the first
+    /// scaled models were trained with, so that they keep their config and
+    /// content hash.
+    #[serde(default = "default_frame_min_half_size", skip_serializing_if = "is_default_frame_min_half_size")]
+    pub frame_min_half_size: f64,
+}
+
+fn default_frame_min_half_size() -> f64 {
+    SCALED_FRAME_MIN_HALF_SIZE
+}
+
+fn is_default_frame_min_half_size(v: &f64) -> bool {
+    *v == SCALED_FRAME_MIN_HALF_SIZE
 }
 
 /// How a point enters the networks relative to its part's cuboid. The paper
@@ -57,12 +71,31 @@ pub enum PartFrames {
     Scaled,
 }
 
-/// The least divisor of a scaled frame's axis. Thin panels and bars have
-/// half sizes of 0.005-0.02 in the normalised frame; dividing by those would
-/// put points a kernel radius (0.35) away at 17-70 cuboid units, far beyond
-/// the range of the positional encoding's training. At 0.05 they stay
-/// within about 8.
+/// The least divisor of a scaled frame's axis, unless a config names
+/// another (`frame_min_half_size`). Thin panels and bars have half sizes of
+/// 0.005-0.02 in the normalised frame; dividing by those would put points a
+/// kernel radius (0.35) away at 17-70 cuboid units, far beyond the range of
+/// the positional encoding's training. At 0.05 they stay within about 8.
 pub const SCALED_FRAME_MIN_HALF_SIZE: f64 = 0.05;
+
+/// How a point in a cuboid's local frame enters the networks: the frames
+/// and, in scaled frames, the least divisor of an axis. Along an axis
+/// divided by `d` the positional encoding's frequencies are `1 / d` times
+/// what they are in the shape's units, so the floor also bounds how fine a
+/// thin part's field can vary.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct FrameMap {
+    pub frames: PartFrames,
+    pub min_half_size: f64,
+}
+
+impl FrameMap {
+    pub const UNSCALED: FrameMap = FrameMap { frames: PartFrames::Unscaled, min_half_size: SCALED_FRAME_MIN_HALF_SIZE };
+
+    pub fn scaled(min_half_size: f64) -> Self {
+        FrameMap { frames: PartFrames::Scaled, min_half_size }
+    }
+}
 
 impl PartFrames {
     pub fn is_unscaled(&self) -> bool {
@@ -76,7 +109,12 @@ impl ModelConfig {
     /// shapes, so a model can be fine-tuned from weights trained in the
     /// other frames (`neuform train --init`).
     pub fn same_weights_as(&self, other: &ModelConfig) -> bool {
-        ModelConfig { frames: self.frames, ..other.clone() } == *self
+        ModelConfig { frames: self.frames, frame_min_half_size: self.frame_min_half_size, ..other.clone() } == *self
+    }
+
+    /// How this model's networks take points in a cuboid's frame.
+    pub fn frame_map(&self) -> FrameMap {
+        FrameMap { frames: self.frames, min_half_size: self.frame_min_half_size }
     }
 
     /// The CPU default: width 128.
@@ -93,6 +131,7 @@ impl ModelConfig {
             rho: 0.35,
             max_parts: 16,
             frames: PartFrames::Unscaled,
+            frame_min_half_size: SCALED_FRAME_MIN_HALF_SIZE,
         }
     }
 
@@ -134,6 +173,12 @@ impl ModelConfig {
             return Err(ModelError::Config(
                 "rho, ffn_ratio and occupancy_hidden must be positive and max_parts at least 2".into(),
             ));
+        }
+        if !(self.frame_min_half_size.is_finite() && self.frame_min_half_size > 0.0) {
+            return Err(ModelError::Config(format!(
+                "frame_min_half_size {} must be a length above 0",
+                self.frame_min_half_size
+            )));
         }
         Ok(())
     }

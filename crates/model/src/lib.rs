@@ -14,6 +14,6 @@ pub mod precision;
 pub mod profile;
 pub mod train;
 
-pub use config::{Config, ModelConfig, PartFrames, TrainConfig};
+pub use config::{Config, FrameMap, ModelConfig, PartFrames, TrainConfig};
 pub use error::ModelError;
 pub use network::NeuFormNet;

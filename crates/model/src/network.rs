@@ -17,7 +17,7 @@
 //! point. Variables live under the paths `encoder`, `mixing`, `query` and
 //! `occupancy`, so that a copy of `query` and `occupancy` can be overfitted.
 
-use crate::config::{ModelConfig, PartFrames, SCALED_FRAME_MIN_HALF_SIZE};
+use crate::config::{FrameMap, ModelConfig, PartFrames};
 use crate::precision::{addmm, linear};
 use crate::profile;
 use tch::nn::{self, Module};
@@ -335,17 +335,17 @@ pub fn half_sizes(codes: &Tensor) -> Tensor {
 }
 
 /// What a scaled frame divides each axis by: the half size, at least
-/// [`SCALED_FRAME_MIN_HALF_SIZE`].
-pub fn scaled_frame_divisor(half_sizes: &Tensor) -> Tensor {
-    half_sizes.clamp_min(SCALED_FRAME_MIN_HALF_SIZE)
+/// `min_half_size` ([`FrameMap`]).
+pub fn scaled_frame_divisor(half_sizes: &Tensor, min_half_size: f64) -> Tensor {
+    half_sizes.clamp_min(min_half_size)
 }
 
 /// Local points (..., n, 3) of cuboids with half sizes (n, 3) as the query
-/// network takes them under `frames` ([`PartFrames`]).
-pub fn frame_coordinates(local: &Tensor, half_sizes: &Tensor, frames: PartFrames) -> Tensor {
-    match frames {
+/// network takes them under `map` ([`FrameMap`]).
+pub fn frame_coordinates(local: &Tensor, half_sizes: &Tensor, map: FrameMap) -> Tensor {
+    match map.frames {
         PartFrames::Unscaled => local.shallow_clone(),
-        PartFrames::Scaled => local / scaled_frame_divisor(half_sizes),
+        PartFrames::Scaled => local / scaled_frame_divisor(half_sizes, map.min_half_size),
     }
 }
 
@@ -354,11 +354,11 @@ pub fn frame_coordinates(local: &Tensor, half_sizes: &Tensor, frames: PartFrames
 /// SDF gradient is the gradient with respect to the scaled coordinates
 /// (times the divisor per axis), rescaled to its original length so that
 /// only its direction changes.
-pub fn encoder_input(points: &Tensor, half_sizes: &Tensor, frames: PartFrames) -> Tensor {
-    match frames {
+pub fn encoder_input(points: &Tensor, half_sizes: &Tensor, map: FrameMap) -> Tensor {
+    match map.frames {
         PartFrames::Unscaled => points.shallow_clone(),
         PartFrames::Scaled => {
-            let d = scaled_frame_divisor(half_sizes).unsqueeze(1);
+            let d = scaled_frame_divisor(half_sizes, map.min_half_size).unsqueeze(1);
             let position = points.narrow(2, 0, 3) / &d;
             let gradient = points.narrow(2, 3, 3);
             let length = gradient.norm_scalaropt_dim(2.0, [2], true);
@@ -530,7 +530,7 @@ impl NeuFormNet {
     /// pooled features and every gradient are those of the plain pass
     /// (tested against it, [`NeuFormNet::encode_parts_plain`]).
     pub fn encode_parts(&self, points: &Tensor, half_sizes: &Tensor) -> Tensor {
-        let input = encoder_input(points, half_sizes, self.config.frames);
+        let input = encoder_input(points, half_sizes, self.config.frame_map());
         // A view of a weight requires gradients only where they are recorded.
         let records = self.encoder_points[0].ws.narrow(0, 0, 1).requires_grad();
         let pooled = if records {
@@ -551,7 +551,7 @@ impl NeuFormNet {
     /// [`NeuFormNet::encode_parts`] recording every point's layers: the
     /// reference its gradients must equal.
     pub fn encode_parts_plain(&self, points: &Tensor, half_sizes: &Tensor) -> Tensor {
-        let input = encoder_input(points, half_sizes, self.config.frames);
+        let input = encoder_input(points, half_sizes, self.config.frame_map());
         self.encoder_head_forward(&self.per_point(&input).amax([1i64].as_slice(), false))
     }
 
@@ -619,7 +619,7 @@ impl NeuFormNet {
     /// As [`NeuFormNet::logits`] with given aggregation weights (N, n), at
     /// points `local` (N, n, 3) in every cuboid's frame ([`CuboidFrames::local`]).
     pub fn logits_with_weights(&self, ctx: &ShapeContext, local: &Tensor, weights: &Tensor) -> Tensor {
-        let local = frame_coordinates(local, &ctx.frames.half_sizes, self.config.frames);
+        let local = frame_coordinates(local, &ctx.frames.half_sizes, self.config.frame_map());
         let (npts, nparts) = weights.size2().unwrap();
         let mut aggregated = Tensor::zeros([npts, self.config.width], (Kind::Float, local.device()));
         for i in 0..nparts {
@@ -643,7 +643,7 @@ impl NeuFormNet {
     pub fn logits_dense(&self, ctx: &ShapeContext, x: &Tensor) -> Tensor {
         let local = ctx.frames.local(x);
         let w = triweight(&ctx.frames.signed_distance(&local), self.config.rho);
-        let local = frame_coordinates(&local, &ctx.frames.half_sizes, self.config.frames);
+        let local = frame_coordinates(&local, &ctx.frames.half_sizes, self.config.frame_map());
         let nparts = w.size()[1];
         let mut aggregated = Tensor::zeros([x.size()[0], self.config.width], (Kind::Float, x.device()));
         for i in 0..nparts {
@@ -666,6 +666,7 @@ pub fn device(cuda: bool) -> Device {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::config::SCALED_FRAME_MIN_HALF_SIZE;
 
     #[test]
     fn folded_attention_equals_the_plain_form() {
@@ -711,31 +712,39 @@ mod tests {
         let g = &g / g.norm_scalaropt_dim(2.0, [2], true);
         let stretched = Tensor::cat(&[&position * stretch.unsqueeze(1), g], 2);
         let stretched_half = &half * &stretch;
-        let a = encoder_input(&points, &half, PartFrames::Scaled);
-        let b = encoder_input(&stretched, &stretched_half, PartFrames::Scaled);
+        let a = encoder_input(&points, &half, FrameMap::scaled(SCALED_FRAME_MIN_HALF_SIZE));
+        let b = encoder_input(&stretched, &stretched_half, FrameMap::scaled(SCALED_FRAME_MIN_HALF_SIZE));
         let diff = (&a - &b).abs().max().double_value(&[]);
         assert!(diff < 1e-5, "encoder inputs differ by {diff}");
         assert!(a.narrow(2, 0, 3).abs().max().double_value(&[]) <= 1.0 + 1e-6, "the cuboid is the unit cube");
         let lengths = a.narrow(2, 3, 3).norm_scalaropt_dim(2.0, [2], false);
         assert!((lengths - 1.0).abs().max().double_value(&[]) < 1e-5, "gradients keep their length");
-        let unscaled = encoder_input(&points, &half, PartFrames::Unscaled);
+        let unscaled = encoder_input(&points, &half, FrameMap::UNSCALED);
         assert_eq!((&unscaled - &points).abs().max().double_value(&[]), 0.0);
 
         // Query points (N, n, 3), the same way.
         let local = (Tensor::rand([40, 2, 3], opts) * 3.0 - 1.5) * half.unsqueeze(0);
-        let a = frame_coordinates(&local, &half, PartFrames::Scaled);
-        let b = frame_coordinates(&(&local * stretch.unsqueeze(0)), &stretched_half, PartFrames::Scaled);
-        assert!((&a - &b).abs().max().double_value(&[]) < 1e-5);
-        assert_eq!(
-            (frame_coordinates(&local, &half, PartFrames::Unscaled) - &local).abs().max().double_value(&[]),
-            0.0
+        let a = frame_coordinates(&local, &half, FrameMap::scaled(SCALED_FRAME_MIN_HALF_SIZE));
+        let b = frame_coordinates(
+            &(&local * stretch.unsqueeze(0)),
+            &stretched_half,
+            FrameMap::scaled(SCALED_FRAME_MIN_HALF_SIZE),
         );
+        assert!((&a - &b).abs().max().double_value(&[]) < 1e-5);
+        assert_eq!((frame_coordinates(&local, &half, FrameMap::UNSCALED) - &local).abs().max().double_value(&[]), 0.0);
 
         // A panel 0.02 thick: its thin axis is divided by the least divisor.
         let thin = Tensor::from_slice(&[0.3f32, 0.01, 0.2]).view([1, 3]);
         let x = Tensor::from_slice(&[0.15f32, 0.02, -0.1]).view([1, 1, 3]);
-        let y = frame_coordinates(&x, &thin, PartFrames::Scaled);
+        let y = frame_coordinates(&x, &thin, FrameMap::scaled(SCALED_FRAME_MIN_HALF_SIZE));
         let expected = [0.5, 0.02 / SCALED_FRAME_MIN_HALF_SIZE, -0.5];
+        for (k, e) in expected.iter().enumerate() {
+            assert!((y.double_value(&[0, 0, k as i64]) - e).abs() < 1e-6, "axis {k}: {y:?}");
+        }
+        // A config's own floor: 0.25 divides the panel's thin axis and its
+        // 0.2 axis by 0.25, its 0.3 axis by its half size.
+        let y = frame_coordinates(&x, &thin, FrameMap::scaled(0.25));
+        let expected = [0.5, 0.02 / 0.25, -0.1 / 0.25];
         for (k, e) in expected.iter().enumerate() {
             assert!((y.double_value(&[0, 0, k as i64]) - e).abs() < 1e-6, "axis {k}: {y:?}");
         }

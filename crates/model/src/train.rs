@@ -174,11 +174,11 @@ pub fn train(
             if !fits {
                 return Err(ModelError::file(from, "the checkpoint's model config differs from the one given"));
             }
-            if ck.config.model.frames != config.model.frames {
+            if ck.config.model.frame_map() != config.model.frame_map() {
                 tracing::info!(
-                    "initialising a model in {:?} frames from weights trained in {:?} frames",
-                    config.model.frames,
-                    ck.config.model.frames
+                    "initialising a model in {:?} from weights trained in {:?}",
+                    config.model.frame_map(),
+                    ck.config.model.frame_map()
                 );
             }
             ck.load_weights(&mut vs)?;

@@ -89,11 +89,11 @@ fn naive(
             + triweight(&sd, 0.35) * lq;
         // The networks' inputs are mixed; `logits_with_weights` takes points
         // in the cuboids' frames and scales them itself, which is undone here.
-        let mixed = frame_coordinates(&local_hat, &own.half_sizes, config.frames) * (1.0 - lq)
-            + frame_coordinates(&local, &frames.half_sizes, config.frames) * lq;
+        let mixed = frame_coordinates(&local_hat, &own.half_sizes, config.frame_map()) * (1.0 - lq)
+            + frame_coordinates(&local, &frames.half_sizes, config.frame_map()) * lq;
         let local = match config.frames {
             PartFrames::Unscaled => mixed,
-            PartFrames::Scaled => mixed * scaled_frame_divisor(&frames.half_sizes),
+            PartFrames::Scaled => mixed * scaled_frame_divisor(&frames.half_sizes, config.frame_min_half_size),
         };
         net.logits_with_weights(&ctx, &local, &w).double_value(&[0])
     })

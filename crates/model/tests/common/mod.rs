@@ -20,6 +20,7 @@ pub fn tiny() -> ModelConfig {
         rho: 0.35,
         max_parts: 16,
         frames: PartFrames::Unscaled,
+        ..ModelConfig::small()
     }
 }
 
