@@ -203,7 +203,7 @@ impl<'a> Scoring<'a> {
         tracing::debug!("{name}: emd {:.1} s", start.elapsed().as_secs_f64());
         let sdf_x100 = Regions::new(region_sdf(true, options.sdf_joint), region_sdf(false, options.sdf_non_joint));
         tracing::debug!("{name}: sdf {:.1} s", start.elapsed().as_secs_f64());
-        self.log_sdf_by_lambda(name, &sdf_error);
+        self.log_sdf_by_lambda(name, inside, &sdf_error);
         let surface_nearest = reach_labels(cuboids, axes, &surface);
         let reach = reach((&surface, &surface_nearest), Some((truth_surface, &self.truth_nearest)), cuboids, axes);
         if let Some(tn) = &self.truth_vertex_nearest {
@@ -236,8 +236,11 @@ impl<'a> Scoring<'a> {
     /// (`RUST_LOG=neuform_method=debug`): a point's error is the distance to
     /// the nearest output surface, so a joint band that one network leaves
     /// untrained shows in the bins beside it, which the two regions' means
-    /// do not tell apart.
-    fn log_sdf_by_lambda(&self, name: &str, sdf_error: &dyn Fn(usize) -> f64) {
+    /// do not tell apart. Then the same split by whether the field's side of
+    /// a point agrees with the truth's: a point on the wrong side away from
+    /// the output's mesh (a blob of the field that no surface encloses)
+    /// costs its whole distance twice over.
+    fn log_sdf_by_lambda(&self, name: &str, inside: &[bool], sdf_error: &dyn Fn(usize) -> f64) {
         if !tracing::enabled!(tracing::Level::DEBUG) {
             return;
         }
@@ -256,6 +259,31 @@ impl<'a> Scoring<'a> {
             .map(|((label, _), (n, sum))| format!("{label} {n} points {:.3}", 100.0 * sum / n.max(1) as f64))
             .collect();
         tracing::debug!("{name}: SDF error x100 by lambda: {}", line.join(", "));
+        let mut sides = [(0usize, 0.0f64); 2];
+        for (i, (&side, &truth_side)) in inside.iter().zip(&self.truth_inside).enumerate() {
+            let k = usize::from(side != truth_side);
+            sides[k].0 += 1;
+            sides[k].1 += sdf_error(i);
+        }
+        let total = (sides[0].1 + sides[1].1).max(f64::MIN_POSITIVE);
+        let [(agree, agree_sum), (wrong, wrong_sum)] = sides;
+        tracing::debug!(
+            "{name}: SDF error x100 on the truth's side {agree} points {:.3}, on the wrong side {wrong} points {:.3} ({:.0}% of the error)",
+            100.0 * agree_sum / agree.max(1) as f64,
+            100.0 * wrong_sum / wrong.max(1) as f64,
+            100.0 * wrong_sum / total
+        );
+        let mut worst: Vec<usize> = (0..self.points.len()).collect();
+        worst.sort_by(|&a, &b| sdf_error(b).total_cmp(&sdf_error(a)));
+        let worst: Vec<String> = worst
+            .iter()
+            .take(5)
+            .map(|&i| {
+                let p = self.points[i];
+                format!("({:.2}, {:.2}, {:.2}) truth {:.3} error {:.3}", p.x, p.y, p.z, self.truth_sdf[i], sdf_error(i))
+            })
+            .collect();
+        tracing::debug!("{name}: largest SDF errors: {}", worst.join("; "));
     }
 
     /// The debug log's reach from the two meshes' vertices beside the one
