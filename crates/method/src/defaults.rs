@@ -62,14 +62,25 @@ impl MethodDefaults {
         check_joint_threshold("joint_threshold =", defaults.joint_threshold)
             .map_err(|m| MethodError::file(&path, m))?;
         check_kept_ends("kept_ends =", defaults.kept_ends).map_err(|m| MethodError::file(&path, m))?;
-        tracing::info!(
-            "{}: overfitting leaves out points with lambda >= {}, blending policy {}, scaled parts' ends kept within {} of their faces",
-            path.display(),
-            defaults.joint_threshold,
-            defaults.policy.name(),
-            defaults.kept_ends
-        );
+        tracing::info!("{}: {}", path.display(), defaults.summary());
         Ok(defaults)
+    }
+
+    /// These defaults in words, as the log and the Studio's page give them.
+    pub fn summary(&self) -> String {
+        let left_out = if self.joint_threshold > 1.0 {
+            "no point".to_string()
+        } else if self.joint_threshold == 1.0 {
+            "the points inside other parts (lambda 1)".to_string()
+        } else {
+            format!("the joint points (lambda >= {})", self.joint_threshold)
+        };
+        let ends = if self.kept_ends > 0.0 {
+            format!("scaled parts keep their ends within {} of their faces", self.kept_ends)
+        } else {
+            "scaled parts stretch uniformly".to_string()
+        };
+        format!("blending policy {}; overfitting leaves out {left_out}; {ends}", self.policy.name())
     }
 
     /// These defaults with what a command line gave in their place.
@@ -178,5 +189,18 @@ mod tests {
         let nan = "joint_threshold = nan\n";
         std::fs::write(&path, nan).unwrap();
         assert!(MethodDefaults::read(tmp.path()).is_err());
+    }
+
+    #[test]
+    fn the_summary_names_what_is_left_out_and_how_parts_stretch() {
+        let paper = MethodDefaults::default().summary();
+        assert_eq!(
+            paper,
+            "blending policy all; overfitting leaves out the joint points (lambda >= 0.5); scaled parts stretch uniformly"
+        );
+        let chair = MethodDefaults { joint_threshold: 1.0, policy: Policy::Narrowed, kept_ends: 0.0 }.summary();
+        assert!(chair.contains("narrowed") && chair.contains("points inside other parts"), "{chair}");
+        let none = MethodDefaults { joint_threshold: 1.5, policy: Policy::All, kept_ends: 0.16 }.summary();
+        assert!(none.contains("leaves out no point") && none.contains("ends within 0.16"), "{none}");
     }
 }

@@ -407,11 +407,8 @@ async function openShape(shape) {
     S.shown = null; S.selected = null;
     $('title').textContent = `${info.id} (${info.category})`;
     $('title').title = `edited with the model ${info.model}`;
-    // How NeuForm overfits and blends this shape: the model's method.toml, or what the command line gave.
-    const m = info.method;
-    const left = m.joint_threshold > 1 ? 'no point' : m.joint_threshold === 1 ? 'points inside other parts' : `joint points (\u03bb \u2265 ${m.joint_threshold})`;
-    $('method').textContent = `blending policy ${m.policy}; overfitting leaves out ${left}; ` +
-      (m.kept_ends > 0 ? `scaled parts keep their ends within ${m.kept_ends}` : 'scaled parts stretch uniformly');
+    // How NeuForm overfits and blends this shape (the model's method.toml, or what the command line gave), in the server's words.
+    $('method').textContent = info.method_summary;
     for (const f of document.querySelectorAll('#gallery figure')) f.className = f.dataset.shape === shape ? 'on' : '';
     select(null);
     updateButtons();

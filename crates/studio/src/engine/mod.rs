@@ -245,6 +245,7 @@ impl EngineState {
                 id: prepared.id.clone(),
                 category: prepared.category.clone(),
                 model: model.display().to_string(),
+                method_summary: method.summary(),
                 method,
                 parts: parts_info(&neuform_method::compose::parts_of(&untrained), &[shape]),
             };

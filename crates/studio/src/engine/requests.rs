@@ -63,5 +63,7 @@ pub struct ShapeInfo {
     /// with what the command line gave in its place
     /// ([`EngineOptions::method_for`](super::EngineOptions::method_for)).
     pub method: neuform_method::MethodDefaults,
+    /// `method` in words ([`neuform_method::MethodDefaults::summary`]), which the page shows.
+    pub method_summary: String,
     pub parts: Vec<PartInfo>,
 }
