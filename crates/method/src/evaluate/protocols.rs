@@ -244,14 +244,17 @@ impl<'a> Scoring<'a> {
         if !tracing::enabled!(tracing::Level::DEBUG) {
             return;
         }
+        // Each error is a distance query on the output mesh: taken once here
+        // for the three lines below.
+        let errors: Vec<f64> = (0..self.points.len()).map(sdf_error).collect();
         const BINS: [(&str, f64); 5] =
             [("0", 1e-9), ("(0, 0.1)", 0.1), ("[0.1, 0.5)", 0.5), ("[0.5, 0.9)", 0.9), ("[0.9, 1]", f64::INFINITY)];
         let mut sums = [(0usize, 0.0f64); BINS.len()];
-        for (i, p) in self.points.iter().enumerate() {
+        for (p, &e) in self.points.iter().zip(&errors) {
             let lambda = self.mask.lambda(*p);
             let k = BINS.iter().position(|&(_, below)| lambda < below).unwrap_or(BINS.len() - 1);
             sums[k].0 += 1;
-            sums[k].1 += sdf_error(i);
+            sums[k].1 += e;
         }
         let line: Vec<String> = BINS
             .iter()
@@ -260,10 +263,10 @@ impl<'a> Scoring<'a> {
             .collect();
         tracing::debug!("{name}: SDF error x100 by lambda: {}", line.join(", "));
         let mut sides = [(0usize, 0.0f64); 2];
-        for (i, (&side, &truth_side)) in inside.iter().zip(&self.truth_inside).enumerate() {
+        for ((&side, &truth_side), &e) in inside.iter().zip(&self.truth_inside).zip(&errors) {
             let k = usize::from(side != truth_side);
             sides[k].0 += 1;
-            sides[k].1 += sdf_error(i);
+            sides[k].1 += e;
         }
         let total = (sides[0].1 + sides[1].1).max(f64::MIN_POSITIVE);
         let [(agree, agree_sum), (wrong, wrong_sum)] = sides;
@@ -273,14 +276,14 @@ impl<'a> Scoring<'a> {
             100.0 * wrong_sum / wrong.max(1) as f64,
             100.0 * wrong_sum / total
         );
-        let mut worst: Vec<usize> = (0..self.points.len()).collect();
-        worst.sort_by(|&a, &b| sdf_error(b).total_cmp(&sdf_error(a)));
+        let mut worst: Vec<usize> = (0..errors.len()).collect();
+        worst.sort_by(|&a, &b| errors[b].total_cmp(&errors[a]));
         let worst: Vec<String> = worst
             .iter()
             .take(5)
             .map(|&i| {
                 let p = self.points[i];
-                format!("({:.2}, {:.2}, {:.2}) truth {:.3} error {:.3}", p.x, p.y, p.z, self.truth_sdf[i], sdf_error(i))
+                format!("({:.2}, {:.2}, {:.2}) truth {:.3} error {:.3}", p.x, p.y, p.z, self.truth_sdf[i], errors[i])
             })
             .collect();
         tracing::debug!("{name}: largest SDF errors: {}", worst.join("; "));
