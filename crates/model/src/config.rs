@@ -97,6 +97,16 @@ impl FrameMap {
     }
 }
 
+/// For logs: "unscaled frames" or "scaled frames (least divisor 0.15)".
+impl std::fmt::Display for FrameMap {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self.frames {
+            PartFrames::Unscaled => f.write_str("unscaled frames"),
+            PartFrames::Scaled => write!(f, "scaled frames (least divisor {})", self.min_half_size),
+        }
+    }
+}
+
 impl PartFrames {
     pub fn is_unscaled(&self) -> bool {
         *self == PartFrames::Unscaled

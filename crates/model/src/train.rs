@@ -176,7 +176,7 @@ pub fn train(
             }
             if ck.config.model.frame_map() != config.model.frame_map() {
                 tracing::info!(
-                    "initialising a model in {:?} from weights trained in {:?}",
+                    "initialising a model in {} from weights trained in {}",
                     config.model.frame_map(),
                     ck.config.model.frame_map()
                 );
