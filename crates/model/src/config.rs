@@ -122,9 +122,14 @@ impl ModelConfig {
         ModelConfig { frames: self.frames, frame_min_half_size: self.frame_min_half_size, ..other.clone() } == *self
     }
 
-    /// How this model's networks take points in a cuboid's frame.
+    /// How this model's networks take points in a cuboid's frame. Unscaled
+    /// frames divide by nothing, so their floor is always the one of
+    /// [`FrameMap::UNSCALED`]: two maps are equal when they map alike.
     pub fn frame_map(&self) -> FrameMap {
-        FrameMap { frames: self.frames, min_half_size: self.frame_min_half_size }
+        match self.frames {
+            PartFrames::Unscaled => FrameMap::UNSCALED,
+            PartFrames::Scaled => FrameMap::scaled(self.frame_min_half_size),
+        }
     }
 
     /// The CPU default: width 128.
