@@ -700,6 +700,7 @@ mod tests {
     fn scaled_frames_see_a_stretched_part_as_it_was() {
         tch::manual_seed(5);
         let opts = (Kind::Float, Device::Cpu);
+        let scaled = FrameMap::scaled(SCALED_FRAME_MIN_HALF_SIZE);
         let half = Tensor::from_slice(&[0.3f32, 0.1, 0.2, 0.08, 0.4, 0.06]).view([2, 3]);
         let stretch = Tensor::from_slice(&[1.5f32, 0.7, 1.2, 0.9, 1.7, 1.3]).view([2, 3]);
         let position = (Tensor::rand([2, 50, 3], opts) * 2.0 - 1.0) * half.unsqueeze(1);
@@ -712,8 +713,8 @@ mod tests {
         let g = &g / g.norm_scalaropt_dim(2.0, [2], true);
         let stretched = Tensor::cat(&[&position * stretch.unsqueeze(1), g], 2);
         let stretched_half = &half * &stretch;
-        let a = encoder_input(&points, &half, FrameMap::scaled(SCALED_FRAME_MIN_HALF_SIZE));
-        let b = encoder_input(&stretched, &stretched_half, FrameMap::scaled(SCALED_FRAME_MIN_HALF_SIZE));
+        let a = encoder_input(&points, &half, scaled);
+        let b = encoder_input(&stretched, &stretched_half, scaled);
         let diff = (&a - &b).abs().max().double_value(&[]);
         assert!(diff < 1e-5, "encoder inputs differ by {diff}");
         assert!(a.narrow(2, 0, 3).abs().max().double_value(&[]) <= 1.0 + 1e-6, "the cuboid is the unit cube");
@@ -724,19 +725,15 @@ mod tests {
 
         // Query points (N, n, 3), the same way.
         let local = (Tensor::rand([40, 2, 3], opts) * 3.0 - 1.5) * half.unsqueeze(0);
-        let a = frame_coordinates(&local, &half, FrameMap::scaled(SCALED_FRAME_MIN_HALF_SIZE));
-        let b = frame_coordinates(
-            &(&local * stretch.unsqueeze(0)),
-            &stretched_half,
-            FrameMap::scaled(SCALED_FRAME_MIN_HALF_SIZE),
-        );
+        let a = frame_coordinates(&local, &half, scaled);
+        let b = frame_coordinates(&(&local * stretch.unsqueeze(0)), &stretched_half, scaled);
         assert!((&a - &b).abs().max().double_value(&[]) < 1e-5);
         assert_eq!((frame_coordinates(&local, &half, FrameMap::UNSCALED) - &local).abs().max().double_value(&[]), 0.0);
 
         // A panel 0.02 thick: its thin axis is divided by the least divisor.
         let thin = Tensor::from_slice(&[0.3f32, 0.01, 0.2]).view([1, 3]);
         let x = Tensor::from_slice(&[0.15f32, 0.02, -0.1]).view([1, 1, 3]);
-        let y = frame_coordinates(&x, &thin, FrameMap::scaled(SCALED_FRAME_MIN_HALF_SIZE));
+        let y = frame_coordinates(&x, &thin, scaled);
         let expected = [0.5, 0.02 / SCALED_FRAME_MIN_HALF_SIZE, -0.5];
         for (k, e) in expected.iter().enumerate() {
             assert!((y.double_value(&[0, 0, k as i64]) - e).abs() < 1e-6, "axis {k}: {y:?}");
