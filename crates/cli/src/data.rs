@@ -171,6 +171,15 @@ pub struct SamplingArgs {
     /// overfitted network then learns the shape rather than its samples.
     #[arg(long)]
     pub near_points: Option<usize>,
+    /// How many query points each shape gets uniformly in the normalised
+    /// cube, labelled like the rest. Away from the surface these are all
+    /// that training and overfitting learn from: 50,000 leave about two
+    /// within 0.04 of any point. Eight times as many neither cleared the
+    /// specks under the lamps' shades nor helped NeuForm on the harder lamp
+    /// edits (all SDF 0.596 -> 0.622; README, "The lamp model's options,
+    /// and the specks under its shades").
+    #[arg(long, default_value_t = PrepareOptions::default().uniform_points)]
+    pub uniform_points: usize,
 }
 
 impl SamplingArgs {
@@ -181,6 +190,7 @@ impl SamplingArgs {
             near_part_share: self.near_part_share,
             near_cuboid_share: self.near_cuboid_share,
             near_points: self.near_points.unwrap_or(options.near_points),
+            uniform_points: self.uniform_points,
             ..options
         };
         options.check().map_err(anyhow::Error::msg)?;
@@ -433,5 +443,22 @@ mod tests {
             assert!(help.contains(&with_commas(n)), "the --near-points help does not name {n}:\n{help}");
         }
         assert!(help.contains(&format!("--near-points {OVERFITTING_NEAR_POINTS}")), "{help}");
+        let uniform = with_commas(PrepareOptions::default().uniform_points);
+        assert!(
+            help.contains(&format!("{uniform} leave")),
+            "the --uniform-points help does not name {uniform}:\n{help}"
+        );
+    }
+
+    /// `--uniform-points` reaches the options; left out, the options are
+    /// the ones asked for (so that existing samples keep their hash); 0 is
+    /// refused, not a set that overfitting cannot draw from.
+    #[test]
+    fn uniform_points_reach_the_options_and_none_is_refused() {
+        let apply = |args: &[&str]| Probe::try_parse_from(args).unwrap().sampling.apply(PrepareOptions::overfitting());
+        assert_eq!(apply(&["probe"]).unwrap(), PrepareOptions::overfitting());
+        assert_eq!(apply(&["probe", "--uniform-points", "400000"]).unwrap().uniform_points, 400_000);
+        let refused = apply(&["probe", "--uniform-points", "0"]).unwrap_err().to_string();
+        assert!(refused.contains("uniform points"), "{refused}");
     }
 }

@@ -113,6 +113,9 @@ impl PrepareOptions {
         if self.near_points == 0 {
             return Err("near-surface points: give at least one".into());
         }
+        if self.uniform_points == 0 {
+            return Err("uniform points: give at least one".into());
+        }
         if self.near_sigmas.is_empty() || self.near_sigmas.iter().any(|s| !(s.is_finite() && *s > 0.0)) {
             return Err(format!("near-surface sigmas {:?}: give one or more positive numbers", self.near_sigmas));
         }
