@@ -177,9 +177,10 @@ pub struct SamplingArgs {
     /// within 0.04 of any point. Eight times as many neither cleared the
     /// specks under the lamps' shades nor helped NeuForm on the harder lamp
     /// edits (all SDF 0.596 -> 0.622; README, "The lamp model's options,
-    /// and the specks under its shades").
-    #[arg(long, default_value_t = PrepareOptions::default().uniform_points)]
-    pub uniform_points: usize,
+    /// and the specks under its shades"). Default: the options' own (50,000
+    /// wherever a shape is prepared).
+    #[arg(long)]
+    pub uniform_points: Option<usize>,
 }
 
 impl SamplingArgs {
@@ -190,7 +191,7 @@ impl SamplingArgs {
             near_part_share: self.near_part_share,
             near_cuboid_share: self.near_cuboid_share,
             near_points: self.near_points.unwrap_or(options.near_points),
-            uniform_points: self.uniform_points,
+            uniform_points: self.uniform_points.unwrap_or(options.uniform_points),
             ..options
         };
         options.check().map_err(anyhow::Error::msg)?;
@@ -451,13 +452,16 @@ mod tests {
     }
 
     /// `--uniform-points` reaches the options; left out, the options are
-    /// the ones asked for (so that existing samples keep their hash); 0 is
+    /// the ones given, whatever their count (so that existing samples keep
+    /// their hash); 0 is
     /// refused, not a set that overfitting cannot draw from.
     #[test]
     fn uniform_points_reach_the_options_and_none_is_refused() {
         let apply = |args: &[&str]| Probe::try_parse_from(args).unwrap().sampling.apply(PrepareOptions::overfitting());
         assert_eq!(apply(&["probe"]).unwrap(), PrepareOptions::overfitting());
         assert_eq!(apply(&["probe", "--uniform-points", "400000"]).unwrap().uniform_points, 400_000);
+        let few = PrepareOptions { uniform_points: 2000, ..PrepareOptions::overfitting() };
+        assert_eq!(Probe::try_parse_from(["probe"]).unwrap().sampling.apply(few.clone()).unwrap(), few);
         let refused = apply(&["probe", "--uniform-points", "0"]).unwrap_err().to_string();
         assert!(refused.contains("uniform points"), "{refused}");
     }
