@@ -453,16 +453,20 @@ mod tests {
 
     /// `--uniform-points` reaches the options; left out, the options are
     /// the ones given, whatever their count (so that existing samples keep
-    /// their hash); 0 is
-    /// refused, not a set that overfitting cannot draw from.
+    /// their hash); 0 is refused, not a set that overfitting cannot draw
+    /// from.
     #[test]
     fn uniform_points_reach_the_options_and_none_is_refused() {
-        let apply = |args: &[&str]| Probe::try_parse_from(args).unwrap().sampling.apply(PrepareOptions::overfitting());
-        assert_eq!(apply(&["probe"]).unwrap(), PrepareOptions::overfitting());
-        assert_eq!(apply(&["probe", "--uniform-points", "400000"]).unwrap().uniform_points, 400_000);
+        let apply = |args: &[&str], options| Probe::try_parse_from(args).unwrap().sampling.apply(options);
+        let overfitting = PrepareOptions::overfitting();
+        assert_eq!(apply(&["probe"], overfitting.clone()).unwrap(), overfitting);
+        assert_eq!(
+            apply(&["probe", "--uniform-points", "400000"], overfitting.clone()).unwrap().uniform_points,
+            400_000
+        );
         let few = PrepareOptions { uniform_points: 2000, ..PrepareOptions::overfitting() };
-        assert_eq!(Probe::try_parse_from(["probe"]).unwrap().sampling.apply(few.clone()).unwrap(), few);
-        let refused = apply(&["probe", "--uniform-points", "0"]).unwrap_err().to_string();
+        assert_eq!(apply(&["probe"], few.clone()).unwrap(), few);
+        let refused = apply(&["probe", "--uniform-points", "0"], overfitting).unwrap_err().to_string();
         assert!(refused.contains("uniform points"), "{refused}");
     }
 }
