@@ -39,6 +39,8 @@ pub struct OverfitArgs {
     joint: JointThresholdArg,
     #[command(flatten)]
     ends: KeptEndsArg,
+    #[command(flatten)]
+    mined: MinedPointsArg,
     /// The share of each step's query points drawn from the joint regions, with the
     /// generalizable network's occupancy as their target instead of the ground truth left
     /// out; 0 leaves the joint regions free, as the paper does.
@@ -87,7 +89,7 @@ pub fn overfit_with_progress(
     bar.finish_and_clear();
     let r = &result.record;
     crate::data::bars().suspend(|| tracing::info!(
-        "{}: {} steps in {:.1} s, IoU on the training points {:.3}{} -> {:.3} ({} points, {} joint points left out)",
+        "{}: {} steps in {:.1} s, IoU on the training points {:.3}{} -> {:.3} ({} points, {} joint points left out{})",
         r.shape_id,
         r.options.steps,
         r.seconds,
@@ -95,7 +97,8 @@ pub fn overfit_with_progress(
         r.iou_latents_fitted.map(|f| format!(" (part features fitted {} steps: {f:.3})", r.options.latent_steps)).unwrap_or_default(),
         r.iou_after,
         r.training_points,
-        r.joint_points_left_out
+        r.joint_points_left_out,
+        if r.options.mined_points > 0 { format!(", {} mistakes mined", r.mined) } else { String::new() }
     ));
     Ok(result)
 }
@@ -106,6 +109,7 @@ pub fn run_overfit(a: OverfitArgs) -> Result<()> {
     let overrides = MethodOverrides {
         joint_threshold: a.joint.joint_threshold,
         kept_ends: a.ends.kept_ends,
+        mined_points: a.mined.mined_points,
         ..MethodOverrides::default()
     };
     let defaults = MethodDefaults::read(&generalizable.dir)?.overridden(overrides)?;
@@ -139,6 +143,8 @@ pub(crate) struct MethodArgs {
     blending: PolicyArg,
     #[command(flatten)]
     ends: KeptEndsArg,
+    #[command(flatten)]
+    mined: MinedPointsArg,
 }
 
 impl MethodArgs {
@@ -147,8 +153,20 @@ impl MethodArgs {
             joint_threshold: self.joint.joint_threshold,
             policy: self.blending.policy,
             kept_ends: self.ends.kept_ends,
+            mined_points: self.mined.mined_points,
         }
     }
+}
+
+#[derive(Args, Clone)]
+pub(crate) struct MinedPointsArg {
+    /// Query points per overfitting step drawn from the network's own mistakes away from the
+    /// shape's surface: every 50 steps points are drawn in the box around the shape, and those it
+    /// puts inside though they lie outside the shape, at least two surface cells from it, are
+    /// trained on as empty from then on. Clears specks of stray surface that no prepared sample
+    /// is near. 0 is the paper's sampling. Default: the model folder's `method.toml`, else 0.
+    #[arg(long)]
+    mined_points: Option<usize>,
 }
 
 #[derive(Args, Clone)]

@@ -36,12 +36,21 @@ pub struct MethodDefaults {
     /// part's cuboid the overfitted side keeps the original scale (0: the
     /// paper's uniform stretch).
     pub kept_ends: f64,
+    /// [`OverfitOptions::mined_points`]: query points per overfitting step
+    /// drawn from the network's own mistakes away from the surface (0: the
+    /// paper's sampling).
+    pub mined_points: usize,
 }
 
 impl Default for MethodDefaults {
     fn default() -> Self {
         let o = OverfitOptions::default();
-        Self { joint_threshold: o.joint_threshold, policy: Policy::All, kept_ends: o.kept_ends }
+        Self {
+            joint_threshold: o.joint_threshold,
+            policy: Policy::All,
+            kept_ends: o.kept_ends,
+            mined_points: o.mined_points,
+        }
     }
 }
 
@@ -80,7 +89,12 @@ impl MethodDefaults {
         } else {
             "scaled parts stretch uniformly".to_string()
         };
-        format!("blending policy {}; overfitting leaves out {left_out}; {ends}", self.policy.name())
+        let mined = if self.mined_points > 0 {
+            format!("; overfitting mines {} points a step", self.mined_points)
+        } else {
+            String::new()
+        };
+        format!("blending policy {}; overfitting leaves out {left_out}; {ends}{mined}", self.policy.name())
     }
 
     /// These defaults with what a command line gave in their place.
@@ -95,12 +109,18 @@ impl MethodDefaults {
             joint_threshold: given.joint_threshold.unwrap_or(self.joint_threshold),
             policy: given.policy.unwrap_or(self.policy),
             kept_ends: given.kept_ends.unwrap_or(self.kept_ends),
+            mined_points: given.mined_points.unwrap_or(self.mined_points),
         })
     }
 
     /// `options` overfitted and blended as these defaults say.
     pub fn applied(&self, options: OverfitOptions) -> OverfitOptions {
-        OverfitOptions { joint_threshold: self.joint_threshold, kept_ends: self.kept_ends, ..options }
+        OverfitOptions {
+            joint_threshold: self.joint_threshold,
+            kept_ends: self.kept_ends,
+            mined_points: self.mined_points,
+            ..options
+        }
     }
 }
 
@@ -110,6 +130,7 @@ pub struct MethodOverrides {
     pub joint_threshold: Option<f64>,
     pub policy: Option<Policy>,
     pub kept_ends: Option<f64>,
+    pub mined_points: Option<usize>,
 }
 
 /// Kept ends are a length of 0 or more (0: the uniform stretch).
@@ -139,7 +160,7 @@ mod tests {
     fn a_folder_without_the_file_gets_the_papers() {
         let tmp = tempfile::tempdir().unwrap();
         let d = MethodDefaults::read(tmp.path()).unwrap();
-        assert_eq!(d, MethodDefaults { joint_threshold: 0.5, policy: Policy::All, kept_ends: 0.0 });
+        assert_eq!(d, MethodDefaults { joint_threshold: 0.5, policy: Policy::All, kept_ends: 0.0, mined_points: 0 });
     }
 
     #[test]
@@ -147,25 +168,30 @@ mod tests {
         let tmp = tempfile::tempdir().unwrap();
         std::fs::write(
             tmp.path().join(METHOD_DEFAULTS_FILE),
-            "joint_threshold = 1.0\npolicy = \"carried\"\nkept_ends = 0.16\n",
+            "joint_threshold = 1.0\npolicy = \"carried\"\nkept_ends = 0.16\nmined_points = 64\n",
         )
         .unwrap();
         let d = MethodDefaults::read(tmp.path()).unwrap();
-        assert_eq!(d, MethodDefaults { joint_threshold: 1.0, policy: Policy::Carried, kept_ends: 0.16 });
+        let file = MethodDefaults { joint_threshold: 1.0, policy: Policy::Carried, kept_ends: 0.16, mined_points: 64 };
+        assert_eq!(d, file);
         let o = d.overridden(MethodOverrides { joint_threshold: Some(0.5), ..MethodOverrides::default() }).unwrap();
-        assert_eq!(o, MethodDefaults { joint_threshold: 0.5, policy: Policy::Carried, kept_ends: 0.16 });
+        assert_eq!(o, MethodDefaults { joint_threshold: 0.5, ..file });
         let o = d
             .overridden(MethodOverrides {
                 policy: Some(Policy::All),
                 kept_ends: Some(0.0),
+                mined_points: Some(0),
                 ..MethodOverrides::default()
             })
             .unwrap();
-        assert_eq!(o, MethodDefaults { joint_threshold: 1.0, policy: Policy::All, kept_ends: 0.0 });
+        assert_eq!(o, MethodDefaults { joint_threshold: 1.0, policy: Policy::All, kept_ends: 0.0, mined_points: 0 });
         assert!(d.overridden(MethodOverrides { joint_threshold: Some(0.0), ..MethodOverrides::default() }).is_err());
         assert!(d.overridden(MethodOverrides { kept_ends: Some(-0.1), ..MethodOverrides::default() }).is_err());
         let applied = d.applied(OverfitOptions { steps: 7, ..Default::default() });
-        assert_eq!((applied.steps, applied.joint_threshold, applied.kept_ends), (7, 1.0, 0.16));
+        assert_eq!(
+            (applied.steps, applied.joint_threshold, applied.kept_ends, applied.mined_points),
+            (7, 1.0, 0.16, 64)
+        );
         // One key alone keeps the paper's other.
         std::fs::write(tmp.path().join(METHOD_DEFAULTS_FILE), "policy = \"changed\"\n").unwrap();
         assert_eq!(MethodDefaults::read(tmp.path()).unwrap().joint_threshold, 0.5);
@@ -198,9 +224,13 @@ mod tests {
             paper,
             "blending policy all; overfitting leaves out the joint points (lambda >= 0.5); scaled parts stretch uniformly"
         );
-        let chair = MethodDefaults { joint_threshold: 1.0, policy: Policy::Narrowed, kept_ends: 0.0 }.summary();
+        let chair = MethodDefaults { joint_threshold: 1.0, policy: Policy::Narrowed, kept_ends: 0.0, mined_points: 0 };
+        let chair = chair.summary();
         assert!(chair.contains("narrowed") && chair.contains("points inside other parts"), "{chair}");
-        let none = MethodDefaults { joint_threshold: 1.5, policy: Policy::All, kept_ends: 0.16 }.summary();
+        assert!(!chair.contains("mines"), "{chair}");
+        let none = MethodDefaults { joint_threshold: 1.5, policy: Policy::All, kept_ends: 0.16, mined_points: 256 };
+        let none = none.summary();
         assert!(none.contains("leaves out no point") && none.contains("ends within 0.16"), "{none}");
+        assert!(none.ends_with("mines 256 points a step"), "{none}");
     }
 }

@@ -228,6 +228,28 @@ fn distilled_joint_regions_keep_the_generalizable_occupancy_there() {
 }
 
 #[test]
+fn mining_finds_the_overfitted_networks_fill_away_from_the_shape_and_is_recorded() {
+    let tmp = tempfile::tempdir().unwrap();
+    let generalizable = tiny_model(&tmp.path().join("model"), 1);
+    // A network that fills far more than the shape, so that there are mistakes to mine.
+    tch::no_grad(|| {
+        let mut vars = generalizable.vs.variables();
+        let _ = vars.get_mut("occupancy.b.bias").expect("the occupancy network's last bias").g_add_scalar_(1.0);
+    });
+    let shape = chair(tmp.path(), 3);
+    let target = OverfitTarget::from_prepared(&shape, Device::Cpu);
+    let plain = overfit(&generalizable, &target, &quick(20), |_, _| {}).unwrap();
+    assert_eq!(plain.record.mined, 0, "no mining asked for, none done");
+    let options = OverfitOptions { mined_points: 128, ..quick(20) };
+    let mined = overfit(&generalizable, &target, &options, |_, _| {}).unwrap();
+    assert!(mined.record.mined > 0, "{:?}", mined.record);
+    let path = tmp.path().join("mined.safetensors");
+    mined.save(&path).unwrap();
+    let back = Overfitted::load(&path, &generalizable).unwrap();
+    assert_eq!((back.record.options.mined_points, back.record.mined), (128, mined.record.mined));
+}
+
+#[test]
 fn the_overfitted_occupancy_moves_and_stretches_with_its_cuboids() {
     for frames in [PartFrames::Unscaled, PartFrames::Scaled] {
         moves_and_stretches(frames);

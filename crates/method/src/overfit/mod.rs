@@ -23,4 +23,7 @@ mod train;
 
 pub use file::read_record;
 pub use network::{OverfitOptions, OverfitRecord, Overfitted, EMPTY_SAMPLING_GROWTH, FORMAT_VERSION};
-pub use train::{annealed_weights, overfit, untrained, OverfitTarget, MIN_INSIDE_POINTS, OCCUPIED_MARGIN};
+pub use train::{
+    annealed_weights, overfit, untrained, OverfitTarget, MINING_CANDIDATES, MINING_INTERVAL, MINING_MIN_DISTANCE,
+    MINING_POOL, MIN_INSIDE_POINTS, OCCUPIED_MARGIN,
+};

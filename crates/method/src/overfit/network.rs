@@ -29,6 +29,20 @@ pub struct OverfitOptions {
     /// Records written before it had none.
     #[serde(default)]
     pub empty_points: usize,
+    /// Query points per step, on top of the others, drawn from the
+    /// network's own mistakes away from the surface: every
+    /// [`MINING_INTERVAL`](super::MINING_INTERVAL) steps points are drawn in
+    /// the box around the shape, and those the network puts inside though
+    /// they lie farther than [`MINING_MIN_DISTANCE`](super::MINING_MIN_DISTANCE)
+    /// from the shape's surface and outside it (its winding number) join a
+    /// pool, trained on as empty. A speck of stray surface a few hundredths
+    /// across, inside the box but far from the surface, holds about one
+    /// uniform sample and no near-surface one, so 400 steps of the prepared
+    /// samples never see it, however many there are (README, "The lamp
+    /// model's options"). The joint regions left out stay free. 0 is the
+    /// paper's sampling; records written before it had none.
+    #[serde(default)]
+    pub mined_points: usize,
     /// Training points whose unedited blending factor (policy `all`) is at
     /// least this are joint regions, whose ground truth is left out.
     pub joint_threshold: f64,
@@ -94,6 +108,7 @@ impl Default for OverfitOptions {
             query_points: 4096,
             uniform_fraction: 0.125,
             empty_points: 256,
+            mined_points: 0,
             joint_threshold: 0.5,
             joint_distillation: 0.0,
             distilled_from: 0.5,
@@ -150,6 +165,10 @@ pub struct OverfitRecord {
     pub iou_latents_fitted: Option<f64>,
     pub training_points: usize,
     pub joint_points_left_out: usize,
+    /// How many points mining found ([`OverfitOptions::mined_points`]), over
+    /// all its rounds (0 where it was off).
+    #[serde(default)]
+    pub mined: usize,
     /// [`neuform_data::prepare::PreparedShape::samples_hash`] of the points it was trained on (0:
     /// unknown, a file from before it was recorded).
     #[serde(default)]

@@ -5,8 +5,10 @@ use super::network::{copy_of, OverfitOptions, OverfitRecord, Overfitted, EMPTY_S
 use crate::blending_field::{BlendingField, Policy};
 use crate::error::MethodError;
 use neuform_data::prepare::PreparedShape;
+use neuform_geometry::distance::SurfaceDistance;
 use neuform_geometry::mesh::Aabb;
-use neuform_geometry::{Cuboid, DVec3};
+use neuform_geometry::winding::WindingNumber;
+use neuform_geometry::{Cuboid, DVec3, TriMesh};
 use neuform_model::adam::Adam;
 use neuform_model::checkpoint::LoadedModel;
 use neuform_model::dataset::{iou, TrainShape};
@@ -28,6 +30,9 @@ pub struct OverfitTarget<'a> {
     /// which overfitting is told where no prepared sample says so
     /// ([`OverfitOptions::empty_points`]).
     pub occupied: Aabb,
+    /// The shape's watertight surface: where mining looks for mistakes
+    /// away from it, and what labels them ([`OverfitOptions::mined_points`]).
+    pub surface: &'a TriMesh,
     /// [`PreparedShape::samples_hash`] of the prepared shape it was made from.
     pub samples: u64,
 }
@@ -48,6 +53,7 @@ impl<'a> OverfitTarget<'a> {
             cuboids: &p.cuboids,
             shape: TrainShape::new(p, device),
             occupied: occupied_box(p),
+            surface: &p.surface,
             samples: p.samples_hash(),
         }
     }
@@ -92,6 +98,98 @@ fn empty_points(count: usize, extent: f64, cuboids: &[Cuboid], occupied: &Aabb, 
         }
     }
     out
+}
+
+/// Overfitting steps between two rounds of mining ([`OverfitOptions::mined_points`]); the first is before step 0.
+pub const MINING_INTERVAL: usize = 50;
+/// Points drawn in the box around the shape at each round of mining. About
+/// one per cube of 0.04 on a side in a lamp's box (1 x 1.6 x 1): over 400
+/// steps a speck 0.03 across is met a few times.
+pub const MINING_CANDIDATES: usize = 32768;
+/// How far from the shape's surface a mistake must lie to be mined: two
+/// cells of the watertight surface's grid ([`OCCUPIED_MARGIN`]), beyond
+/// which the winding number of that surface and the exact shape agree, and
+/// where near-surface samples (the paper's sigma 0.05, and the smaller
+/// ones) thin out.
+pub const MINING_MIN_DISTANCE: f64 = OCCUPIED_MARGIN;
+/// The most mined points kept (the oldest go first).
+pub const MINING_POOL: usize = 8192;
+/// At most this share of [`MINING_POOL`] comes from one round: the pool holds the mistakes of the last four rounds at least.
+const MINING_ROUNDS_KEPT: usize = 4;
+
+/// The network's mistakes away from the surface, gathered while it is
+/// overfitted ([`OverfitOptions::mined_points`]).
+struct Miner {
+    distance: SurfaceDistance,
+    winding: WindingNumber,
+    /// Mined points (x, y, z), all outside the shape.
+    pool: Vec<f32>,
+    found: usize,
+}
+
+impl Miner {
+    fn new(surface: &TriMesh) -> Result<Self, MethodError> {
+        let distance = SurfaceDistance::new(surface)
+            .map_err(|e| MethodError::Overfit(format!("mining needs the shape's surface: {e}")))?;
+        Ok(Self { distance, winding: WindingNumber::new(surface), pool: Vec::new(), found: 0 })
+    }
+
+    /// One round: [`MINING_CANDIDATES`] points uniform in `region` outside
+    /// the joints left out (`field`, `threshold`); those `inside` calls
+    /// inside that lie at least [`MINING_MIN_DISTANCE`] from the surface and
+    /// outside it join the pool. Returns how many did.
+    fn mine(
+        &mut self,
+        region: &Aabb,
+        field: &BlendingField,
+        threshold: f64,
+        inside: impl Fn(&[f32]) -> Vec<bool>,
+        rng: &mut ChaCha8Rng,
+    ) -> usize {
+        let size = region.max - region.min;
+        let candidates: Vec<DVec3> = (0..MINING_CANDIDATES)
+            .map(|_| {
+                region.min
+                    + size
+                        * DVec3::new(rng.random_range(0.0..1.0), rng.random_range(0.0..1.0), rng.random_range(0.0..1.0))
+            })
+            .filter(|&p| field.lambda(p) < threshold)
+            .collect();
+        let flat: Vec<f32> = candidates.iter().flat_map(|p| [p.x as f32, p.y as f32, p.z as f32]).collect();
+        let said_inside = inside(&flat);
+        let far: Vec<DVec3> = candidates
+            .iter()
+            .zip(said_inside)
+            .filter(|&(&p, said)| said && self.distance.unsigned_distance(p) >= MINING_MIN_DISTANCE)
+            .map(|(&p, _)| p)
+            .collect();
+        let wrong: Vec<DVec3> =
+            far.iter().zip(self.winding.inside(&far)).filter(|(_, truly)| !truly).map(|(&p, _)| p).collect();
+        // The candidates are in random order, so the first are a random
+        // subset: a round that finds much (a network that fills its whole
+        // box at first) keeps room for the mistakes of the rounds after it.
+        let kept = wrong.len().min(MINING_POOL / MINING_ROUNDS_KEPT);
+        self.pool.extend(wrong[..kept].iter().flat_map(|p| [p.x as f32, p.y as f32, p.z as f32]));
+        if self.pool.len() > 3 * MINING_POOL {
+            self.pool.drain(..self.pool.len() - 3 * MINING_POOL);
+        }
+        self.found += wrong.len();
+        wrong.len()
+    }
+
+    /// `count` points drawn from the pool (none while it is empty).
+    fn draw(&self, count: usize, rng: &mut ChaCha8Rng) -> Vec<f32> {
+        let n = self.pool.len() / 3;
+        if n == 0 {
+            return Vec::new();
+        }
+        let mut out = Vec::with_capacity(3 * count);
+        for _ in 0..count {
+            let i = rng.random_range(0..n);
+            out.extend_from_slice(&self.pool[3 * i..3 * i + 3]);
+        }
+        out
+    }
 }
 
 /// Splits the points (and labels): those outside the joint regions
@@ -159,6 +257,7 @@ pub fn untrained(
         iou_latents_fitted: None,
         training_points: 0,
         joint_points_left_out: 0,
+        mined: 0,
         samples: target.samples,
     };
     Ok(Overfitted { vs, net, features, latents, record })
@@ -270,10 +369,57 @@ pub fn overfit(
     if let Some((points, targets)) = &joint {
         batches = batches.with_joints(points, targets, options.joint_distillation);
     }
+    let mut miner = (options.mined_points > 0).then(|| Miner::new(target.surface)).transpose()?;
+    // Mining looks inside the box around the shape, where the known-empty
+    // points do not reach, within the cube they are drawn in.
+    let mining_region = Aabb {
+        min: target.occupied.min.max(DVec3::splat(-empty_extent)),
+        max: target.occupied.max.min(DVec3::splat(empty_extent)),
+    };
     let mut tail = Vec::new();
     for step in 0..options.steps {
         let (t, lr) = schedule(step, options.steps, options.learning_rate, options.final_learning_rate_fraction);
-        let (x, y) = batches.draw(target, &mut rng);
+        let (mut x, mut y) = batches.draw(target, &mut rng);
+        if let Some(miner) = miner.as_mut() {
+            if step % MINING_INTERVAL == 0 && !mining_region.is_empty() {
+                let said_inside = |flat: &[f32]| -> Vec<bool> {
+                    let points = Tensor::from_slice(flat).view([-1, 3]).to(x.device());
+                    tch::no_grad(|| {
+                        let ctx = net.context_from_latents(latents.shallow_clone(), &s.cuboids);
+                        let logits: Vec<Tensor> = points
+                            .split(16384, 0)
+                            .iter()
+                            .map(|chunk| {
+                                let local = ctx.frames.local(chunk);
+                                let w = annealed_weights(
+                                    &ctx.frames.signed_distance(&local),
+                                    rho,
+                                    t,
+                                    options.nearest_weights,
+                                );
+                                net.logits_with_weights(&ctx, &local, &w)
+                            })
+                            .collect();
+                        let logits: Vec<f32> =
+                            Vec::try_from(Tensor::cat(&logits, 0).to(tch::Device::Cpu).to_kind(Kind::Float))
+                                .expect("logits");
+                        logits.iter().map(|&l| l > 0.0).collect()
+                    })
+                };
+                let found = miner.mine(&mining_region, &field, threshold, said_inside, &mut rng);
+                tracing::debug!(
+                    "{}: step {step}: {found} points mined, {} in the pool",
+                    target.id,
+                    miner.pool.len() / 3
+                );
+            }
+            let mined = miner.draw(options.mined_points, &mut rng);
+            if !mined.is_empty() {
+                let mined = Tensor::from_slice(&mined).view([-1, 3]).to(x.device());
+                y = Tensor::cat(&[&y, &Tensor::zeros([mined.size()[0]], (y.kind(), y.device()))], 0);
+                x = Tensor::cat(&[&x, &mined], 0);
+            }
+        }
         adam.zero_grad();
         let ctx = net.context_from_latents(latents.shallow_clone(), &s.cuboids);
         let local = ctx.frames.local(&x);
@@ -307,6 +453,7 @@ pub fn overfit(
     record.iou_latents_fitted = iou_latents_fitted;
     record.training_points = all_points.size()[0] as usize;
     record.joint_points_left_out = du + dn;
+    record.mined = miner.map_or(0, |m| m.found);
     Ok(Overfitted { vs, net, features, latents, record })
 }
 
@@ -524,6 +671,52 @@ mod tests {
         // A box that fills the cube leaves nowhere to draw from: none, and no endless loop.
         let all = Aabb { min: DVec3::splat(-2.0), max: DVec3::splat(2.0) };
         assert!(empty_points(10, 1.3, &cuboids, &all, &mut rng).is_empty());
+    }
+
+    #[test]
+    fn mining_keeps_what_the_network_wrongly_fills_far_from_the_surface_outside_the_joints() {
+        // One closed box, and a second cuboid beside it whose joint band
+        // (lambda >= 0.5 near the contact at x = 0.3) is left free.
+        let surface = TriMesh::axis_aligned_box(DVec3::new(-0.3, -0.2, -0.2), DVec3::new(0.3, 0.2, 0.2), 0);
+        let cuboids = [
+            Cuboid::axis_aligned(DVec3::ZERO, DVec3::new(0.6, 0.4, 0.4)),
+            Cuboid::axis_aligned(DVec3::new(0.6, 0.0, 0.0), DVec3::new(0.6, 0.4, 0.4)),
+        ];
+        let field = BlendingField::unedited(&cuboids, Policy::All, 0.35);
+        let region = Aabb { min: DVec3::splat(-1.0), max: DVec3::splat(1.0) };
+        let mut miner = Miner::new(&surface).unwrap();
+        let mut rng = ChaCha8Rng::seed_from_u64(5);
+        // A network that fills everything but the half x < -0.8.
+        let says_inside = |flat: &[f32]| flat.chunks_exact(3).map(|p| p[0] >= -0.8).collect::<Vec<bool>>();
+        let found = miner.mine(&region, &field, 0.5, says_inside, &mut rng);
+        assert_eq!(
+            miner.pool.len() / 3,
+            found.min(MINING_POOL / MINING_ROUNDS_KEPT),
+            "at most a quarter of the pool a round"
+        );
+        // The cube less the half it leaves empty, the box grown by the margin and the joint band:
+        // well over half of the candidates.
+        assert!(found > MINING_CANDIDATES / 2, "{found} of {MINING_CANDIDATES} mined");
+        let distance = SurfaceDistance::new(&surface).unwrap();
+        for p in miner.pool.chunks_exact(3) {
+            let p = DVec3::new(p[0] as f64, p[1] as f64, p[2] as f64);
+            assert!(p.x >= -0.8, "{p}: the network called it empty");
+            assert!(distance.unsigned_distance(p) >= MINING_MIN_DISTANCE - 1e-6, "{p}: beside the surface");
+            assert!(p.abs().cmpgt(DVec3::new(0.3, 0.2, 0.2)).any(), "{p}: inside the shape");
+            assert!(field.lambda(p) < 0.5, "{p}: in a joint left out");
+        }
+        // A network without mistakes adds none.
+        let mut again = 0;
+        for _ in 0..MINING_ROUNDS_KEPT {
+            again += miner.mine(&region, &field, 0.5, says_inside, &mut rng);
+        }
+        assert_eq!(miner.pool.len(), 3 * MINING_POOL, "the newest kept, at most the pool's size");
+        assert_eq!(miner.found, found + again, "every round counted");
+        let none = miner.mine(&region, &field, 0.5, |flat: &[f32]| vec![false; flat.len() / 3], &mut rng);
+        assert_eq!(none, 0);
+        let drawn = miner.draw(100, &mut rng);
+        assert_eq!(drawn.len(), 300);
+        assert!(Miner::new(&surface).unwrap().draw(100, &mut rng).is_empty(), "an empty pool gives none");
     }
 
     #[test]

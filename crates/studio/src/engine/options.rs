@@ -58,8 +58,12 @@ mod tests {
             (overfit.joint_threshold, overfit.steps, overfit.kept_ends, policy),
             (1.0, 7, 0.16, Policy::Carried)
         );
-        options.method =
-            MethodOverrides { joint_threshold: Some(0.5), policy: Some(Policy::Changed), kept_ends: Some(0.0) };
+        options.method = MethodOverrides {
+            joint_threshold: Some(0.5),
+            policy: Some(Policy::Changed),
+            kept_ends: Some(0.0),
+            mined_points: None,
+        };
         let (overfit, MethodDefaults { policy, .. }) = options.method_for(tmp.path()).unwrap();
         assert_eq!((overfit.joint_threshold, overfit.kept_ends, policy), (0.5, 0.0, Policy::Changed));
         // A bad value given is refused by name.
