@@ -164,7 +164,8 @@ pub(crate) struct MinedPointsArg {
     /// shape's surface: every 50 steps points are drawn in the box around the shape, and those it
     /// puts inside though they lie outside the shape, at least two surface cells from it, are
     /// trained on as empty from then on. Clears specks of stray surface that no prepared sample
-    /// is near. 0 is the paper's sampling. Default: the model folder's `method.toml`, else 0.
+    /// is near. 0 is the paper's sampling. Default: the model folder's `method.toml` (the lamp
+    /// model's 256), else 0.
     #[arg(long)]
     mined_points: Option<usize>,
 }
