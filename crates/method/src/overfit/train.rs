@@ -330,18 +330,24 @@ pub fn overfit(
     let empty_extent = EMPTY_SAMPLING_GROWTH * crate::output::extraction_extent(target.cuboids);
     let all_points = Tensor::cat(&[&uniform, &near], 0);
     let all_occ = Tensor::cat(&[&uniform_occ, &near_occ], 0);
-    let evaluate_iou = |net: &NeuFormNet, latents: &Tensor, t: f64| {
+    // The network's logits at `points` with the aggregation weights of training progress `t`.
+    let annealed_logits = |net: &NeuFormNet, latents: &Tensor, points: &Tensor, t: f64| {
         tch::no_grad(|| {
             let ctx = net.context_from_latents(latents.shallow_clone(), &s.cuboids);
-            let mut logits = Vec::new();
-            for chunk in all_points.split(16384, 0) {
-                let local = ctx.frames.local(&chunk);
-                let w = annealed_weights(&ctx.frames.signed_distance(&local), rho, t, options.nearest_weights);
-                logits.push(net.logits_with_weights(&ctx, &local, &w));
-            }
-            iou(&Tensor::cat(&logits, 0), &all_occ)
+            let logits: Vec<Tensor> = points
+                .split(16384, 0)
+                .iter()
+                .map(|chunk| {
+                    let local = ctx.frames.local(chunk);
+                    let w = annealed_weights(&ctx.frames.signed_distance(&local), rho, t, options.nearest_weights);
+                    net.logits_with_weights(&ctx, &local, &w)
+                })
+                .collect();
+            Tensor::cat(&logits, 0)
         })
     };
+    let evaluate_iou =
+        |net: &NeuFormNet, latents: &Tensor, t: f64| iou(&annealed_logits(net, latents, &all_points, t), &all_occ);
     // Before: the generalizable network as it is (kernel weights).
     let iou_before = evaluate_iou(&net, &latents, 0.0);
     let (features, latents, iou_latents_fitted) = if options.latent_steps > 0 {
@@ -384,27 +390,8 @@ pub fn overfit(
             if step % MINING_INTERVAL == 0 && !mining_region.is_empty() {
                 let said_inside = |flat: &[f32]| -> Vec<bool> {
                     let points = Tensor::from_slice(flat).view([-1, 3]).to(x.device());
-                    tch::no_grad(|| {
-                        let ctx = net.context_from_latents(latents.shallow_clone(), &s.cuboids);
-                        let logits: Vec<Tensor> = points
-                            .split(16384, 0)
-                            .iter()
-                            .map(|chunk| {
-                                let local = ctx.frames.local(chunk);
-                                let w = annealed_weights(
-                                    &ctx.frames.signed_distance(&local),
-                                    rho,
-                                    t,
-                                    options.nearest_weights,
-                                );
-                                net.logits_with_weights(&ctx, &local, &w)
-                            })
-                            .collect();
-                        let logits: Vec<f32> =
-                            Vec::try_from(Tensor::cat(&logits, 0).to(tch::Device::Cpu).to_kind(Kind::Float))
-                                .expect("logits");
-                        logits.iter().map(|&l| l > 0.0).collect()
-                    })
+                    let logits = annealed_logits(&net, &latents, &points, t).to(tch::Device::Cpu).to_kind(Kind::Float);
+                    Vec::<f32>::try_from(logits).expect("float logits").iter().map(|&l| l > 0.0).collect()
                 };
                 let found = miner.mine(&mining_region, &field, threshold, said_inside, &mut rng);
                 tracing::debug!(
