@@ -7,6 +7,7 @@ use crate::error::MethodError;
 use neuform_data::prepare::PreparedShape;
 use neuform_geometry::distance::SurfaceDistance;
 use neuform_geometry::mesh::Aabb;
+use neuform_geometry::sampling::uniform_in_box;
 use neuform_geometry::winding::WindingNumber;
 use neuform_geometry::{Cuboid, DVec3, TriMesh};
 use neuform_model::adam::Adam;
@@ -146,13 +147,8 @@ impl Miner {
         inside: impl Fn(&[f32]) -> Vec<bool>,
         rng: &mut ChaCha8Rng,
     ) -> usize {
-        let size = region.max - region.min;
         let candidates: Vec<DVec3> = (0..MINING_CANDIDATES)
-            .map(|_| {
-                region.min
-                    + size
-                        * DVec3::new(rng.random_range(0.0..1.0), rng.random_range(0.0..1.0), rng.random_range(0.0..1.0))
-            })
+            .map(|_| uniform_in_box(region.min, region.max, rng))
             .filter(|&p| field.lambda(p) < threshold)
             .collect();
         let flat: Vec<f32> = candidates.iter().flat_map(|p| [p.x as f32, p.y as f32, p.z as f32]).collect();
@@ -385,11 +381,11 @@ pub fn overfit(
     let mut tail = Vec::new();
     for step in 0..options.steps {
         let (t, lr) = schedule(step, options.steps, options.learning_rate, options.final_learning_rate_fraction);
-        let (mut x, mut y) = batches.draw(target, &mut rng);
+        let mut mined = Vec::new();
         if let Some(miner) = miner.as_mut() {
             if step % MINING_INTERVAL == 0 && !mining_region.is_empty() {
                 let said_inside = |flat: &[f32]| -> Vec<bool> {
-                    let points = Tensor::from_slice(flat).view([-1, 3]).to(x.device());
+                    let points = Tensor::from_slice(flat).view([-1, 3]).to(uniform.device());
                     let logits = annealed_logits(&net, &latents, &points, t).to(tch::Device::Cpu).to_kind(Kind::Float);
                     Vec::<f32>::try_from(logits).expect("float logits").iter().map(|&l| l > 0.0).collect()
                 };
@@ -400,13 +396,9 @@ pub fn overfit(
                     miner.pool.len() / 3
                 );
             }
-            let mined = miner.draw(options.mined_points, &mut rng);
-            if !mined.is_empty() {
-                let mined = Tensor::from_slice(&mined).view([-1, 3]).to(x.device());
-                y = Tensor::cat(&[&y, &Tensor::zeros([mined.size()[0]], (y.kind(), y.device()))], 0);
-                x = Tensor::cat(&[&x, &mined], 0);
-            }
+            mined = miner.draw(options.mined_points, &mut rng);
         }
+        let (x, y) = batches.draw(target, &mined, &mut rng);
         adam.zero_grad();
         let ctx = net.context_from_latents(latents.shallow_clone(), &s.cuboids);
         let local = ctx.frames.local(&x);
@@ -505,14 +497,17 @@ impl<'t> Batches<'t> {
         Self { joint: Some((points, targets)), joint_count, near_count: self.near_count - joint_count, ..self }
     }
 
-    fn draw(&self, target: &OverfitTarget, rng: &mut ChaCha8Rng) -> (Tensor, Tensor) {
+    /// One step's points and labels. `mined` (x, y, z, from [`Miner::draw`])
+    /// are known empty like the points outside the shape's box, and join them.
+    fn draw(&self, target: &OverfitTarget, mined: &[f32], rng: &mut ChaCha8Rng) -> (Tensor, Tensor) {
         let device = self.uniform.device();
         let pick = |n: i64, k: usize, rng: &mut ChaCha8Rng| {
             Tensor::from_slice(&(0..k).map(|_| rng.random_range(0..n)).collect::<Vec<i64>>()).to(device)
         };
         let iu = pick(self.uniform.size()[0], self.uniform_count, rng);
         let inn = pick(self.near.size()[0], self.near_count, rng);
-        let empty = empty_points(self.empty_count, self.empty_extent, target.cuboids, &target.occupied, rng);
+        let mut empty = empty_points(self.empty_count, self.empty_extent, target.cuboids, &target.occupied, rng);
+        empty.extend_from_slice(mined);
         let empty = Tensor::from_slice(&empty).view([-1, 3]).to(device);
         let mut x = vec![self.uniform.index_select(0, &iu), self.near.index_select(0, &inn), empty.shallow_clone()];
         let mut y = vec![
@@ -553,7 +548,7 @@ fn fit_latents(
     for step in 0..options.latent_steps {
         let (_, lr) =
             schedule(step, options.latent_steps, options.latent_learning_rate, options.final_learning_rate_fraction);
-        let (x, y) = batches.draw(target, rng);
+        let (x, y) = batches.draw(target, &[], rng);
         adam.zero_grad();
         let ctx = net.context_from_latents(net.mix_parts(&g, &s.cuboids), &s.cuboids);
         let loss =
