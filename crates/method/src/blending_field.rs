@@ -35,6 +35,45 @@ fn kernel(distance: f64, radius: f64) -> f64 {
 /// share of `rho`: half, a first choice that was not tuned.
 pub const NARROWED_RADIUS: f64 = 0.5;
 
+/// Where a point of a changed part was before the edit, as the overfitted
+/// side sees it: through the affine map of the part's cuboids (the uniform
+/// stretch), or with the scaled part's ends kept at the original scale.
+#[derive(Clone, Copy, Debug)]
+enum BackMap {
+    Affine(DAffine3),
+    /// Per local axis, `|u| >= half - ends` moves by the change of half
+    /// size and the interior is scaled to fit: the scalar form of
+    /// `neuform_model::blend::kept_ends_local`, which the overfitted side applies.
+    KeptEnds {
+        edited: Cuboid,
+        original: Cuboid,
+        ends: DVec3,
+    },
+}
+
+impl BackMap {
+    fn apply(&self, x: DVec3) -> DVec3 {
+        match self {
+            BackMap::Affine(a) => a.transform_point3(x),
+            BackMap::KeptEnds { edited, original, ends } => {
+                let (half, frozen) = (edited.size * 0.5, original.size * 0.5);
+                let u = edited.world_to_local(x);
+                let axis = |u: f64, half: f64, frozen: f64, end: f64| {
+                    let inner_new = (half - end).max(1e-9);
+                    let a = u.abs();
+                    let mapped = if a < inner_new { a * (frozen - end) / inner_new } else { a - (half - frozen) };
+                    mapped.copysign(u)
+                };
+                original.local_to_world(DVec3::new(
+                    axis(u.x, half.x, frozen.x, ends.x),
+                    axis(u.y, half.y, frozen.y, ends.y),
+                    axis(u.z, half.z, frozen.z, ends.z),
+                ))
+            }
+        }
+    }
+}
+
 /// Which cuboids make the set `S` of Eq. 6.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, serde::Serialize, serde::Deserialize, clap::ValueEnum)]
 #[serde(rename_all = "lowercase")]
@@ -109,7 +148,7 @@ pub struct BlendingField {
     /// Per edited part, for [`Policy::Carried`]: the map from its edited
     /// cuboid back to its original one, for changed parts of the original
     /// shape (a donor's part was overfitted in another shape).
-    to_original: Vec<Option<(usize, DAffine3)>>,
+    to_original: Vec<Option<(usize, BackMap)>>,
     pub policy: Policy,
     pub rho: f64,
 }
@@ -131,12 +170,28 @@ impl BlendingField {
                 .iter()
                 .map(|p| {
                     let j = p.origin().filter(|&j| p.changed() && p.source() == PartSource { shape: 0, part: j })?;
-                    Some((j, p.cuboid().affine_to(original.get(j)?)))
+                    Some((j, BackMap::Affine(p.cuboid().affine_to(original.get(j)?))))
                 })
                 .collect(),
             policy,
             rho,
         }
+    }
+
+    /// The same field where the overfitted side keeps the scaled parts'
+    /// ends (`ends[i]`: part `i`'s kept ends per local axis, as
+    /// `neuform_model::blend::kept_ends_local` takes them), so that a
+    /// changed part's carried joint bands are found where the overfitted
+    /// side puts what it learnt there, not where the uniform stretch would.
+    pub fn with_kept_ends(mut self, ends: &[DVec3]) -> Self {
+        for (i, map) in self.to_original.iter_mut().enumerate() {
+            if let (Some((j, back)), Some(&e)) = (map.as_mut(), ends.get(i)) {
+                if e != DVec3::ZERO {
+                    *back = BackMap::KeptEnds { edited: self.edited[i], original: self.original[*j], ends: e };
+                }
+            }
+        }
+        self
     }
 
     /// The field of an unedited shape.
@@ -173,9 +228,7 @@ impl BlendingField {
             here = here.max(kernel(unchanged, NARROWED_RADIUS * self.rho));
         }
         match (self.policy, self.to_original[nearest]) {
-            (Policy::Carried | Policy::Narrowed, Some((j, back))) => {
-                here.max(self.original_joint(j, back.transform_point3(x)))
-            }
+            (Policy::Carried | Policy::Narrowed, Some((j, back))) => here.max(self.original_joint(j, back.apply(x))),
             _ => here,
         }
     }
@@ -263,6 +316,67 @@ mod tests {
             (BlendingField::unedited(&c, Policy::All, 0.35), BlendingField::unedited(&c, Policy::Carried, 0.35));
         for x in [-0.7, -0.2, 0.0, 0.3] {
             assert_eq!(a.lambda(DVec3::new(x, 0.1, 0.0)), b.lambda(DVec3::new(x, 0.1, 0.0)));
+        }
+    }
+
+    /// The right cube stretched to twice its length along x, its face
+    /// towards the left cube staying put. With its ends kept (0.25 of the
+    /// original scale at each face, as the overfitted side keeps them), a
+    /// point 0.2 inside that face maps back to where it is, so the carried
+    /// band is the joint band that was there; the uniform stretch would map
+    /// it to 0.1 inside and draw the band out over the stretched part.
+    #[test]
+    fn kept_ends_carry_the_joint_bands_where_the_overfitted_side_puts_them() {
+        let c = two_boxes();
+        let stretched = Cuboid::axis_aligned(DVec3::new(1.05, 0.0, 0.0), DVec3::new(2.0, 1.0, 1.0));
+        let parts = [part(0, c[0], Some(0), false), part(1, stretched, Some(1), true)];
+        let uniform = BlendingField::new(&c, &parts, Policy::Carried, 0.35);
+        let kept =
+            BlendingField::new(&c, &parts, Policy::Carried, 0.35).with_kept_ends(&[DVec3::ZERO, DVec3::splat(0.25)]);
+        let x = DVec3::new(0.25, 0.0, 0.0);
+        assert!((kept.lambda(x) - triweight(0.30, 0.35)).abs() < 1e-12, "{}", kept.lambda(x));
+        assert!((uniform.lambda(x) - triweight(0.20, 0.35)).abs() < 1e-12, "{}", uniform.lambda(x));
+        // Without kept ends on a part, its map stays the uniform stretch.
+        let none = BlendingField::new(&c, &parts, Policy::Carried, 0.35).with_kept_ends(&[DVec3::ZERO; 2]);
+        assert_eq!(none.lambda(x), uniform.lambda(x));
+    }
+
+    /// The field's map back with kept ends is the overfitted side's own
+    /// (`kept_ends_local`, in the frozen cuboid's frame), on a turned part
+    /// scaled differently along each axis, inside and beyond its faces.
+    #[test]
+    fn the_kept_ends_map_back_is_the_overfitted_sides() {
+        use rand::{RngExt, SeedableRng};
+        use tch::Tensor;
+        let turn = glam::DMat3::from_rotation_y(0.4) * glam::DMat3::from_rotation_x(-0.3);
+        let original = Cuboid { center: DVec3::new(0.1, -0.2, 0.3), size: DVec3::new(0.8, 0.4, 0.6), rotation: turn };
+        let edited = Cuboid { center: DVec3::new(0.2, -0.1, 0.25), size: DVec3::new(1.2, 0.3, 0.6), rotation: turn };
+        let ends = (original.size.min(edited.size) * 0.25).min(DVec3::splat(0.16));
+        let back = BackMap::KeptEnds { edited, original, ends };
+        let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(3);
+        let points: Vec<DVec3> = (0..200)
+            .map(|_| {
+                edited.local_to_world(DVec3::new(
+                    rng.random_range(-0.8..0.8),
+                    rng.random_range(-0.3..0.3),
+                    rng.random_range(-0.4..0.4),
+                ))
+            })
+            .collect();
+        let tensor = |v: &[DVec3], shape: &[i64]| {
+            Tensor::from_slice(&v.iter().flat_map(|p| p.to_array()).collect::<Vec<f64>>()).view(shape)
+        };
+        let local: Vec<DVec3> = points.iter().map(|&p| edited.world_to_local(p)).collect();
+        let mapped = neuform_model::blend::kept_ends_local(
+            &tensor(&local, &[-1, 1, 3]),
+            &tensor(&[edited.size * 0.5], &[1, 3]),
+            &tensor(&[original.size * 0.5], &[1, 3]),
+            &tensor(&[ends], &[1, 3]),
+        );
+        let mapped = Vec::<f64>::try_from(mapped.view([-1])).unwrap();
+        for (i, &p) in points.iter().enumerate() {
+            let want = original.local_to_world(DVec3::from_slice(&mapped[3 * i..3 * i + 3]));
+            assert!((back.apply(p) - want).length() < 1e-12, "{p}: {} against {want}", back.apply(p));
         }
     }
 

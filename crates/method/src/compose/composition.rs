@@ -107,21 +107,23 @@ impl<'a> Composition<'a> {
         let frozen_cuboids: Vec<Vec<Cuboid>> = overfits.iter().map(|o| o.cuboids()).collect();
         let frozen_code =
             codes(&parts.iter().map(|p| frozen_cuboids[p.source().shape][p.source().part]).collect::<Vec<_>>(), device);
-        // One (n, 3) row per part of what it is now against its frozen self.
-        let per_part = |row: &dyn Fn(&ComposedPart, &Cuboid, f64) -> DVec3| -> Tensor {
-            let flat: Vec<f32> = parts
-                .iter()
-                .flat_map(|p| {
-                    let PartSource { shape, part } = p.source();
-                    row(p, &frozen_cuboids[shape][part], overfits[shape].record.options.kept_ends)
-                        .to_array()
-                        .map(|v| v as f32)
-                })
-                .collect();
+        // Per part, how far in from each face its overfitted side keeps the
+        // original scale (`OverfitOptions::kept_ends`, less than a quarter
+        // of the part's frozen and current sizes); none when no part keeps any.
+        let kept_ends: Option<Vec<DVec3>> =
+            parts.iter().any(|p| overfits[p.source().shape].record.options.kept_ends > 0.0).then(|| {
+                parts
+                    .iter()
+                    .map(|p| {
+                        let PartSource { shape, part } = p.source();
+                        let margin = overfits[shape].record.options.kept_ends.max(0.0);
+                        (frozen_cuboids[shape][part].size.min(p.cuboid().size) * 0.25).min(DVec3::splat(margin))
+                    })
+                    .collect()
+            });
+        let kept_ends_rows = kept_ends.as_ref().map(|ends| {
+            let flat: Vec<f32> = ends.iter().flat_map(|e| e.to_array().map(|v| v as f32)).collect();
             Tensor::from_slice(&flat).view([parts.len() as i64, 3]).to(device)
-        };
-        let kept_ends = parts.iter().any(|p| overfits[p.source().shape].record.options.kept_ends > 0.0).then(|| {
-            per_part(&|p, frozen, margin| (frozen.size.min(p.cuboid().size) * 0.25).min(DVec3::splat(margin.max(0.0))))
         });
         let blended = Blended::new(
             &generalizable.net,
@@ -132,11 +134,14 @@ impl<'a> Composition<'a> {
                 frozen_latents: &frozen,
                 sources: &source_nets,
                 frozen_cuboids: &frozen_code,
-                kept_ends: kept_ends.as_ref(),
+                kept_ends: kept_ends_rows.as_ref(),
             },
         )?;
         let original = frozen_cuboids.into_iter().next().expect("checked: at least one overfitted shape");
-        let field = BlendingField::new(&original, &parts, policy, generalizable.config.model.rho);
+        let mut field = BlendingField::new(&original, &parts, policy, generalizable.config.model.rho);
+        if let Some(ends) = &kept_ends {
+            field = field.with_kept_ends(ends);
+        }
         Ok(Self { generalizable, overfits, parts, original, field, blended })
     }
 
