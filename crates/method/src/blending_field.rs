@@ -88,8 +88,9 @@ pub enum Policy {
     #[value(help = "only the joints of changed (edited or swapped) parts; no edit, no generalizable network")]
     Changed,
     /// `All`, and also where a changed part carries its original joint
-    /// bands to: a point whose place before the edit (through the affine
-    /// map of its nearest cuboid, the one the overfitted side applies) lay
+    /// bands to: a point whose place before the edit (through the map of
+    /// its nearest cuboid that the overfitted side applies: the affine map,
+    /// or with kept ends [`BlendingField::with_kept_ends`]) lay
     /// within rho of another original cuboid. Overfitting leaves those
     /// bands out (lambda >= 0.5 there), so after a stretch or a move the
     /// overfitted values there are untrained: a seat widened 1.3x carries
