@@ -184,12 +184,15 @@ impl BlendingField {
     /// `neuform_model::blend::kept_ends_local` takes them), so that a
     /// changed part's carried joint bands are found where the overfitted
     /// side puts what it learnt there, not where the uniform stretch would.
+    ///
+    /// Every part takes that map, zero ends included: once any part of a
+    /// composition keeps ends the blend runs `kept_ends_local` for all of
+    /// them, and with zero ends that is the uniform stretch only inside the
+    /// cuboid; beyond a face it moves with the face.
     pub fn with_kept_ends(mut self, ends: &[DVec3]) -> Self {
         for (i, map) in self.to_original.iter_mut().enumerate() {
             if let (Some((j, back)), Some(&e)) = (map.as_mut(), ends.get(i)) {
-                if e != DVec3::ZERO {
-                    *back = BackMap::KeptEnds { edited: self.edited[i], original: self.original[*j], ends: e };
-                }
+                *back = BackMap::KeptEnds { edited: self.edited[i], original: self.original[*j], ends: e };
             }
         }
         self
@@ -337,9 +340,15 @@ mod tests {
         let x = DVec3::new(0.25, 0.0, 0.0);
         assert!((kept.lambda(x) - triweight(0.30, 0.35)).abs() < 1e-12, "{}", kept.lambda(x));
         assert!((uniform.lambda(x) - triweight(0.20, 0.35)).abs() < 1e-12, "{}", uniform.lambda(x));
-        // Without kept ends on a part, its map stays the uniform stretch.
+        // Zero ends are the uniform stretch inside the cuboid, but beyond its
+        // face the map moves with the face, as the blend's `kept_ends_local`
+        // does: 0.1 outside the stretched part's face is 0.1 outside the
+        // original's, where the uniform stretch would put it 0.05 outside.
         let none = BlendingField::new(&c, &parts, Policy::Carried, 0.35).with_kept_ends(&[DVec3::ZERO; 2]);
-        assert_eq!(none.lambda(x), uniform.lambda(x));
+        assert!((none.lambda(x) - uniform.lambda(x)).abs() < 1e-12, "{} {}", none.lambda(x), uniform.lambda(x));
+        let beyond = DVec3::new(2.15, 0.0, 0.0);
+        let back = none.to_original[1].expect("the stretched part has an original").1.apply(beyond);
+        assert!((back - DVec3::new(1.15, 0.0, 0.0)).length() < 1e-12, "{back}");
     }
 
     /// The field's map back with kept ends is the overfitted side's own
