@@ -701,9 +701,33 @@ fn eval_commands_run_on_partnet_layout_folders_and_repeat_exactly() {
     let mut args = vec!["eval".to_string(), "edit".to_string()];
     args.extend(common("exact"));
     args.push("--exact-row".into());
+    args.push("--meshes".into());
     let (ok, log) = run(args);
     assert!(ok, "{log}");
     let exact = read("exact");
+    // `--meshes` writes each case's truth and variant meshes, named after its
+    // picture, and they are the meshes scored: as many triangles.
+    let cases = exact["cases"].as_array().unwrap();
+    for (k, c) in cases.iter().enumerate() {
+        let shape = c["shape"].as_str().unwrap();
+        let of_shape: Vec<usize> = (0..cases.len()).filter(|&i| cases[i]["shape"] == shape).collect();
+        let name = if of_shape.len() == 1 {
+            shape.to_string()
+        } else {
+            format!("{shape}-{}", of_shape.iter().position(|&i| i == k).unwrap())
+        };
+        assert!(tmp.path().join("exact").join(format!("{name}.png")).is_file(), "{name}.png");
+        let triangles = |variant: &str| {
+            let obj = std::fs::read_to_string(tmp.path().join("exact/meshes").join(format!("{name}-{variant}.obj")))
+                .unwrap_or_else(|e| panic!("{name}-{variant}.obj: {e}"));
+            obj.lines().filter(|l| l.starts_with("f ")).count()
+        };
+        assert!(triangles("truth") > 0);
+        for v in c["variants"].as_array().unwrap().iter().filter(|v| v["variant"] != "exact") {
+            let variant = v["variant"].as_str().unwrap();
+            assert_eq!(triangles(variant) as u64, v["triangles"].as_u64().unwrap(), "{name} {variant}");
+        }
+    }
     let metrics = |v: &serde_json::Value| serde_json::json!([v["iou"], v["chamfer_x100"], v["emd"], v["sdf_x100"]]);
     for (with, without) in exact["cases"].as_array().unwrap().iter().zip(gen["cases"].as_array().unwrap()) {
         let (with, without) = (with["variants"].as_array().unwrap(), without["variants"].as_array().unwrap());

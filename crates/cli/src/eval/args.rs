@@ -90,6 +90,15 @@ pub struct EvalArgs {
     /// against it: near the floor there is little left to gain.
     #[arg(long)]
     pub(super) exact_row: bool,
+    /// Also write each case's meshes as OBJ files (parts as groups) under
+    /// `OUT/meshes/`, named after its picture: `<case>-truth.obj` (the
+    /// surface the Chamfer and EMD figures compare with) and
+    /// `<case>-generalizable.obj`, `-neuform.obj`, `-overfitted.obj`,
+    /// extracted at `--resolution` as the scored meshes are (the pictures
+    /// then use them too). For a closer look than a picture gives, in any
+    /// mesh viewer.
+    #[arg(long)]
+    pub(super) meshes: bool,
     /// Seed of every sample drawn.
     #[arg(long, default_value_t = 0)]
     pub(super) seed: u64,

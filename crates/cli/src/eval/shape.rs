@@ -110,7 +110,7 @@ pub(super) fn eval_shape(
                 None,
                 options.policy,
                 Some(prepared.surface.clone()),
-                a.resolution,
+                a,
                 &a.out.join(format!("{}.png", prepared.id)),
             )?;
         }
@@ -138,7 +138,7 @@ pub(super) fn eval_shape(
                     Some(edit),
                     options.policy,
                     Some(generated.truth_mesh(&edited.maps, a.truth_resolution)),
-                    a.resolution,
+                    a,
                     &a.out.join(picture_name(&prepared.id, j, edits.len())),
                 )?;
             }
@@ -176,7 +176,7 @@ pub(super) fn eval_shape(
                 sheet_of(
                     &comp,
                     Some(prepared.surface.clone()),
-                    a.resolution,
+                    a,
                     &a.out.join(picture_name(&prepared.id, j, edits.len())),
                 )?;
             }
@@ -272,35 +272,48 @@ pub(super) const PICTURE_RESOLUTION: usize = 96;
 
 /// A case's picture: truth, generalizable, NeuForm (blending with the
 /// run's `policy`, as it is scored), overfitted (meshes at the run's
-/// resolution, at most [`PICTURE_RESOLUTION`]).
+/// resolution, at most [`PICTURE_RESOLUTION`] unless `--meshes` asks for
+/// the meshes themselves).
 fn picture(
     generalizable: &LoadedModel,
     overfitted: &Overfitted,
     edit: Option<&neuform_method::EditFile>,
     policy: Policy,
     truth: Option<TriMesh>,
-    resolution: usize,
+    a: &EvalArgs,
     path: &Path,
 ) -> Result<()> {
     let comp = match edit {
         Some(e) => Composition::edit(generalizable, overfitted, e, policy)?.0,
         None => Composition::unedited(generalizable, overfitted, policy)?,
     };
-    sheet_of(&comp, truth, resolution, path)
+    sheet_of(&comp, truth, a, path)
 }
 
-fn sheet_of(comp: &Composition, truth: Option<TriMesh>, resolution: usize, path: &Path) -> Result<()> {
-    let mut meshes: Vec<TriMesh> = Vec::new();
+/// The picture at `path`; with `--meshes`, also the meshes in it under
+/// `OUT/meshes/`, named after the picture: `<case>-truth.obj` and one per
+/// variant, extracted at the run's resolution as the scored meshes are.
+fn sheet_of(comp: &Composition, truth: Option<TriMesh>, a: &EvalArgs, path: &Path) -> Result<()> {
+    let mut meshes: Vec<(&str, TriMesh)> = Vec::new();
     if let Some(mut t) = truth {
         output::label_by_nearest(&mut t, &comp.cuboids());
-        meshes.push(t);
+        meshes.push(("truth", t));
     }
+    let resolution = if a.meshes { a.resolution } else { a.resolution.min(PICTURE_RESOLUTION) };
     for v in [Variant::Generalizable, Variant::NeuForm(BlendMode::Parameters), Variant::Overfitted] {
-        let (mut m, _) = output::extract(&comp.field(v), comp.extent(), resolution.min(PICTURE_RESOLUTION));
+        let (mut m, _) = output::extract(&comp.field(v), comp.extent(), resolution);
         output::label_by_nearest(&mut m, &comp.cuboids());
-        meshes.push(m);
+        meshes.push((v.name(), m));
     }
-    let refs: Vec<&TriMesh> = meshes.iter().collect();
+    if a.meshes {
+        let dir = a.out.join("meshes");
+        std::fs::create_dir_all(&dir)?;
+        let case = path.file_stem().and_then(|s| s.to_str()).unwrap_or("case");
+        for (name, m) in &meshes {
+            neuform_geometry::io::write_mesh(&dir.join(format!("{case}-{name}.obj")), m)?;
+        }
+    }
+    let refs: Vec<&TriMesh> = meshes.iter().map(|(_, m)| m).collect();
     write_png(path, &output::comparison_sheet(&refs, &comp.cuboids(), 256))?;
     Ok(())
 }
