@@ -11,11 +11,20 @@ pub fn mean_squared_nearest(from: &[DVec3], to: &[DVec3]) -> f64 {
     if from.is_empty() || to.is_empty() {
         return f64::NAN;
     }
+    squared_nearest(from, to).iter().sum::<f64>() / from.len() as f64
+}
+
+/// Each point of `from`'s squared distance to its nearest point of `to`
+/// (empty when `to` is).
+pub fn squared_nearest(from: &[DVec3], to: &[DVec3]) -> Vec<f64> {
+    if to.is_empty() {
+        return Vec::new();
+    }
     let entries: Vec<[f64; 3]> = to.iter().map(|p| p.to_array()).collect();
     let tree: ImmutableKdTree<f64, 3> = ImmutableKdTree::new_from_slice(&entries).expect("a non-empty point set");
     let queries: Vec<[f64; 3]> = from.iter().map(|p| p.to_array()).collect();
     let nearest = tree.query_batch(&queries).nearest_one::<SquaredEuclidean<f64>>().execute();
-    nearest.iter().map(|n| n.distance).sum::<f64>() / from.len() as f64
+    nearest.iter().map(|n| n.distance).collect()
 }
 
 /// Symmetric Chamfer distance: the mean squared nearest-neighbour distance

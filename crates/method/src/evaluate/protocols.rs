@@ -199,6 +199,7 @@ impl<'a> Scoring<'a> {
         let chamfer_x100 =
             Regions::new(region_cd(true, options.chamfer_joint), region_cd(false, options.chamfer_non_joint));
         tracing::debug!("{name}: chamfer {:.1} s", start.elapsed().as_secs_f64());
+        self.log_chamfer(name, &surface, &surface_joint);
         let emd = Regions::new(region_emd(true), region_emd(false));
         tracing::debug!("{name}: emd {:.1} s", start.elapsed().as_secs_f64());
         let sdf_x100 = Regions::new(region_sdf(true, options.sdf_joint), region_sdf(false, options.sdf_non_joint));
@@ -287,6 +288,46 @@ impl<'a> Scoring<'a> {
             })
             .collect();
         tracing::debug!("{name}: largest SDF errors: {}", worst.join("; "));
+    }
+
+    /// Each region's Chamfer distance taken apart (`RUST_LOG=neuform_method=debug`):
+    /// its two directions, how much of each the farthest 1% of samples
+    /// hold, and where the five farthest lie. A figure made of a few far
+    /// samples is a flap or a speck; one spread over all is an offset.
+    fn log_chamfer(&self, name: &str, surface: &[DVec3], surface_joint: &[bool]) {
+        if !tracing::enabled!(tracing::Level::DEBUG) {
+            return;
+        }
+        let Self { options, truth_surface, truth_joint, .. } = self;
+        let direction = |from: &[DVec3], to: &[DVec3]| {
+            let d = neuform_geometry::metrics::squared_nearest(from, to);
+            let sum: f64 = d.iter().sum();
+            let mut order: Vec<usize> = (0..d.len()).collect();
+            order.sort_by(|&a, &b| d[b].total_cmp(&d[a]));
+            let top: f64 = order.iter().take(d.len().div_ceil(100)).map(|&i| d[i]).sum();
+            let worst: Vec<String> = order
+                .iter()
+                .take(5)
+                .map(|&i| format!("({:.2}, {:.2}, {:.2}) {:.3}", from[i].x, from[i].y, from[i].z, d[i].sqrt()))
+                .collect();
+            format!(
+                "{:.3} ({:.0}% in the farthest 1%; farthest {})",
+                100.0 * sum / d.len().max(1) as f64,
+                100.0 * top / sum.max(f64::MIN_POSITIVE),
+                worst.join(", ")
+            )
+        };
+        for (region, want, cap) in
+            [("joint", true, options.chamfer_joint), ("non-joint", false, options.chamfer_non_joint)]
+        {
+            let a = split(surface, surface_joint, want, cap);
+            let b = split(truth_surface, truth_joint, want, cap);
+            tracing::debug!(
+                "{name}: {region} CD x100, output to truth {}; truth to output {}",
+                direction(&a, &b),
+                direction(&b, &a)
+            );
+        }
     }
 
     /// The debug log's reach from the two meshes' vertices beside the one
