@@ -358,10 +358,10 @@ async fn a_mix_marks_the_donors_parts_and_refuses_parts_the_donor_lacks() {
     assert!(lamp["model"].as_str().unwrap().ends_with("models/lamp"), "{lamp}");
     let chair = json_of(&post(&app, "/api/open", json!({ "shape": "chair-000003" })).await.1);
     assert!(chair["model"].as_str().unwrap().ends_with("models/chair"), "{chair}");
-    // Each with its own model's method.toml (the lamp model's: the paper's joint threshold, `carried`, mining).
+    // Each with its own model's method.toml (the lamp model's: the chair model's options, and mining).
     let chair_method = json!({ "joint_threshold": 1.0, "policy": "narrowed", "kept_ends": 0.0, "mined_points": 0 });
     assert_eq!(chair["method"], chair_method, "{chair}");
-    let lamp_method = json!({ "joint_threshold": 0.5, "policy": "carried", "kept_ends": 0.0, "mined_points": 256 });
+    let lamp_method = json!({ "joint_threshold": 1.0, "policy": "narrowed", "kept_ends": 0.0, "mined_points": 256 });
     assert_eq!(lamp["method"], lamp_method, "{lamp}");
     let (s, b) = post(&app, "/api/extract", extract("lamp-000000", json!([]), "neuform", 24)).await;
     assert_eq!(s, StatusCode::OK, "{}", String::from_utf8_lossy(&b));
