@@ -4,7 +4,17 @@ use std::path::Path;
 use std::process::Command;
 
 fn neuform(args: &[&str]) -> (bool, String) {
-    let out = Command::new(env!("CARGO_BIN_EXE_neuform")).args(args).env("RUST_LOG", "info").output().expect("runs");
+    neuform_with(args, &[])
+}
+
+/// [`neuform`] with extra environment variables.
+fn neuform_with(args: &[&str], env: &[(&str, &str)]) -> (bool, String) {
+    let out = Command::new(env!("CARGO_BIN_EXE_neuform"))
+        .args(args)
+        .env("RUST_LOG", "info")
+        .envs(env.iter().copied())
+        .output()
+        .expect("runs");
     (out.status.success(), String::from_utf8_lossy(&out.stdout).into_owned() + &String::from_utf8_lossy(&out.stderr))
 }
 
@@ -607,9 +617,13 @@ fn eval_commands_run_on_partnet_layout_folders_and_repeat_exactly() {
             "4000".into(),
         ]
     };
+    // One libtorch thread per process, as `--jobs 2`'s workers have: the
+    // repeats below compare runs whose numbers `--jobs` promises equal only
+    // at equal thread counts (a two-thread run can differ in the last bits,
+    // as it did once on a loaded machine).
     let run = |args: Vec<String>| {
         let refs: Vec<&str> = args.iter().map(String::as_str).collect();
-        neuform(&refs)
+        neuform_with(&refs, &[("OMP_NUM_THREADS", "1")])
     };
     let scores = |out: &str| -> serde_json::Value {
         let v: serde_json::Value =
