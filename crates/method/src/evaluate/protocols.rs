@@ -167,7 +167,10 @@ impl<'a> Scoring<'a> {
         surface.shuffle(rng);
         let surface_joint: Vec<bool> = surface.iter().map(|&p| mask.is_joint(p)).collect();
         let region_cd = |want: bool, cap: usize| {
-            100.0 * chamfer(&split(&surface, &surface_joint, want, cap), &split(truth_surface, truth_joint, want, cap))
+            let (output, truth) =
+                (split(&surface, &surface_joint, want, cap), split(truth_surface, truth_joint, want, cap));
+            self.log_chamfer(name, if want { "joint" } else { "non-joint" }, &output, &truth);
+            100.0 * chamfer(&output, &truth)
         };
         // EMD between equally many points of each surface in the region,
         // scaled to the paper's 1024 when a region holds fewer.
@@ -199,7 +202,6 @@ impl<'a> Scoring<'a> {
         let chamfer_x100 =
             Regions::new(region_cd(true, options.chamfer_joint), region_cd(false, options.chamfer_non_joint));
         tracing::debug!("{name}: chamfer {:.1} s", start.elapsed().as_secs_f64());
-        self.log_chamfer(name, &surface, &surface_joint);
         let emd = Regions::new(region_emd(true), region_emd(false));
         tracing::debug!("{name}: emd {:.1} s", start.elapsed().as_secs_f64());
         let sdf_x100 = Regions::new(region_sdf(true, options.sdf_joint), region_sdf(false, options.sdf_non_joint));
@@ -290,15 +292,15 @@ impl<'a> Scoring<'a> {
         tracing::debug!("{name}: largest SDF errors: {}", worst.join("; "));
     }
 
-    /// Each region's Chamfer distance taken apart (`RUST_LOG=neuform_method=debug`):
-    /// its two directions, how much of each the farthest 1% of samples
-    /// hold, and where the five farthest lie. A figure made of a few far
-    /// samples is a flap or a speck; one spread over all is an offset.
-    fn log_chamfer(&self, name: &str, surface: &[DVec3], surface_joint: &[bool]) {
+    /// A region's Chamfer distance taken apart (`RUST_LOG=neuform_method=debug`),
+    /// from the samples it is measured on: its two directions, how much of
+    /// each the farthest 1% of samples hold, and where the five farthest
+    /// lie. A figure made of a few far samples is a flap or a speck; one
+    /// spread over all is an offset.
+    fn log_chamfer(&self, name: &str, region: &str, output: &[DVec3], truth: &[DVec3]) {
         if !tracing::enabled!(tracing::Level::DEBUG) {
             return;
         }
-        let Self { options, truth_surface, truth_joint, .. } = self;
         let direction = |from: &[DVec3], to: &[DVec3]| {
             let d = neuform_geometry::metrics::squared_nearest(from, to);
             let sum: f64 = d.iter().sum();
@@ -317,17 +319,11 @@ impl<'a> Scoring<'a> {
                 worst.join(", ")
             )
         };
-        for (region, want, cap) in
-            [("joint", true, options.chamfer_joint), ("non-joint", false, options.chamfer_non_joint)]
-        {
-            let a = split(surface, surface_joint, want, cap);
-            let b = split(truth_surface, truth_joint, want, cap);
-            tracing::debug!(
-                "{name}: {region} CD x100, output to truth {}; truth to output {}",
-                direction(&a, &b),
-                direction(&b, &a)
-            );
-        }
+        tracing::debug!(
+            "{name}: {region} CD x100, output to truth {}; truth to output {}",
+            direction(output, truth),
+            direction(truth, output)
+        );
     }
 
     /// The debug log's reach from the two meshes' vertices beside the one
